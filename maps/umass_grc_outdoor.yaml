@@ -1,0 +1,42 @@
+# UMass Graduate Research Center (GRC) surroundings, outdoors: the analogue of Figs. 5, 6 and 36
+# (the figures are lost; built from the text's description, digest ch4_planning.md 5.3 and 8.6).
+# About 320 x 180 ft (Fig. 36, L1890), five terrain regions: concrete (the sidewalks, the default
+# terrain), two separate grass regions, a gravel path between them (leg 3 of Fig. 6 runs along
+# it) and a parking lot. Buildings are obstacles: the GRC tower, the GRC low-rise and East
+# Engineering (whose door is the goal of the L1066 mission). Lampposts and a fire hydrant are
+# small obstacles and landmarks (Fig. 5 key: F fire hydrant, L lamppost). Small things (cones,
+# people) are left unmodeled on purpose (Fig. 5) and live in the world files.
+# x runs east, y north; feet.
+name: umass_grc_outdoor
+units: feet
+frame_id: map
+border: [[0, 0], [320, 0], [320, 180], [150, 180], [150, 172], [0, 172]]
+obstacles:
+  - {name: grc_tower, height: 160.0, polygon: [[20, 125], [65, 125], [65, 165], [20, 165]]}
+  - {name: grc_lowrise, height: 40.0, polygon: [[75, 125], [190, 125], [190, 160], [75, 160]]}
+  - {name: east_engineering, height: 45.0, polygon: [[235, 105], [305, 105], [305, 165], [235, 165]]}
+  - {name: lamppost_107, height: 12.0, polygon: [[100.5, 112.5], [101.5, 112.5], [101.5, 113.5], [100.5, 113.5]]}
+  - {name: lamppost_108, height: 12.0, polygon: [[169.5, 112.5], [170.5, 112.5], [170.5, 113.5], [169.5, 113.5]]}
+  - {name: lamppost_109, height: 12.0, polygon: [[224.5, 89.5], [225.5, 89.5], [225.5, 90.5], [224.5, 90.5]]}
+  - {name: fire_hydrant_1, height: 2.5, polygon: [[209.25, 112.25], [210.75, 112.25], [210.75, 113.75], [209.25, 113.75]]}
+terrain:
+  default: concrete
+  regions:
+    - {name: grass_west, type: grass, polygon: [[15, 20], [108, 20], [108, 100], [15, 100]]}
+    - {name: gravel_path, type: gravel, polygon: [[110, 15], [124, 15], [124, 108], [110, 108]]}
+    - {name: grass_east, type: grass, polygon: [[126, 20], [200, 20], [200, 100], [126, 100]]}
+    - {name: parking_lot, type: parking, polygon: [[215, 10], [310, 10], [310, 70], [215, 70]]}
+traversability: {concrete: 1.0, parking: 1.0, gravel: 1.2, grass: 1.5}   # L1890
+landmarks:
+  - {name: LAMPPOST_107, class: lamppost, position: [101, 113], height: 12.0}
+  - {name: LAMPPOST_108, class: lamppost, position: [170, 113], height: 12.0}
+  - {name: LAMPPOST_109, class: lamppost, position: [225, 90], height: 12.0}
+  - {name: FIRE_HYDRANT_1, class: fire_hydrant, position: [210, 113], height: 2.5}
+  - {name: EE_DOOR_FRAME, class: vertical_line, position: [270, 105], height: 8.0}
+places:
+  - {name: grc_lowrise_door, position: [130, 118]}
+  - {name: grc_tower_door, position: [42, 119]}
+  - {name: ee_door, position: [270, 100]}
+  - {name: parking_lot, position: [260, 40]}
+  - {name: gravel_path_south, position: [117, 8]}
+robot: {radius: 1.5, margin: 0.5}   # DRV about 3.0 ft across (L4359)

@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.10)
+project(aura_cartographer)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(AURA_WARNINGS -Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED COMPONENTS aura_msgs)
+find_package(Boost REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_python_setup()
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES aura_ltm
+  CATKIN_DEPENDS aura_msgs
+  DEPENDS Boost
+)
+
+# ROS-free core: geometry, terrain knowledge, map and world files.
+add_library(aura_ltm
+  src/geometry.cpp
+  src/terrain.cpp
+  src/map_file.cpp
+)
+target_include_directories(aura_ltm PUBLIC include ${EIGEN3_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
+target_link_libraries(aura_ltm yaml-cpp)
+target_compile_options(aura_ltm PRIVATE ${AURA_WARNINGS})
+
+add_executable(aura_map_tool src/tools/aura_map_tool.cpp)
+target_link_libraries(aura_map_tool aura_ltm)
+target_compile_options(aura_map_tool PRIVATE ${AURA_WARNINGS})
+
+install(TARGETS aura_ltm aura_map_tool
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # The maps and worlds the tests read: every shipped one, found from the workspace root.
+  get_filename_component(AURA_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+  set(_test_defs AURA_ROOT="${AURA_ROOT}")
+  foreach(t geometry map_validation map_roundtrip map_fuzz)
+    catkin_add_gtest(test_${t} test/test_${t}.cpp)
+    target_link_libraries(test_${t} aura_ltm gtest_main)
+    target_compile_definitions(test_${t} PRIVATE ${_test_defs})
+    target_compile_options(test_${t} PRIVATE ${AURA_WARNINGS})
+  endforeach()
+  catkin_add_nosetests(test/test_map_tool.py DEPENDENCIES aura_map_tool)
+endif()

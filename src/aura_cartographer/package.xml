@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>aura_cartographer</name>
+  <version>0.1.0</version>
+  <description>
+    AuRA's cartographic subsystem (Arkin 1987, Ch. IV): long-term memory (the map file loader and
+    validator now; the meadow map builder, feature editor and cartographer node next), short-term
+    memory and the meadow instantiator.
+  </description>
+  <maintainer email="aura@example.org">AuRA developers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>aura_msgs</depend>
+  <depend>boost</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <test_depend>rosunit</test_depend>
+</package>

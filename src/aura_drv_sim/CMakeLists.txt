@@ -1,0 +1,9 @@
+cmake_minimum_required(VERSION 3.10)
+project(aura_drv_sim)
+
+# No code yet: this package is the home of the AuRA block named in package.xml, built by a
+# later issue. It builds and installs nothing but its manifest until then.
+find_package(catkin REQUIRED COMPONENTS aura_msgs aura_cartographer)
+catkin_package(CATKIN_DEPENDS aura_msgs aura_cartographer)
+
+install(DIRECTORY worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,5 @@
+# The STM base level for one leg.
+Header header                         # frame_id: map
+uint32 route_id                       # route the leg belongs to
+uint32 leg_index                      # leg these meadows were instantiated for
+InstantiatedMeadow[] meadows

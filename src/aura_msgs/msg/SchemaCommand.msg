@@ -1,0 +1,8 @@
+# Create or remove schema instantiations in the motor schema manager (F14).
+Header header
+uint8 ADD = 0                         # add instantiations (replacing any with the same id)
+uint8 REMOVE = 1                      # remove the SIs named in remove_ids
+uint8 REPLACE_ALL = 2                 # remove every SI, then add instantiations
+uint8 action
+SchemaInstantiation[] instantiations
+string[] remove_ids

@@ -1,0 +1,10 @@
+# The spatial uncertainty map (L3078-3094): a convex polygon that holds the robot with a fixed
+# probability, its most likely point, and a compass wedge.
+Header header                         # frame_id: map
+geometry_msgs/Point[] polygon         # m, map frame, convex, counter-clockwise
+geometry_msgs/Point center            # m, map frame: the most likely position
+float64 heading                       # rad, map frame: the most likely heading
+float64 cw_limit                      # rad >= 0, clockwise extent of the wedge from heading
+float64 ccw_limit                     # rad >= 0, counter-clockwise extent of the wedge from heading
+float64 k_sigma                       # number of standard deviations contained (2 or 3, L3084)
+string terrain                        # terrain whose statistics were applied last

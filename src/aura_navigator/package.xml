@@ -1,0 +1,12 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>aura_navigator</name>
+  <version>0.1.0</version>
+  <description>AuRA's navigator and mission planner (Arkin 1987, Ch. IV sec. 4-5, 7.1): A* over the meadow map, path improvement, multi-terrain relaxation. Code arrives with its issue.</description>
+  <maintainer email="aura@example.org">AuRA developers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>aura_msgs</depend>
+  <depend>aura_cartographer</depend>
+</package>
