@@ -49,3 +49,7 @@ add_action_files(FILES
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs nav_msgs std_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime actionlib_msgs geometry_msgs nav_msgs std_msgs)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_nosetests(test/test_messages.py DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)
+endif()

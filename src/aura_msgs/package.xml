@@ -13,4 +13,5 @@
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>std_msgs</depend>
+  <test_depend>rosunit</test_depend>
 </package>

@@ -12,7 +12,7 @@ uint8 STOP = 8                        # stop both axes
 uint8 HOME = 9                        # home the wheels to the body's reference orientation
 uint8 SETXY = 10                      # set the encoder position to (x, y, heading)
 uint8 INITXY = 11                     # set x = y = heading = 0
-uint8 command
+uint8 command                         # one of the primitives above
 float64 distance                      # m (MOVE)
 float64 velocity                      # m/s (MOVE, DRIVE)
 float64 acceleration                  # m/s^2 (MOVE, DRIVE); 0 = vehicle default

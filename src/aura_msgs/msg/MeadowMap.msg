@@ -4,9 +4,9 @@ string name                           # name of the map file it was built from
 string source_file                    # path of that map file
 float64 robot_radius                  # m, r used to build the configuration space
 float64 safety_margin                 # m, m used to build the configuration space
-Meadow[] meadows
-TransitionZone[] transition_zones
-Landmark[] landmarks
-Place[] places
+Meadow[] meadows                      # every meadow; Meadow.id is its index here
+TransitionZone[] transition_zones     # every transition zone between terrains
+Landmark[] landmarks                  # every landmark of the map (m, map frame)
+Place[] places                        # named goals of the map (m, map frame)
 geometry_msgs/Polygon border          # m, map frame: the original (ungrown) border
 geometry_msgs/Polygon[] obstacles     # m, map frame: the original (ungrown) modeled obstacles

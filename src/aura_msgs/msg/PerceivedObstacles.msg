@@ -1,2 +1,2 @@
 Header header
-PerceivedObstacle[] obstacles
+PerceivedObstacle[] obstacles         # every obstacle currently believed in

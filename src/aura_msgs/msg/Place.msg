@@ -1,3 +1,3 @@
 # A named goal of the map file (e.g. ee_door).
-string name
+string name                           # name of the place, unique in its map
 geometry_msgs/Point position          # m, map frame

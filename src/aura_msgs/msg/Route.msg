@@ -1,7 +1,7 @@
 # A global route from the navigator (L1994): its publication is the route-deposited flag.
 Header header                         # frame_id: map
 uint32 id                             # increases with every new route
-Leg[] legs
+Leg[] legs                            # the legs in driving order
 float64 length                        # m
 float64 cost                          # m (distance weighted by traversability)
 string search                         # a1 or a3

@@ -6,8 +6,8 @@ uint8 STALLED = 2                     # speed below threshold: a potential-field
 uint8 DEADLINE_MISSED = 3             # hard deadline exceeded (cycling)
 uint8 BLOCKED = 4                     # a non-yielding stay-on-path stopped at an obstacle (L2200-2210)
 uint8 IDLE = 5                        # no SI instantiated
-uint8 status
-string reason
+uint8 status                          # one of the values above
+string reason                         # words a person can read
 string[] active_ids                   # SIs currently acting
 string[] waiting_ids                  # SIs waiting for their percept to pass the threshold
 float64 speed                         # m/s, magnitude of the last motor command
