@@ -2,11 +2,32 @@
 <package format="2">
   <name>aura_drv_sim</name>
   <version>0.1.0</version>
-  <description>The simulated Denning DRV (HARV) and its vehicle interface (Arkin 1987, App. B): ODE physics over a URDF, sonar plugins, shaft encoders. Holds the world files now; the simulator arrives with its issue.</description>
+  <description>
+    The simulated Denning DRV ("HARV") of Arkin 1987 and its vehicle interface (App. B): ODE
+    physics over a URDF, one pluginlib sensor plugin per sonar of the 24-transducer ring, shaft
+    encoders with the Table 3 error model, and the world files the simulator reads.
+  </description>
   <maintainer email="aura@example.org">AuRA developers</maintainer>
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>aura_msgs</depend>
   <depend>aura_cartographer</depend>
+  <depend>roscpp</depend>
+  <depend>pluginlib</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>urdfdom</depend>
+  <depend>tinyxml2</depend>
+  <depend>libode-dev</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+
+  <export>
+    <aura_drv_sim plugin="${prefix}/sonar_plugins.xml"/>
+  </export>
 </package>
