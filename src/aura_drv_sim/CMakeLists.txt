@@ -29,8 +29,9 @@ add_library(aura_drv_core
   src/robot_model.cpp
   src/polaroid_sonar.cpp
   src/drive_model.cpp
+  src/drv_world.cpp
 )
-target_link_libraries(aura_drv_core ${catkin_LIBRARIES} ${urdfdom_LIBRARIES} ${TINYXML2_LIBRARIES})
+target_link_libraries(aura_drv_core ${catkin_LIBRARIES} ${urdfdom_LIBRARIES} ${TINYXML2_LIBRARIES} ${ODE_LIBRARIES})
 target_compile_options(aura_drv_core PRIVATE ${AURA_WARNINGS})
 
 # The sensor plugins, loaded by name through pluginlib.
@@ -46,7 +47,7 @@ install(FILES sonar_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY worlds urdf config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(t sonar_model drive_model robot_model)
+  foreach(t sonar_model drive_model robot_model drv_world)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} aura_drv_core gtest_main)
     target_compile_definitions(test_${t} PRIVATE AURA_DRV_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/drv.urdf")

@@ -1,0 +1,108 @@
+// The ODE world: walls stop the robot, contacts are reported once, rays measure the geometry.
+#include "aura_drv_sim/drv_world.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+using namespace aura;
+using namespace aura::drv;
+
+namespace {
+RobotModel drvModel() {
+  std::ifstream in(AURA_DRV_URDF);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseRobotModel(ss.str());
+}
+
+// A 20 x 10 m room with a 1 m box at x 12..13, a cone and a walker.
+ltm::WorldFile room() {
+  ltm::WorldFile w;
+  w.map.border = {{0, 0}, {20, 0}, {20, 10}, {0, 10}};
+  w.map.obstacles.push_back({"box", {{12, 4}, {13, 4}, {13, 6}, {12, 6}}, 2.0});
+  ltm::UnmodeledObstacle cone;
+  cone.name = "cone";
+  cone.center = {5, 8};
+  cone.radius = 0.3;
+  cone.height = 0.9;
+  w.unmodeled_obstacles.push_back(cone);
+  ltm::UnmodeledObstacle low = cone;
+  low.name = "low_cone";
+  low.center = {5, 2};
+  low.height = 0.5;  // below the sonar ring
+  w.unmodeled_obstacles.push_back(low);
+  ltm::MovingObstacle m;
+  m.name = "walker";
+  m.radius = 0.3;
+  m.speed = 1.0;
+  m.height = 1.7;
+  m.loop = false;
+  m.waypoints = {{2, 9}, {6, 9}};
+  w.moving_obstacles.push_back(m);
+  w.robot_start = {8.0, 5.0, 0.0};
+  return w;
+}
+}  // namespace
+
+TEST(DrvWorld, RaysMeasureTheGeometry) {
+  DrvWorld world(room(), drvModel());
+  const RayHit h = world.cast({8, 5, 0.76}, {1, 0}, 10.0);
+  ASSERT_TRUE(h.hit);
+  EXPECT_NEAR(h.range, 4.0, 1e-6);
+  EXPECT_EQ(h.object, "box");
+  EXPECT_NEAR(std::fabs(h.normal.x()), 1.0, 1e-6);
+  const RayHit wall = world.cast({8, 5, 0.76}, {0, -1}, 10.0);
+  ASSERT_TRUE(wall.hit);
+  EXPECT_NEAR(wall.range, 5.0, 1e-6);
+  EXPECT_EQ(wall.object, "border");
+  EXPECT_EQ(world.cast({5, 5, 0.76}, {0, 1}, 10.0).object, "cone");
+  // A cone below the ring's height is not seen: the text's cones needed balls on top (L3579).
+  const RayHit low = world.cast({5, 5, 0.76}, {0, -1}, 10.0);
+  EXPECT_EQ(low.object, "border");
+  EXPECT_FALSE(world.cast({8, 5, 0.76}, {1, 0}, 3.0).hit);
+}
+
+TEST(DrvWorld, DrivingIntoAWallStopsTheRobotAndReportsOneContact) {
+  DrvWorld world(room(), drvModel());
+  std::vector<ContactEvent> contacts;
+  for (int i = 0; i < 5000; ++i) {  // 10 s at 0.5 m/s toward the box 4 m ahead
+    world.setBodyVelocity(0.5, 0.0, 0.0, false);
+    world.step(0.002);
+    for (const auto& c : world.newContacts()) contacts.push_back(c);
+  }
+  const Pose2D p = world.robotPose();
+  const double r = drvModel().body_radius;
+  EXPECT_NEAR(p.x, 12.0 - r, 0.02) << "the box stops the body at its face";
+  EXPECT_NEAR(p.y, 5.0, 0.01);
+  EXPECT_LT(world.robotVelocity().head<2>().norm(), 0.01);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].other, "box");
+  EXPECT_EQ(contacts[0].kind, "obstacle");
+  EXPECT_NEAR(contacts[0].point.x(), 12.0, 0.02);
+  EXPECT_LT(contacts[0].normal.x(), -0.9) << "normal points from the obstacle toward the robot";
+  EXPECT_GT(contacts[0].speed, 0.3);
+}
+
+TEST(DrvWorld, FollowsTheCommandedVelocityAndStopsAtOnceInAnEmergency) {
+  DrvWorld world(room(), drvModel());
+  for (int i = 0; i < 500; ++i) {
+    world.setBodyVelocity(0.4, 0.0, 0.5, false);
+    world.step(0.002);
+  }
+  EXPECT_NEAR(world.robotVelocity().head<2>().norm(), 0.4, 0.01);
+  EXPECT_NEAR(world.robotVelocity().z(), 0.5, 0.01);
+  EXPECT_NEAR(world.robotPose().yaw, 0.5, 0.02);
+  world.setBodyVelocity(0.0, 0.0, 0.0, true);
+  world.step(0.002);
+  EXPECT_LT(world.robotVelocity().head<2>().norm(), 1e-3) << "stopped within one physics step";
+}
+
+TEST(DrvWorld, MovingObstaclesWalkTheirWaypoints) {
+  DrvWorld world(room(), drvModel());
+  for (int i = 0; i < 1000; ++i) world.step(0.002);  // 2 s at 1 m/s
+  EXPECT_NEAR(world.movingObstaclePositions()[0].x(), 4.0, 1e-6);
+  for (int i = 0; i < 2000; ++i) world.step(0.002);  // 4 more s: to (6, 9) and back 2 m
+  EXPECT_NEAR(world.movingObstaclePositions()[0].x(), 4.0, 1e-6);
+}
