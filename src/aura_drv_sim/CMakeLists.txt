@@ -9,7 +9,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS aura_msgs aura_cartographer roscpp pluginlib geometry_msgs
-  nav_msgs sensor_msgs rosgraph_msgs tf2_ros)
+  nav_msgs sensor_msgs rosgraph_msgs tf2_ros topic_tools)
 find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -39,12 +39,22 @@ add_library(aura_drv_sonar_plugins src/plugins/polaroid_sonar_plugin.cpp)
 target_link_libraries(aura_drv_sonar_plugins aura_drv_core ${catkin_LIBRARIES})
 target_compile_options(aura_drv_sonar_plugins PRIVATE ${AURA_WARNINGS})
 
-install(TARGETS aura_drv_core aura_drv_sonar_plugins
+add_executable(drv_sim src/nodes/drv_sim_node.cpp)
+target_link_libraries(drv_sim aura_drv_core ${catkin_LIBRARIES})
+add_dependencies(drv_sim ${catkin_EXPORTED_TARGETS})
+target_compile_options(drv_sim PRIVATE ${AURA_WARNINGS})
+
+add_executable(vehicle_interface src/nodes/vehicle_interface_node.cpp)
+target_link_libraries(vehicle_interface ${catkin_LIBRARIES})
+add_dependencies(vehicle_interface ${catkin_EXPORTED_TARGETS})
+target_compile_options(vehicle_interface PRIVATE ${AURA_WARNINGS})
+
+install(TARGETS aura_drv_core aura_drv_sonar_plugins drv_sim vehicle_interface
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES sonar_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY worlds urdf config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY worlds urdf config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   foreach(t sonar_model drive_model robot_model drv_world)
@@ -53,4 +63,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(test_${t} PRIVATE AURA_DRV_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/drv.urdf")
     target_compile_options(test_${t} PRIVATE ${AURA_WARNINGS})
   endforeach()
+  find_package(rostest REQUIRED)
+  add_rostest(test/sim_rates.test DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins)
+  add_rostest(test/vehicle.test DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins)
 endif()

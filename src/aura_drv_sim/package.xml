@@ -20,6 +20,7 @@
   <depend>sensor_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>topic_tools</depend>
   <depend>urdfdom</depend>
   <depend>tinyxml2</depend>
   <depend>libode-dev</depend>

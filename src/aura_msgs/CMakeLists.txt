@@ -7,6 +7,7 @@ add_message_files(FILES
   Blockage.msg
   Collision.msg
   DrvCommand.msg
+  DrvSetpoint.msg
   DrvStatus.msg
   InstantiatedMeadow.msg
   InstantiatedMeadows.msg

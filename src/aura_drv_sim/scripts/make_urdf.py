@@ -47,6 +47,9 @@ def main(out):
          '  <material name="drv_turret"><color rgba="0.25 0.35 0.55 1"/></material>',
          '  <material name="polaroid"><color rgba="0.85 0.7 0.2 1"/></material>',
          '  <material name="tyre"><color rgba="0.1 0.1 0.1 1"/></material>',
+         # A root without inertia (KDL cannot take one), on the floor under the turret.
+         '  <link name="base_footprint"/>',
+         '  <joint name="base_joint" type="fixed"><parent link="base_footprint"/><child link="base_link"/></joint>',
          # The turret: sonar ring and camera turn with the wheels.
          '  <link name="base_link">',
          '    <visual><origin xyz="0 0 %.6f"/>%s<material name="drv_turret"/></visual>'

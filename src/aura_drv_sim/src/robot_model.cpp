@@ -15,10 +15,10 @@ namespace {
 void poseInBase(const urdf::ModelInterface& model, const std::string& link, Eigen::Vector3d* pos, double* yaw) {
   urdf::Pose total;  // identity
   std::string current = link;
-  while (true) {
+  while (current != "base_link") {
     urdf::LinkConstSharedPtr l = model.getLink(current);
     if (!l) throw std::runtime_error("URDF: link '" + current + "' does not exist");
-    if (!l->parent_joint) break;
+    if (!l->parent_joint) break;  // reached the root without passing base_link
     const urdf::Pose& j = l->parent_joint->parent_to_joint_origin_transform;
     // total = j * total
     urdf::Pose composed;

@@ -5,6 +5,8 @@
   <material name="drv_turret"><color rgba="0.25 0.35 0.55 1"/></material>
   <material name="polaroid"><color rgba="0.85 0.7 0.2 1"/></material>
   <material name="tyre"><color rgba="0.1 0.1 0.1 1"/></material>
+  <link name="base_footprint"/>
+  <joint name="base_joint" type="fixed"><parent link="base_footprint"/><child link="base_link"/></joint>
   <link name="base_link">
     <visual><origin xyz="0 0 0.685800"/><geometry><cylinder radius="0.448056" length="0.457200"/></geometry><material name="drv_turret"/></visual>
     <collision><origin xyz="0 0 0.457200"/><geometry><cylinder radius="0.457200" length="0.914400"/></geometry></collision>

@@ -1,0 +1,43 @@
+<!-- The simulated Denning DRV: drv_sim (ODE physics, sonar plugins, encoders), the vehicle
+     interface, and robot_state_publisher for rviz (interfaces.md section 4). -->
+<launch>
+  <arg name="world" default="$(find aura_drv_sim)/worlds/grc_mission.yaml"/>
+  <arg name="real_time_factor" default="1"/>   <!-- 0 = as fast as possible -->
+  <arg name="gui" default="false"/>
+  <arg name="rviz" default="$(arg gui)"/>
+  <arg name="ns" default=""/>
+  <arg name="seed" default="0"/>
+  <arg name="lockstep" default="false"/>       <!-- advance only when the vehicle interface has answered -->
+  <arg name="control_rate" default="50"/>      <!-- Hz, vehicle interface (and lockstep period) -->
+  <arg name="odometry_error" default="true"/>  <!-- Table 3 errors between the wheels and the body -->
+  <arg name="max_sim_time" default="0"/>       <!-- s; 0 = run until shut down -->
+
+  <param name="/use_sim_time" value="true"/>
+
+  <group ns="$(eval arg('ns') if arg('ns') else '/')">
+    <param name="robot_description" textfile="$(find aura_drv_sim)/urdf/drv.urdf"/>
+
+    <node pkg="aura_drv_sim" type="drv_sim" name="drv_sim" output="screen" required="true">
+      <rosparam file="$(find aura_drv_sim)/config/drv_sim.yaml" command="load"/>
+      <param name="world" value="$(arg world)"/>
+      <param name="real_time_factor" value="$(arg real_time_factor)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
+      <param name="lockstep_period" value="$(eval 1.0 / float(arg('control_rate')))"/>
+      <param name="odometry_error" value="$(arg odometry_error)"/>
+      <param name="max_sim_time" value="$(arg max_sim_time)"/>
+      <param name="tf_prefix" value="$(eval (arg('ns') + '/') if arg('ns') else '')"/>
+    </node>
+
+    <node pkg="aura_drv_sim" type="vehicle_interface" name="vehicle_interface" output="screen">
+      <rosparam file="$(find aura_drv_sim)/config/vehicle_interface.yaml" command="load"/>
+      <param name="control_rate" value="$(arg control_rate)"/>
+    </node>
+
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+      <param name="tf_prefix" value="$(arg ns)"/>
+    </node>
+  </group>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/aura.rviz"/>
+</launch>

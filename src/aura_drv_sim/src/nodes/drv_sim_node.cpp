@@ -1,0 +1,428 @@
+// drv_sim: the simulated Denning DRV. Steps the ODE world at a fixed physics step, publishes
+// simulated time on /clock (as fast as possible or at a real-time factor), fires the sonar ring
+// bank by bank through its plugins, integrates the shaft encoders, and reports ground truth and
+// collisions for tests. It takes motor setpoints from the vehicle interface on drv/cmd.
+#include "aura_drv_sim/drive_model.h"
+#include "aura_drv_sim/drv_world.h"
+#include "aura_drv_sim/robot_model.h"
+#include "aura_drv_sim/sonar_plugin.h"
+
+#include <aura_cartographer/map_file.h>
+#include <aura_cartographer/terrain.h>
+#include <aura_msgs/Collision.h>
+#include <aura_msgs/DrvPrimitive.h>
+#include <aura_msgs/DrvSetpoint.h>
+#include <aura_msgs/ShaftEncoders.h>
+#include <aura_msgs/SonarScan.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <pluginlib/class_loader.hpp>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/JointState.h>
+#include <sensor_msgs/Range.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <topic_tools/shape_shifter.h>
+
+#include <boost/bind/bind.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <memory>
+
+namespace aura {
+namespace drv {
+
+namespace {
+
+geometry_msgs::Quaternion yawQuaternion(double yaw) {
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(0.5 * yaw);
+  q.w = std::cos(0.5 * yaw);
+  return q;
+}
+
+// The header stamp at the front of any serialized message that starts with a Header.
+bool stampOf(const topic_tools::ShapeShifter& m, ros::Time* stamp) {
+  if (m.size() < 12) return false;
+  std::vector<uint8_t> buf(m.size());
+  ros::serialization::OStream os(buf.data(), buf.size());
+  m.write(os);
+  uint32_t sec, nsec;
+  std::memcpy(&sec, buf.data() + 4, 4);
+  std::memcpy(&nsec, buf.data() + 8, 4);
+  *stamp = ros::Time(sec, nsec);
+  return true;
+}
+
+}  // namespace
+
+class DrvSim {
+ public:
+  DrvSim(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), loader_("aura_drv_sim", "aura::drv::SonarPlugin") {
+    std::string world_path, urdf;
+    if (!pnh.getParam("world", world_path)) throw std::runtime_error("drv_sim: parameter ~world (a world file) is required");
+    if (!nh.getParam("robot_description", urdf)) throw std::runtime_error("drv_sim: parameter robot_description (the URDF) is required");
+    world_file_ = ltm::loadWorld(world_path);  // throws MapError naming every problem
+    robot_ = parseRobotModel(urdf);
+    int seed = 0;
+    pnh.param("seed", seed, 0);
+    pnh.param("physics_step", dt_, 0.002);
+    pnh.param("real_time_factor", rtf_, 1.0);
+    pnh.param("clock_period", clock_period_, 0.01);
+    double odom_rate;
+    pnh.param("odom_rate", odom_rate, 50.0);
+    odom_period_ = 1.0 / odom_rate;
+    DriveLimits lim;
+    pnh.param("max_speed", lim.max_speed, lim.max_speed);
+    pnh.param("max_accel", lim.max_accel, lim.max_accel);
+    pnh.param("max_steer_rate", lim.max_steer_rate, lim.max_steer_rate);
+    pnh.param("max_steer_accel", lim.max_steer_accel, lim.max_steer_accel);
+    drive_.setLimits(lim);
+    bool odometry_error = true;
+    pnh.param("odometry_error", odometry_error, true);
+    error_ = OdometryErrorModel(static_cast<uint32_t>(seed) * 2654435761u + 17u);
+    error_.setEnabled(odometry_error);
+    pnh.param("lockstep", lockstep_, false);
+    pnh.param("lockstep_period", lockstep_period_, 0.02);
+    pnh.param("lockstep_timeout", lockstep_timeout_, 5.0);
+    std::vector<std::string> topics{"drv/cmd"};
+    pnh.param("lockstep_topics", topics, topics);
+    pnh.param("max_sim_time", max_sim_time_, 0.0);
+    if (dt_ <= 0 || clock_period_ < dt_ || rtf_ < 0 || odom_period_ < dt_)
+      throw std::runtime_error("drv_sim: need physics_step > 0, clock_period >= physics_step, odom period >= physics_step, real_time_factor >= 0");
+
+    world_ = std::make_unique<DrvWorld>(world_file_, robot_);
+    for (const SensorMount& m : robot_.sensors) {
+      Sensor s;
+      s.mount = m;
+      s.plugin = loader_.createSharedInstance(m.plugin);
+      s.plugin->initialize(m.name, m.params, static_cast<uint32_t>(seed));
+      s.range_pub = nh.advertise<sensor_msgs::Range>("sonar/" + m.name, 5);
+      banks_[s.plugin->bank()].push_back(sensors_.size());
+      sensors_.push_back(std::move(s));
+    }
+    ROS_INFO("drv_sim: %s, %zu sensor plugins in %zu banks, physics step %.4f s, real-time factor %s",
+             world_path.c_str(), sensors_.size(), banks_.size(), dt_, rtf_ == 0 ? "max" : std::to_string(rtf_).c_str());
+
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    truth_pub_ = nh.advertise<nav_msgs::Odometry>("drv_sim/ground_truth", 10);
+    collision_pub_ = nh.advertise<aura_msgs::Collision>("drv_sim/collisions", 10, true);
+    odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
+    enc_pub_ = nh.advertise<aura_msgs::ShaftEncoders>("drv/encoders", 10);
+    scan_pub_ = nh.advertise<aura_msgs::SonarScan>("sonar/scan", 5);
+    joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+    cmd_sub_ = nh.subscribe("drv/cmd", 10, &DrvSim::onSetpoint, this, ros::TransportHints().tcpNoDelay());
+    setxy_srv_ = nh.advertiseService("drv/setxy", &DrvSim::onSetXY, this);
+    for (const std::string& t : topics) {
+      lockstep_stamps_[t] = ros::Time(0);
+      lockstep_subs_.push_back(nh.subscribe<topic_tools::ShapeShifter>(
+          t, 10, boost::bind(&DrvSim::onLockstep, this, t, boost::placeholders::_1), ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+    }
+    pnh.param<std::string>("tf_prefix", prefix_, "");
+    geometry_msgs::TransformStamped map_odom;
+    map_odom.header.stamp = ros::Time(0);
+    map_odom.header.frame_id = "map";
+    map_odom.child_frame_id = prefix_ + "odom";
+    map_odom.transform.translation.x = world_file_.robot_start.x;
+    map_odom.transform.translation.y = world_file_.robot_start.y;
+    map_odom.transform.rotation = yawQuaternion(world_file_.robot_start.yaw);
+    bool publish_map_odom = true;
+    pnh.param("publish_map_to_odom", publish_map_odom, true);
+    if (publish_map_odom) static_tf_.sendTransform(map_odom);
+  }
+
+  void run() {
+    ros::WallTime wall_start = ros::WallTime::now();
+    double next_clock = 0.0, next_odom = 0.0, next_lockstep = 0.0, next_bank = 0.0;
+    size_t bank = 0;
+    publishClock();
+    while (ros::ok()) {
+      const double t = world_->time();
+      if (max_sim_time_ > 0 && t >= max_sim_time_) break;
+      if (lockstep_ && t + 1e-9 >= next_lockstep) {
+        waitForConsumers(ros::Time(t));
+        next_lockstep += lockstep_period_;
+      }
+      ros::spinOnce();
+
+      // Sonar: bank `bank` fires now; its echoes are in after its ping, then the next bank.
+      if (t + 1e-9 >= next_bank) {
+        const double period = fireBank(bank, t);
+        next_bank = t + period;
+        bank = (bank + 1) % banks_.size();
+      }
+
+      stepPhysics();
+
+      const double now = world_->time();
+      if (now + 1e-9 >= next_clock) {
+        publishClock();
+        next_clock += clock_period_;
+      }
+      if (now + 1e-9 >= next_odom) {
+        publishState();
+        next_odom += odom_period_;
+      }
+      if (rtf_ > 0) {
+        const double wall_target = now / rtf_;
+        const double ahead = wall_target - (ros::WallTime::now() - wall_start).toSec();
+        if (ahead > 0) ros::WallDuration(ahead).sleep();
+      }
+    }
+  }
+
+ private:
+  struct Sensor {
+    SensorMount mount;
+    std::shared_ptr<SonarPlugin> plugin;
+    ros::Publisher range_pub;
+    SonarReading last;
+  };
+
+  void onSetpoint(const aura_msgs::DrvSetpoint::ConstPtr& m) {
+    if (m->emergency_stop) {
+      drive_.kill();
+      emergency_ = true;
+    } else {
+      emergency_ = false;
+      drive_.command(m->drive_velocity, m->steer_rate);
+    }
+  }
+
+  void onLockstep(const std::string& topic, const ros::MessageEvent<topic_tools::ShapeShifter const>& ev) {
+    ros::Time stamp;
+    if (stampOf(*ev.getConstMessage(), &stamp)) lockstep_stamps_[topic] = std::max(lockstep_stamps_[topic], stamp);
+  }
+
+  bool onSetXY(aura_msgs::DrvPrimitive::Request& req, aura_msgs::DrvPrimitive::Response& res) {
+    if (req.command.command == aura_msgs::DrvCommand::INITXY) {
+      encoders_.set(0, 0, 0);
+    } else if (req.command.command == aura_msgs::DrvCommand::SETXY) {
+      encoders_.set(req.command.x, req.command.y, req.command.heading);
+    } else {
+      res.accepted = false;
+      res.reason = "drv/setxy takes SETXY or INITXY";
+      return true;
+    }
+    res.accepted = true;
+    return true;
+  }
+
+  // Lockstep: hold simulated time until every consumer has answered for time t (or has gone
+  // silent for lockstep_timeout of wall time, then go on and say so).
+  void waitForConsumers(const ros::Time& t) {
+    publishClock();
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(lockstep_timeout_);
+    while (ros::ok()) {
+      ros::spinOnce();
+      bool all = true;
+      for (const auto& kv : lockstep_stamps_) all = all && kv.second >= t;
+      if (all) return;
+      if (ros::WallTime::now() > give_up) {
+        ROS_WARN_THROTTLE(5.0, "drv_sim: lockstep consumers silent for %.1f s at t=%.3f; going on without them",
+                          lockstep_timeout_, t.toSec());
+        for (auto& kv : lockstep_stamps_) kv.second = std::max(kv.second, t);
+        return;
+      }
+      ros::WallDuration(0.00002).sleep();
+    }
+  }
+
+  void stepPhysics() {
+    drive_.step(dt_);
+    const Pose2D p = world_->robotPose();
+    const std::string& terrain = world_file_.map.terrainAt(Eigen::Vector2d(p.x, p.y));
+    const auto stats = ltm::table3Stats(terrain);
+    const BodyTwist b = error_.apply(drive_.v(), drive_.w(), dt_, stats ? &*stats : nullptr, terrain);
+    world_->setBodyVelocity(b.forward, b.lateral, b.yaw_rate, emergency_);
+    world_->step(dt_);
+    encoders_.step(drive_.v(), drive_.w(), dt_);
+    wheel_angle_ += drive_.v() * dt_ / std::max(1e-6, robot_.wheel_radius);
+    for (const ContactEvent& c : world_->newContacts()) {
+      aura_msgs::Collision m;
+      m.header.stamp = ros::Time(world_->time());
+      m.header.frame_id = "map";
+      m.other = c.other;
+      m.other_kind = c.kind;
+      m.position.x = c.point.x();
+      m.position.y = c.point.y();
+      m.normal.x = c.normal.x();
+      m.normal.y = c.normal.y();
+      m.depth = c.depth;
+      m.speed = c.speed;
+      collision_pub_.publish(m);
+      ROS_WARN("drv_sim: collision with %s '%s' at (%.2f, %.2f) at %.2f m/s", c.kind.c_str(), c.other.c_str(),
+               c.point.x(), c.point.y(), c.speed);
+    }
+  }
+
+  // Fires one bank; returns how long until the next bank may fire (its longest ping).
+  double fireBank(size_t bank, double t) {
+    if (bank == 0) {
+      scan_start_ = t;
+      scan_pose_ = encoders_.report();
+    }
+    const Pose2D p = world_->robotPose();
+    double period = 0.0;
+    auto it = banks_.begin();
+    std::advance(it, bank);
+    for (size_t idx : it->second) {
+      Sensor& s = sensors_[idx];
+      const double c = std::cos(p.yaw), sn = std::sin(p.yaw);
+      const Eigen::Vector3d origin(p.x + c * s.mount.position.x() - sn * s.mount.position.y(),
+                                   p.y + sn * s.mount.position.x() + c * s.mount.position.y(), s.mount.position.z());
+      s.last = s.plugin->measure(*world_, origin, p.yaw + s.mount.yaw);
+      period = std::max(period, s.plugin->pingDuration());
+      sensor_msgs::Range r;
+      r.header.stamp = ros::Time(t);
+      r.header.frame_id = prefix_ + s.mount.link;
+      r.radiation_type = sensor_msgs::Range::ULTRASOUND;
+      r.field_of_view = static_cast<float>(s.plugin->fieldOfView());
+      r.min_range = static_cast<float>(s.plugin->minRange());
+      r.max_range = static_cast<float>(s.plugin->maxRange());
+      r.range = static_cast<float>(s.last.range);
+      s.range_pub.publish(r);
+      scan_offsets_[idx] = static_cast<float>(t - scan_start_);
+    }
+    if (bank + 1 == banks_.size()) publishScan();
+    return period;
+  }
+
+  void publishScan() {
+    aura_msgs::SonarScan m;
+    m.header.stamp = ros::Time(scan_start_);
+    m.header.frame_id = prefix_ + "base_link";
+    for (size_t i = 0; i < sensors_.size(); ++i) {
+      m.ranges.push_back(static_cast<float>(sensors_[i].last.range));
+      m.angles.push_back(static_cast<float>(sensors_[i].mount.yaw));
+      m.time_offsets.push_back(scan_offsets_.count(i) ? scan_offsets_[i] : 0.0f);
+    }
+    if (!sensors_.empty()) {
+      const SonarPlugin& p = *sensors_.front().plugin;
+      m.min_range = static_cast<float>(p.minRange());
+      m.max_range = static_cast<float>(p.maxRange());
+      m.resolution = static_cast<float>(0.1 * ltm::kMetresPerFoot);
+      m.field_of_view = static_cast<float>(p.fieldOfView());
+    }
+    m.pose.header.stamp = m.header.stamp;
+    m.pose.header.frame_id = prefix_ + "odom";
+    m.pose.pose.position.x = scan_pose_.x;
+    m.pose.pose.position.y = scan_pose_.y;
+    m.pose.pose.orientation = yawQuaternion(scan_pose_.heading);
+    scan_pub_.publish(m);
+  }
+
+  void publishClock() {
+    rosgraph_msgs::Clock c;
+    c.clock = ros::Time(world_->time());
+    clock_pub_.publish(c);
+  }
+
+  void publishState() {
+    const ros::Time stamp(world_->time());
+    const Pose2D p = world_->robotPose();
+    const Eigen::Vector3d v = world_->robotVelocity();
+    nav_msgs::Odometry truth;
+    truth.header.stamp = stamp;
+    truth.header.frame_id = "map";
+    truth.child_frame_id = prefix_ + "base_link";
+    truth.pose.pose.position.x = p.x;
+    truth.pose.pose.position.y = p.y;
+    truth.pose.pose.orientation = yawQuaternion(p.yaw);
+    const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+    truth.twist.twist.linear.x = c * v.x() + s * v.y();
+    truth.twist.twist.linear.y = -s * v.x() + c * v.y();
+    truth.twist.twist.angular.z = v.z();
+    truth_pub_.publish(truth);
+
+    const EncoderReport e = encoders_.report();
+    nav_msgs::Odometry odom;
+    odom.header.stamp = stamp;
+    odom.header.frame_id = prefix_ + "odom";
+    odom.child_frame_id = prefix_ + "base_link";
+    odom.pose.pose.position.x = e.x;
+    odom.pose.pose.position.y = e.y;
+    odom.pose.pose.orientation = yawQuaternion(e.heading);
+    odom.twist.twist.linear.x = drive_.v();
+    odom.twist.twist.angular.z = drive_.w();
+    odom_pub_.publish(odom);
+
+    geometry_msgs::TransformStamped tf;
+    tf.header = odom.header;
+    tf.child_frame_id = odom.child_frame_id;
+    tf.transform.translation.x = e.x;
+    tf.transform.translation.y = e.y;
+    tf.transform.rotation = odom.pose.pose.orientation;
+    tf_.sendTransform(tf);
+
+    aura_msgs::ShaftEncoders enc;
+    enc.header = odom.header;
+    enc.x_tenths_ft = e.x_tenths_ft;
+    enc.y_tenths_ft = e.y_tenths_ft;
+    enc.heading_tenths_deg = e.heading_tenths_deg;
+    enc.x = e.x;
+    enc.y = e.y;
+    enc.heading = e.heading;
+    enc.drive_position = encoders_.drivePosition();
+    enc.steer_position = encoders_.steerPosition();
+    enc_pub_.publish(enc);
+
+    sensor_msgs::JointState js;
+    js.header.stamp = stamp;
+    for (const std::string& w : robot_.wheel_joints) {
+      js.name.push_back(w);
+      js.position.push_back(wheel_angle_);
+    }
+    if (!robot_.lower_body_joint.empty()) {
+      // The lower body does not turn with the steering (L3993): it keeps its start heading.
+      js.name.push_back(robot_.lower_body_joint);
+      js.position.push_back(-encoders_.steerPosition());
+    }
+    joint_pub_.publish(js);
+  }
+
+  ros::NodeHandle nh_;
+  pluginlib::ClassLoader<SonarPlugin> loader_;  // outlives the plugin instances below
+  ltm::WorldFile world_file_;
+  RobotModel robot_;
+  std::unique_ptr<DrvWorld> world_;
+  std::vector<Sensor> sensors_;
+  std::map<int, std::vector<size_t>> banks_;
+  std::map<size_t, float> scan_offsets_;
+  SynchroDrive drive_;
+  OdometryErrorModel error_;
+  EncoderIntegrator encoders_;
+  EncoderReport scan_pose_;
+  double scan_start_ = 0.0, wheel_angle_ = 0.0;
+  bool emergency_ = false;
+  double dt_ = 0.002, rtf_ = 1.0, clock_period_ = 0.01, odom_period_ = 0.02;
+  bool lockstep_ = false;
+  double lockstep_period_ = 0.02, lockstep_timeout_ = 5.0, max_sim_time_ = 0.0;
+  std::map<std::string, ros::Time> lockstep_stamps_;
+  std::vector<ros::Subscriber> lockstep_subs_;
+  std::string prefix_;
+  ros::Publisher clock_pub_, truth_pub_, collision_pub_, odom_pub_, enc_pub_, scan_pub_, joint_pub_;
+  ros::Subscriber cmd_sub_;
+  ros::ServiceServer setxy_srv_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+};
+
+}  // namespace drv
+}  // namespace aura
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "drv_sim");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    aura::drv::DrvSim sim(nh, pnh);
+    sim.run();
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""rostest: the simulated DRV through its vehicle interface, judged on ground truth."""
+import math
+import sys
+import unittest
+
+import rospy
+import rostest
+from aura_msgs.msg import Collision, DrvCommand, MotorCommand, Panic
+from aura_msgs.srv import DrvPrimitive, DrvPrimitiveRequest
+from nav_msgs.msg import Odometry
+
+
+class VehicleTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('vehicle_checker')
+        cls.truth = None
+        cls.collisions = []
+        rospy.Subscriber('drv_sim/ground_truth', Odometry, cls._on_truth)
+        rospy.Subscriber('drv_sim/collisions', Collision, cls.collisions.append)
+        cls.motor = rospy.Publisher('motor_command', MotorCommand, queue_size=10)
+        cls.panic = rospy.Publisher('aura/panic', Panic, queue_size=10, latch=False)
+        rospy.wait_for_service('drv/primitive', timeout=60)
+        cls.primitive = rospy.ServiceProxy('drv/primitive', DrvPrimitive)
+        while cls.truth is None and not rospy.is_shutdown():
+            rospy.sleep(0.05)
+
+    @classmethod
+    def _on_truth(cls, m):
+        cls.truth = m
+
+    def speed(self):
+        t = self.truth.twist.twist.linear
+        return math.hypot(t.x, t.y)
+
+    def pose(self):
+        p = self.truth.pose.pose
+        return p.position.x, p.position.y, 2 * math.atan2(p.orientation.z, p.orientation.w)
+
+    def drive(self, vx, seconds, vy=0.0):
+        """Send motor commands at 20 Hz (simulated) for `seconds`."""
+        end = rospy.get_time() + seconds
+        m = MotorCommand()
+        m.velocity.x, m.velocity.y = vx, vy
+        while rospy.get_time() < end and not rospy.is_shutdown():
+            m.header.stamp = rospy.Time.now()
+            self.motor.publish(m)
+            rospy.sleep(0.05)
+
+    def test_1_deadman_stops_a_robot_whose_commands_cease(self):
+        self.drive(0.3, 2.0)
+        self.assertGreater(self.speed(), 0.2, 'the motor command drives the robot')
+        rospy.sleep(2.0)  # deadman 0.5 s, then braking from 0.3 m/s at 0.5 m/s^2
+        self.assertLess(self.speed(), 0.01, 'deadman stopped it')
+
+    def test_2_panic_stop_overrides_motor_commands_until_released(self):
+        self.drive(0.3, 1.5)
+        self.assertGreater(self.speed(), 0.2)
+        p = Panic(action=Panic.STOP, source='test', reason='test reflex', sonar=0, range=0.5)
+        p.header.stamp = rospy.Time.now()
+        self.panic.publish(p)
+        t0 = rospy.get_time()
+        m = MotorCommand()
+        m.velocity.x = 0.3
+        stopped_at = None
+        while rospy.get_time() < t0 + 2.0:
+            self.motor.publish(m)  # commands keep coming
+            if stopped_at is None and self.speed() < 0.01:
+                stopped_at = rospy.get_time()
+            rospy.sleep(0.01)
+        try:
+            self.assertIsNotNone(stopped_at, 'panic-stop stopped the robot')
+            # This checker is not in lockstep, so how soon it sees the stop depends on the load;
+            # the stop itself is a killdrive applied in one physics step (test_drv_world).
+            self.assertLess(stopped_at - t0, 1.0)
+            self.assertLess(self.speed(), 0.01, 'held while motor commands keep coming')
+            refused = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.MOVE, distance=1.0,
+                                                                            velocity=0.2)))
+            self.assertFalse(refused.accepted)
+            self.assertIn('panic', refused.reason)
+        finally:
+            self.panic.publish(Panic(action=Panic.RELEASE, source='test'))
+            rospy.sleep(0.2)
+        self.drive(0.3, 1.0)
+        self.assertGreater(self.speed(), 0.2, 'released: motor commands drive it again')
+        rospy.sleep(2.0)
+
+    def test_3_primitives_move_and_turn(self):
+        x0, y0, th0 = self.pose()
+        r = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.TURN, angle=math.pi / 2,
+                                                                  angular_velocity=0.8), wait=True))
+        self.assertTrue(r.accepted, r.reason)
+        rospy.sleep(0.2)  # a fresh ground-truth sample after the turn ended
+        _, _, th1 = self.pose()
+        turned = math.remainder(th1 - th0, 2 * math.pi)
+        # The body falls short of the wheels by Table 3's rotational loss (concrete: 1.7%).
+        self.assertAlmostEqual(turned, math.pi / 2 * (1 - 0.017), delta=0.03)
+        r = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.TURN, angle=-math.pi / 2,
+                                                                  angular_velocity=0.8), wait=True))
+        rospy.sleep(0.2)
+        x1, y1, _ = self.pose()
+        r = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.MOVE, distance=-1.0,
+                                                                  velocity=0.3), wait=True))
+        self.assertTrue(r.accepted, r.reason)
+        rospy.sleep(0.2)
+        x2, y2, _ = self.pose()
+        moved = math.hypot(x2 - x1, y2 - y1)
+        self.assertAlmostEqual(moved, 1.0 * (1 - 0.044), delta=0.02)  # concrete loss 4.4% (L3130)
+        self.assertFalse(r.status.drive_moving)
+
+    def test_4_driving_into_a_wall_yields_a_collision_and_the_robot_stops(self):
+        self.assertEqual(self.collisions, [], 'no contact before')
+        self.drive(0.4, 20.0)  # the box is about 4 m ahead
+        x, y, _ = self.pose()
+        self.assertEqual(len(self.collisions), 1, [c.other for c in self.collisions])
+        c = self.collisions[0]
+        self.assertEqual(c.other, 'box')
+        self.assertEqual(c.other_kind, 'obstacle')
+        self.assertGreater(c.speed, 0.2)
+        # Pressed against the face it may slide along it, but it no longer moves into it.
+        _, _, yaw = self.pose()
+        t = self.truth.twist.twist.linear
+        into_wall = math.cos(yaw) * t.x - math.sin(yaw) * t.y
+        self.assertLess(abs(into_wall), 0.02, 'the wall stops it while commands keep coming')
+        self.assertLess(x, 12.0 - 0.4572 + 0.03, 'it did not pass through')
+
+
+if __name__ == '__main__':
+    rostest.rosrun('aura_drv_sim', 'vehicle', VehicleTest, sys.argv)
