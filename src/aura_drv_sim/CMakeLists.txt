@@ -67,3 +67,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/sim_rates.test DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins)
   add_rostest(test/vehicle.test DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins)
 endif()
+
+catkin_install_python(PROGRAMS scripts/drive_square.py scripts/make_urdf.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
