@@ -338,8 +338,9 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "vehicle_interface");
   ros::NodeHandle nh, pnh("~");
   aura::drv::VehicleInterface vi(nh, pnh);
-  // Two threads: a waiting primitive service call must not hold up the control timer.
-  ros::AsyncSpinner spinner(2);
+  // Service calls that wait for their motion block a thread each; the control timer and the
+  // panic subscriber must always find a free one, so a few callers may wait at once.
+  ros::AsyncSpinner spinner(4);
   spinner.start();
   ros::waitForShutdown();
   return 0;
