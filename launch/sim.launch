@@ -11,6 +11,11 @@
   <arg name="control_rate" default="50"/>      <!-- Hz, vehicle interface (and lockstep period) -->
   <arg name="odometry_error" default="true"/>  <!-- Table 3 errors between the wheels and the body -->
   <arg name="max_sim_time" default="0"/>       <!-- s; 0 = run until shut down -->
+  <!-- With lockstep: the period (s) at which the motor source (schema manager or a test) answers
+       the encoder ticks; the vehicle interface waits for its command each such tick. 0 = use
+       motor commands as they come (the run then depends on their timing). -->
+  <arg name="lockstep_motor_period" default="0"/>
+  <arg name="trajectory_log" default=""/>      <!-- CSV of every true pose and sonar reading -->
 
   <param name="/use_sim_time" value="true"/>
 
@@ -26,12 +31,16 @@
       <param name="lockstep_period" value="$(eval 1.0 / float(arg('control_rate')))"/>
       <param name="odometry_error" value="$(arg odometry_error)"/>
       <param name="max_sim_time" value="$(arg max_sim_time)"/>
+      <param name="trajectory_log" value="$(arg trajectory_log)"/>
+      <param name="odom_rate" value="$(arg control_rate)"/>
       <param name="tf_prefix" value="$(eval (arg('ns') + '/') if arg('ns') else '')"/>
     </node>
 
     <node pkg="aura_drv_sim" type="vehicle_interface" name="vehicle_interface" output="screen">
       <rosparam file="$(find aura_drv_sim)/config/vehicle_interface.yaml" command="load"/>
       <param name="control_rate" value="$(arg control_rate)"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
+      <param name="lockstep_motor_period" value="$(arg lockstep_motor_period)"/>
     </node>
 
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

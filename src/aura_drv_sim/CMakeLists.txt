@@ -9,12 +9,14 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS aura_msgs aura_cartographer roscpp pluginlib geometry_msgs
-  nav_msgs sensor_msgs rosgraph_msgs tf2_ros topic_tools)
+  nav_msgs sensor_msgs rosgraph_msgs std_msgs tf2_ros topic_tools)
 find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 pkg_check_modules(TINYXML2 REQUIRED tinyxml2)
+
+catkin_python_setup()
 
 catkin_package(
   INCLUDE_DIRS include
@@ -66,6 +68,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/sim_rates.test DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins)
   add_rostest(test/vehicle.test DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins)
+  catkin_add_nosetests(test/test_determinism.py DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins)
 endif()
 
 catkin_install_python(PROGRAMS scripts/drive_square.py scripts/make_urdf.py

@@ -19,6 +19,8 @@
   <depend>nav_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>std_msgs</depend>
+  <exec_depend>rospy</exec_depend>
   <depend>tf2_ros</depend>
   <depend>topic_tools</depend>
   <depend>urdfdom</depend>

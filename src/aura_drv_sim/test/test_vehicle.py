@@ -1,13 +1,20 @@
 #!/usr/bin/env python3
-"""rostest: the simulated DRV through its vehicle interface, judged on ground truth."""
+"""rostest: the simulated DRV through its vehicle interface, judged on ground truth.
+
+The checker is a lockstep client: simulated time moves only when it sleeps (or releases the
+simulation while it waits on a service), so what it checks does not depend on the load.
+"""
+import collections
 import math
 import sys
+import time
 import unittest
 
 import rospy
 import rostest
 from aura_msgs.msg import Collision, DrvCommand, MotorCommand, Panic
-from aura_msgs.srv import DrvPrimitive, DrvPrimitiveRequest
+from aura_msgs.srv import DrvPrimitive, DrvPrimitiveRequest, GetDrvStatus
+from aura_drv_sim.lockstep import LockstepClient
 from nav_msgs.msg import Odometry
 
 
@@ -16,25 +23,46 @@ class VehicleTest(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node('vehicle_checker')
         cls.truth = None
+        cls.truths = collections.deque(maxlen=2000)
         cls.collisions = []
         rospy.Subscriber('drv_sim/ground_truth', Odometry, cls._on_truth)
         rospy.Subscriber('drv_sim/collisions', Collision, cls.collisions.append)
+        cls.odom = None
+        rospy.Subscriber('odom', Odometry, cls._on_odom)
         cls.motor = rospy.Publisher('motor_command', MotorCommand, queue_size=10)
         cls.panic = rospy.Publisher('aura/panic', Panic, queue_size=10, latch=False)
         rospy.wait_for_service('drv/primitive', timeout=60)
         cls.primitive = rospy.ServiceProxy('drv/primitive', DrvPrimitive)
-        while cls.truth is None and not rospy.is_shutdown():
-            rospy.sleep(0.05)
+        rospy.wait_for_service('drv/get_status', timeout=60)
+        cls.get_status = rospy.ServiceProxy('drv/get_status', GetDrvStatus)
+        cls.lock = LockstepClient()
+        while (cls.truth is None or cls.odom is None) and not rospy.is_shutdown():
+            cls.lock.sleep(0.05)
 
     @classmethod
     def _on_truth(cls, m):
         cls.truth = m
+        cls.truths.append(m)
+
+    @classmethod
+    def _on_odom(cls, m):
+        cls.odom = m
+
+    def settle(self):
+        """Wait (wall time; simulated time is held) for the samples published up to now."""
+        last_tick = math.floor(rospy.get_time() / 0.02 + 1e-6) * 0.02 - 1e-6
+        deadline = time.monotonic() + 10.0
+        while self.truth.header.stamp.to_sec() < last_tick or self.odom.header.stamp.to_sec() < last_tick:
+            self.assertLess(time.monotonic(), deadline, 'ground truth and odometry stopped coming')
+            time.sleep(0.0005)
 
     def speed(self):
+        self.settle()
         t = self.truth.twist.twist.linear
         return math.hypot(t.x, t.y)
 
     def pose(self):
+        self.settle()
         p = self.truth.pose.pose
         return p.position.x, p.position.y, 2 * math.atan2(p.orientation.z, p.orientation.w)
 
@@ -46,12 +74,12 @@ class VehicleTest(unittest.TestCase):
         while rospy.get_time() < end and not rospy.is_shutdown():
             m.header.stamp = rospy.Time.now()
             self.motor.publish(m)
-            rospy.sleep(0.05)
+            self.lock.sleep(0.05)
 
     def test_1_deadman_stops_a_robot_whose_commands_cease(self):
         self.drive(0.3, 2.0)
         self.assertGreater(self.speed(), 0.2, 'the motor command drives the robot')
-        rospy.sleep(2.0)  # deadman 0.5 s, then braking from 0.3 m/s at 0.5 m/s^2
+        self.lock.sleep(2.0)  # deadman 0.5 s, then braking from 0.3 m/s at 0.5 m/s^2
         self.assertLess(self.speed(), 0.01, 'deadman stopped it')
 
     def test_2_panic_stop_overrides_motor_commands_until_released(self):
@@ -59,21 +87,29 @@ class VehicleTest(unittest.TestCase):
         self.assertGreater(self.speed(), 0.2)
         p = Panic(action=Panic.STOP, source='test', reason='test reflex', sonar=0, range=0.5)
         p.header.stamp = rospy.Time.now()
-        self.panic.publish(p)
         t0 = rospy.get_time()
+        self.panic.publish(p)
+        # Simulated time stands still (this checker holds it) until the vehicle interface has
+        # the panic: then the next 10 ms must show the robot stopped.
+        deadline = time.monotonic() + 10.0
+        while not self.get_status().status.panic_active:
+            self.assertLess(time.monotonic(), deadline, 'the vehicle interface never saw the panic')
+            time.sleep(0.001)
+        self.assertEqual(rospy.get_time(), t0, 'simulated time was held')
         m = MotorCommand()
         m.velocity.x = 0.3
-        stopped_at = None
         while rospy.get_time() < t0 + 2.0:
             self.motor.publish(m)  # commands keep coming
-            if stopped_at is None and self.speed() < 0.01:
-                stopped_at = rospy.get_time()
-            rospy.sleep(0.01)
+            self.lock.sleep(0.01)
+        self.settle()
         try:
-            self.assertIsNotNone(stopped_at, 'panic-stop stopped the robot')
-            # This checker is not in lockstep, so how soon it sees the stop depends on the load;
-            # the stop itself is a killdrive applied in one physics step (test_drv_world).
-            self.assertLess(stopped_at - t0, 1.0)
+            after = [(tm.header.stamp.to_sec() - t0, math.hypot(tm.twist.twist.linear.x, tm.twist.twist.linear.y))
+                     for tm in self.truths if tm.header.stamp.to_sec() > t0]
+            self.assertGreater(len(after), 50)
+            # A killdrive applied in the next physics step (2 ms): every true state sampled
+            # after the panic (50 Hz) shows the robot standing, motor commands notwithstanding.
+            moving = [(round(dt, 3), round(v, 3)) for dt, v in after if v >= 0.01]
+            self.assertEqual(moving, [], 'still moving after the panic (s after it, m/s)')
             self.assertLess(self.speed(), 0.01, 'held while motor commands keep coming')
             refused = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.MOVE, distance=1.0,
                                                                             velocity=0.2)))
@@ -81,29 +117,32 @@ class VehicleTest(unittest.TestCase):
             self.assertIn('panic', refused.reason)
         finally:
             self.panic.publish(Panic(action=Panic.RELEASE, source='test'))
-            rospy.sleep(0.2)
+            self.lock.sleep(0.2)
         self.drive(0.3, 1.0)
         self.assertGreater(self.speed(), 0.2, 'released: motor commands drive it again')
-        rospy.sleep(2.0)
+        self.lock.sleep(2.0)
 
     def test_3_primitives_move_and_turn(self):
         x0, y0, th0 = self.pose()
-        r = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.TURN, angle=math.pi / 2,
-                                                                  angular_velocity=0.8), wait=True))
+        with self.lock.released():
+            r = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.TURN, angle=math.pi / 2,
+                                                                      angular_velocity=0.8), wait=True))
         self.assertTrue(r.accepted, r.reason)
-        rospy.sleep(0.2)  # a fresh ground-truth sample after the turn ended
+        self.lock.sleep(0.2)  # a fresh ground-truth sample after the turn ended
         _, _, th1 = self.pose()
         turned = math.remainder(th1 - th0, 2 * math.pi)
         # The body falls short of the wheels by Table 3's rotational loss (concrete: 1.7%).
         self.assertAlmostEqual(turned, math.pi / 2 * (1 - 0.017), delta=0.03)
-        r = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.TURN, angle=-math.pi / 2,
-                                                                  angular_velocity=0.8), wait=True))
-        rospy.sleep(0.2)
+        with self.lock.released():
+            r = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.TURN, angle=-math.pi / 2,
+                                                                      angular_velocity=0.8), wait=True))
+        self.lock.sleep(0.2)
         x1, y1, _ = self.pose()
-        r = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.MOVE, distance=-1.0,
-                                                                  velocity=0.3), wait=True))
+        with self.lock.released():
+            r = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.MOVE, distance=-1.0,
+                                                                      velocity=0.3), wait=True))
         self.assertTrue(r.accepted, r.reason)
-        rospy.sleep(0.2)
+        self.lock.sleep(0.2)
         x2, y2, _ = self.pose()
         moved = math.hypot(x2 - x1, y2 - y1)
         self.assertAlmostEqual(moved, 1.0 * (1 - 0.044), delta=0.02)  # concrete loss 4.4% (L3130)
@@ -124,6 +163,30 @@ class VehicleTest(unittest.TestCase):
         into_wall = math.cos(yaw) * t.x - math.sin(yaw) * t.y
         self.assertLess(abs(into_wall), 0.02, 'the wall stops it while commands keep coming')
         self.assertLess(x, 12.0 - 0.4572 + 0.03, 'it did not pass through')
+
+    def test_5_setxy_and_initxy_reset_the_encoder_pose(self):
+        self.lock.sleep(2.0)  # the deadman has stopped the robot of the last test
+        self.assertLess(self.speed(), 0.01)
+        r = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.SETXY, x=1.0, y=-2.0,
+                                                                  heading=0.5)))
+        self.assertTrue(r.accepted, r.reason)
+        self.lock.sleep(0.2)
+        self.settle()
+        p = self.odom.pose.pose
+        yaw = 2 * math.atan2(p.orientation.z, p.orientation.w)
+        # The DRV reports in 0.1 ft and 0.1 deg quanta (L2894).
+        self.assertAlmostEqual(p.position.x, 1.0, delta=0.031)
+        self.assertAlmostEqual(p.position.y, -2.0, delta=0.031)
+        self.assertAlmostEqual(yaw, 0.5, delta=math.radians(0.11))
+        r = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.INITXY)))
+        self.assertTrue(r.accepted, r.reason)
+        self.lock.sleep(0.2)
+        self.settle()
+        p = self.odom.pose.pose
+        self.assertLess(math.hypot(p.position.x, p.position.y), 0.031)
+        bad = self.primitive(DrvPrimitiveRequest(command=DrvCommand(command=DrvCommand.SETXY, x=float('nan'))))
+        self.assertFalse(bad.accepted)
+        self.assertIn('finite', bad.reason)
 
 
 if __name__ == '__main__':

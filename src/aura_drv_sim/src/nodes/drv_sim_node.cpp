@@ -21,6 +21,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/Range.h>
+#include <std_msgs/Header.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <topic_tools/shape_shifter.h>
@@ -29,8 +30,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <memory>
+#include <set>
 
 namespace aura {
 namespace drv {
@@ -88,9 +91,20 @@ class DrvSim {
     pnh.param("lockstep", lockstep_, false);
     pnh.param("lockstep_period", lockstep_period_, 0.02);
     pnh.param("lockstep_timeout", lockstep_timeout_, 5.0);
+    pnh.param("lockstep_startup_timeout", lockstep_startup_timeout_, 60.0);
     std::vector<std::string> topics{"drv/cmd"};
     pnh.param("lockstep_topics", topics, topics);
     pnh.param("max_sim_time", max_sim_time_, 0.0);
+    std::string log_path;
+    pnh.param<std::string>("trajectory_log", log_path, "");
+    if (!log_path.empty()) {
+      // For tests and benches: every true pose, encoder pose and sonar reading, losslessly
+      // (topics may drop under load; this file does not). Full precision, so runs compare bitwise.
+      log_.open(log_path);
+      if (!log_) throw std::runtime_error("drv_sim: cannot write ~trajectory_log " + log_path);
+      log_.precision(17);
+      log_ << "# kind,t,... pose: x,y,yaw (map, truth), x,y,heading (odom, encoders); sonar: index,range\n";
+    }
     if (dt_ <= 0 || clock_period_ < dt_ || rtf_ < 0 || odom_period_ < dt_)
       throw std::runtime_error("drv_sim: need physics_step > 0, clock_period >= physics_step, odom period >= physics_step, real_time_factor >= 0");
 
@@ -121,6 +135,8 @@ class DrvSim {
       lockstep_subs_.push_back(nh.subscribe<topic_tools::ShapeShifter>(
           t, 10, boost::bind(&DrvSim::onLockstep, this, t, boost::placeholders::_1), ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     }
+    // Scripts and checkers join the lockstep by publishing holds (aura_drv_sim.lockstep).
+    if (lockstep_) hold_sub_ = nh.subscribe("drv_sim/lockstep_hold", 100, &DrvSim::onHold, this, ros::TransportHints().tcpNoDelay());
     pnh.param<std::string>("tf_prefix", prefix_, "");
     geometry_msgs::TransformStamped map_odom;
     map_odom.header.stamp = ros::Time(0);
@@ -136,17 +152,23 @@ class DrvSim {
 
   void run() {
     ros::WallTime wall_start = ros::WallTime::now();
-    double next_clock = 0.0, next_odom = 0.0, next_lockstep = 0.0, next_bank = 0.0;
+    double next_clock = 0.0, next_odom = odom_period_, next_lockstep = 0.0, next_bank = 0.0;
     size_t bank = 0;
+    if (lockstep_ && std::fabs(lockstep_period_ - odom_period_) > 1e-9)
+      ROS_WARN("drv_sim: lockstep period %.4f s differs from the encoder period %.4f s; consumers driven by the "
+               "encoders will not answer every lockstep tick and runs may not repeat", lockstep_period_, odom_period_);
     publishClock();
+    publishState();  // the state at t = 0, which lockstep consumers answer first
     while (ros::ok()) {
       const double t = world_->time();
       if (max_sim_time_ > 0 && t >= max_sim_time_) break;
-      if (lockstep_ && t + 1e-9 >= next_lockstep) {
-        waitForConsumers(ros::Time(t));
-        next_lockstep += lockstep_period_;
-      }
       ros::spinOnce();
+      if (lockstep_ && t + 1e-9 >= next_lockstep) {
+        waitForConsumers(ros::Time(t), true);
+        next_lockstep += lockstep_period_;
+      } else if (lockstep_ && held(t)) {
+        waitForConsumers(ros::Time(t), false);
+      }
 
       // Sonar: bank `bank` fires now; its echoes are in after its ping, then the next bank.
       if (t + 1e-9 >= next_bank) {
@@ -194,7 +216,18 @@ class DrvSim {
 
   void onLockstep(const std::string& topic, const ros::MessageEvent<topic_tools::ShapeShifter const>& ev) {
     ros::Time stamp;
-    if (stampOf(*ev.getConstMessage(), &stamp)) lockstep_stamps_[topic] = std::max(lockstep_stamps_[topic], stamp);
+    if (stampOf(*ev.getConstMessage(), &stamp)) {
+      lockstep_stamps_[topic] = std::max(lockstep_stamps_[topic], stamp);
+      lockstep_heard_.insert(topic);
+    }
+  }
+
+  void onHold(const std_msgs::Header::ConstPtr& h) {
+    if (h->frame_id.empty()) {
+      ROS_WARN_THROTTLE(5.0, "drv_sim: a lockstep hold without a client name (frame_id) is ignored");
+      return;
+    }
+    holds_[h->frame_id] = h->stamp;
   }
 
   bool onSetXY(aura_msgs::DrvPrimitive::Request& req, aura_msgs::DrvPrimitive::Response& res) {
@@ -211,20 +244,50 @@ class DrvSim {
     return true;
   }
 
-  // Lockstep: hold simulated time until every consumer has answered for time t (or has gone
-  // silent for lockstep_timeout of wall time, then go on and say so).
-  void waitForConsumers(const ros::Time& t) {
+  // A lockstep client allows less than the next physics step.
+  bool held(double t) const {
+    for (const auto& kv : holds_)
+      if (kv.second.toSec() < t + dt_ - 1e-7) return true;
+    return false;
+  }
+
+  // Lockstep: hold simulated time until every consumer has answered for time t (at lockstep
+  // ticks) and every client allows the next step (or they have gone silent for
+  // lockstep_timeout of wall time; then go on and say so).
+  void waitForConsumers(const ros::Time& t, bool consumers) {
     publishClock();
-    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(lockstep_timeout_);
+    // At t = 0 the consumers may still be starting: give them longer.
+    const double timeout = t.isZero() ? lockstep_startup_timeout_ : lockstep_timeout_;
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(timeout);
+    ros::WallTime republish = ros::WallTime::now() + ros::WallDuration(0.2);
     while (ros::ok()) {
       ros::spinOnce();
       bool all = true;
-      for (const auto& kv : lockstep_stamps_) all = all && kv.second >= t;
+      if (consumers)
+        for (const auto& kv : lockstep_stamps_) all = all && lockstep_heard_.count(kv.first) && kv.second >= t;
+      all = all && !held(t.toSec());
       if (all) return;
+      // The first state may have gone out before the consumers subscribed: repeat it.
+      if (t.isZero() && ros::WallTime::now() > republish) {
+        publishState();
+        republish = ros::WallTime::now() + ros::WallDuration(0.2);
+      }
       if (ros::WallTime::now() > give_up) {
         ROS_WARN_THROTTLE(5.0, "drv_sim: lockstep consumers silent for %.1f s at t=%.3f; going on without them",
-                          lockstep_timeout_, t.toSec());
-        for (auto& kv : lockstep_stamps_) kv.second = std::max(kv.second, t);
+                          timeout, t.toSec());
+        for (auto& kv : lockstep_stamps_) {
+          kv.second = std::max(kv.second, t);
+          lockstep_heard_.insert(kv.first);
+        }
+        for (auto it = holds_.begin(); it != holds_.end();) {
+          if (it->second.toSec() < t.toSec() + dt_ - 1e-7) {
+            ROS_WARN("drv_sim: lockstep client %s held t=%.3f for %.1f s; it no longer holds the simulation",
+                     it->first.c_str(), t.toSec(), timeout);
+            it = holds_.erase(it);
+          } else {
+            ++it;
+          }
+        }
         return;
       }
       ros::WallDuration(0.00002).sleep();
@@ -285,6 +348,7 @@ class DrvSim {
       r.max_range = static_cast<float>(s.plugin->maxRange());
       r.range = static_cast<float>(s.last.range);
       s.range_pub.publish(r);
+      if (log_.is_open()) log_ << "sonar," << t << ',' << idx << ',' << s.last.range << '\n';
       scan_offsets_[idx] = static_cast<float>(t - scan_start_);
     }
     if (bank + 1 == banks_.size()) publishScan();
@@ -339,6 +403,12 @@ class DrvSim {
     truth_pub_.publish(truth);
 
     const EncoderReport e = encoders_.report();
+    if (log_.is_open() && (stamp > last_logged_ || !logged_any_)) {
+      log_ << "pose," << world_->time() << ',' << p.x << ',' << p.y << ',' << p.yaw << ',' << e.x << ',' << e.y << ','
+           << e.heading << '\n';
+      last_logged_ = stamp;
+      logged_any_ = true;
+    }
     nav_msgs::Odometry odom;
     odom.header.stamp = stamp;
     odom.header.frame_id = prefix_ + "odom";
@@ -398,10 +468,16 @@ class DrvSim {
   EncoderReport scan_pose_;
   double scan_start_ = 0.0, wheel_angle_ = 0.0;
   bool emergency_ = false;
+  std::ofstream log_;
+  ros::Time last_logged_;
+  bool logged_any_ = false;
   double dt_ = 0.002, rtf_ = 1.0, clock_period_ = 0.01, odom_period_ = 0.02;
   bool lockstep_ = false;
-  double lockstep_period_ = 0.02, lockstep_timeout_ = 5.0, max_sim_time_ = 0.0;
+  double lockstep_period_ = 0.02, lockstep_timeout_ = 5.0, lockstep_startup_timeout_ = 60.0, max_sim_time_ = 0.0;
   std::map<std::string, ros::Time> lockstep_stamps_;
+  std::set<std::string> lockstep_heard_;
+  std::map<std::string, ros::Time> holds_;  // lockstep clients: name -> time they allow up to
+  ros::Subscriber hold_sub_;
   std::vector<ros::Subscriber> lockstep_subs_;
   std::string prefix_;
   ros::Publisher clock_pub_, truth_pub_, collision_pub_, odom_pub_, enc_pub_, scan_pub_, joint_pub_;

@@ -34,6 +34,11 @@ class VehicleInterface {
     pnh.param("max_steer_rate", max_steer_rate_, 1.57);
     pnh.param("max_steer_accel", max_steer_accel_, 3.0);
     pnh.param("heading_gain", heading_gain_, 2.0);
+    // Lockstep (with drv_sim's lockstep): the control step for time t runs when the encoder
+    // report stamped t has arrived (and, with lockstep_motor_period > 0, the motor command of
+    // that tick), never on a wall-clock timer, so a run is a function of its inputs alone.
+    pnh.param("lockstep", lockstep_, false);
+    pnh.param("lockstep_motor_period", lockstep_motor_period_, 0.0);
     setpoint_pub_ = nh.advertise<aura_msgs::DrvSetpoint>("drv/cmd", 10);
     status_pub_ = nh.advertise<aura_msgs::DrvStatus>("drv/status", 10);
     motor_sub_ = nh.subscribe("motor_command", 10, &VehicleInterface::onMotor, this, ros::TransportHints().tcpNoDelay());
@@ -43,7 +48,7 @@ class VehicleInterface {
     primitive_srv_ = nh.advertiseService("drv/primitive", &VehicleInterface::onPrimitive, this);
     status_srv_ = nh.advertiseService("drv/get_status", &VehicleInterface::onGetStatus, this);
     setxy_client_ = nh.serviceClient<aura_msgs::DrvPrimitive>("drv/setxy");
-    timer_ = nh.createTimer(ros::Duration(period_), &VehicleInterface::onTimer, this);
+    if (!lockstep_) timer_ = nh.createTimer(ros::Duration(period_), &VehicleInterface::onTimer, this);
   }
 
  private:
@@ -51,10 +56,12 @@ class VehicleInterface {
 
   void onMotor(const aura_msgs::MotorCommand::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mutex_);
-    last_motor_ = ros::Time::now();
+    last_motor_ = lockstep_ && !m->header.stamp.isZero() ? m->header.stamp : ros::Time::now();
     deadman_stopped_ = false;
+    have_motor_ = true;
     motor_ = *m;
     if (mode_ != Mode::kPrimitive) mode_ = Mode::kMotor;
+    if (lockstep_) tryLockstepStep();
   }
 
   void onPanic(const aura_msgs::Panic::ConstPtr& p) {
@@ -92,6 +99,25 @@ class VehicleInterface {
     std::lock_guard<std::mutex> l(mutex_);
     enc_ = *e;
     have_enc_ = true;
+    if (lockstep_) {
+      pending_tick_ = e->header.stamp;
+      tick_pending_ = true;
+      tryLockstepStep();
+    }
+  }
+
+  // Runs the control step for the pending encoder tick once its inputs are in (mutex held).
+  void tryLockstepStep() {
+    if (!tick_pending_) return;
+    if (lockstep_motor_period_ > 0 && mode_ != Mode::kPrimitive && !panic_) {
+      // The motor source answers every lockstep_motor_period; the tick it owes is the last
+      // multiple of its period not after t.
+      const double t = pending_tick_.toSec();
+      const double owed = std::floor(t / lockstep_motor_period_ + 1e-6) * lockstep_motor_period_;
+      if (!have_motor_ || last_motor_.toSec() + 1e-6 < owed) return;
+    }
+    tick_pending_ = false;
+    control(pending_tick_);
   }
 
   void onCommand(const aura_msgs::DrvCommand::ConstPtr& c) {
@@ -211,7 +237,11 @@ class VehicleInterface {
 
   void onTimer(const ros::TimerEvent& ev) {
     std::lock_guard<std::mutex> l(mutex_);
-    const ros::Time now = ev.current_expected;
+    control(ev.current_expected);
+  }
+
+  // One control period at time `now` (mutex held): panic, primitives, or the motor vector.
+  void control(const ros::Time& now) {
     double v = 0.0, w = 0.0;
     if (panic_) {
       publishSetpoint(0.0, 0.0, true, now);
@@ -317,6 +347,10 @@ class VehicleInterface {
   double period_ = 0.02, deadman_timeout_ = 0.5;
   double max_speed_ = 0.6, max_accel_ = 0.5, max_steer_rate_ = 1.57, max_steer_accel_ = 3.0, heading_gain_ = 2.0;
   Mode mode_ = Mode::kIdle;
+  bool lockstep_ = false;
+  double lockstep_motor_period_ = 0.0;
+  ros::Time pending_tick_;
+  bool tick_pending_ = false, have_motor_ = false;
   bool panic_ = false, kill_ = false, deadman_stopped_ = false, have_enc_ = false;
   aura_msgs::MotorCommand motor_;
   ros::Time last_motor_;

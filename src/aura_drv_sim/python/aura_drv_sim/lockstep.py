@@ -1,0 +1,54 @@
+"""Lockstep for scripts and test checkers: simulated time advances only as far as they allow.
+
+A node that acts on simulated time from a script (a rostest checker, a mission script) joins
+drv_sim's lockstep by publishing holds on `drv_sim/lockstep_hold`: a std_msgs/Header whose
+frame_id names the client and whose stamp is the simulated time up to which drv_sim may run
+without it. `sleep(d)` allows `d` seconds more and waits for them, so whatever the script does
+between two sleeps happens at the same simulated instant however slow the machine; `released()`
+lets the simulation run free while the script blocks on something that needs time to pass (a
+service call that waits for a motion to end).
+"""
+import contextlib
+import time
+
+import rospy
+from std_msgs.msg import Header
+
+# Far enough in the future to mean "never hold me" (rospy.Time takes 32-bit seconds).
+FOREVER = rospy.Time(2 ** 31)
+
+
+class LockstepClient:
+    def __init__(self, name=None, topic='drv_sim/lockstep_hold', connect_timeout=30.0):
+        self.name = name or rospy.get_name()
+        self.pub = rospy.Publisher(topic, Header, queue_size=100, tcp_nodelay=True)
+        # Holds published before drv_sim has connected would be lost: wait for it (wall time).
+        end = time.monotonic() + connect_timeout
+        while self.pub.get_num_connections() == 0:
+            if time.monotonic() > end or rospy.is_shutdown():
+                raise RuntimeError('lockstep: nobody subscribes to %s (is drv_sim running with lockstep?)'
+                                   % self.pub.resolved_name)
+            time.sleep(0.01)
+        self.hold(rospy.Time.now())
+
+    def hold(self, until):
+        """Let simulated time run up to `until` (rospy.Time) and no further, until told otherwise."""
+        self.pub.publish(Header(stamp=until, frame_id=self.name))
+
+    def sleep(self, seconds):
+        """Allow `seconds` of simulated time and wait for them to pass."""
+        until = rospy.Time.now() + rospy.Duration(seconds)
+        self.hold(until)
+        rospy.sleep(until - rospy.Time.now())
+
+    @contextlib.contextmanager
+    def released(self):
+        """Run free inside the block (the script waits on something that needs time to pass)."""
+        self.hold(FOREVER)
+        try:
+            yield
+        finally:
+            self.hold(rospy.Time.now())
+
+    def leave(self):
+        self.hold(FOREVER)
