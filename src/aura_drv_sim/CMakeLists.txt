@@ -9,7 +9,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS aura_msgs aura_cartographer roscpp pluginlib geometry_msgs
-  nav_msgs sensor_msgs rosgraph_msgs std_msgs tf2_ros topic_tools)
+  nav_msgs sensor_msgs rosgraph_msgs std_msgs tf2_ros topic_tools visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -41,7 +41,7 @@ add_library(aura_drv_sonar_plugins src/plugins/polaroid_sonar_plugin.cpp)
 target_link_libraries(aura_drv_sonar_plugins aura_drv_core ${catkin_LIBRARIES})
 target_compile_options(aura_drv_sonar_plugins PRIVATE ${AURA_WARNINGS})
 
-add_executable(drv_sim src/nodes/drv_sim_node.cpp)
+add_executable(drv_sim src/nodes/drv_sim_node.cpp src/world_markers.cpp)
 target_link_libraries(drv_sim aura_drv_core ${catkin_LIBRARIES})
 add_dependencies(drv_sim ${catkin_EXPORTED_TARGETS})
 target_compile_options(drv_sim PRIVATE ${AURA_WARNINGS})

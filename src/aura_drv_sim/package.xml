@@ -20,6 +20,7 @@
   <depend>sensor_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>std_msgs</depend>
+  <depend>visualization_msgs</depend>
   <exec_depend>rospy</exec_depend>
   <depend>tf2_ros</depend>
   <depend>topic_tools</depend>
@@ -27,6 +28,7 @@
   <depend>tinyxml2</depend>
   <depend>libode-dev</depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 

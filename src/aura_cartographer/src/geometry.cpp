@@ -150,5 +150,52 @@ Box boundingBox(const Polygon& p) {
   return b;
 }
 
+namespace {
+double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+// q in the closed triangle abc (counter-clockwise).
+bool inTriangle(const Vec2& q, const Vec2& a, const Vec2& b, const Vec2& c) {
+  return cross(a, b, q) >= 0 && cross(b, c, q) >= 0 && cross(c, a, q) >= 0;
+}
+}  // namespace
+
+std::vector<std::array<Vec2, 3>> triangulate(const Polygon& poly) {
+  const Polygon p = counterClockwise(poly);
+  std::vector<size_t> idx(p.size());
+  for (size_t i = 0; i < p.size(); ++i) idx[i] = i;
+  std::vector<std::array<Vec2, 3>> out;
+  size_t guard = 0;
+  while (idx.size() > 3 && guard < 4 * p.size() * p.size()) {
+    ++guard;
+    bool clipped = false;
+    for (size_t k = 0; k < idx.size(); ++k) {
+      const size_t ip = idx[(k + idx.size() - 1) % idx.size()], ic = idx[k], in = idx[(k + 1) % idx.size()];
+      const Vec2 &a = p[ip], &b = p[ic], &c = p[in];
+      const double turn = cross(a, b, c);
+      if (turn < 0) continue;  // reflex
+      bool ear = true;
+      if (turn > 0) {
+        for (size_t j : idx) {
+          if (j == ip || j == ic || j == in) continue;
+          if (p[j] == a || p[j] == b || p[j] == c) continue;
+          if (inTriangle(p[j], a, b, c)) {
+            ear = false;
+            break;
+          }
+        }
+      }
+      if (!ear) continue;
+      if (turn > 0) out.push_back({a, b, c});
+      idx.erase(idx.begin() + static_cast<long>(k));
+      clipped = true;
+      break;
+    }
+    if (!clipped) break;  // not simple: give what was clipped
+  }
+  if (idx.size() == 3 && cross(p[idx[0]], p[idx[1]], p[idx[2]]) > 0) out.push_back({p[idx[0]], p[idx[1]], p[idx[2]]});
+  return out;
+}
+
 }  // namespace geom
 }  // namespace aura

@@ -46,3 +46,26 @@ TEST(Geometry, ContainmentAndOverlap) {
   EXPECT_TRUE(boundingBox(a).overlaps(boundingBox(c)));
   EXPECT_FALSE(boundingBox(b).overlaps(boundingBox(c)));
 }
+
+TEST(Geometry, TriangulationCoversConcavePolygonsExactly) {
+  // An L, a comb with collinear vertices, and a clockwise star: the triangles' areas add up to
+  // the polygon's and every triangle lies inside it.
+  const std::vector<Polygon> polys = {
+      {Vec2(0, 0), Vec2(4, 0), Vec2(4, 1), Vec2(1, 1), Vec2(1, 3), Vec2(0, 3)},
+      {Vec2(0, 0), Vec2(2, 0), Vec2(4, 0), Vec2(4, 3), Vec2(3, 3), Vec2(3, 1), Vec2(2, 1), Vec2(2, 3), Vec2(1, 3),
+       Vec2(1, 1), Vec2(0, 1)},
+      {Vec2(0, 3), Vec2(1, 1), Vec2(3, 1), Vec2(1.5, 0), Vec2(2, -2), Vec2(0, -1), Vec2(-2, -2), Vec2(-1.5, 0),
+       Vec2(-3, 1), Vec2(-1, 1)},
+  };
+  for (const Polygon& p : polys) {
+    const auto tris = triangulate(p);
+    double sum = 0.0;
+    for (const auto& t : tris) {
+      const Polygon tp{t[0], t[1], t[2]};
+      EXPECT_GT(signedArea(tp), 0.0);
+      sum += area(tp);
+      EXPECT_TRUE(coveredBy((t[0] + t[1] + t[2]) / 3.0, p));
+    }
+    EXPECT_NEAR(sum, area(p), 1e-9);
+  }
+}

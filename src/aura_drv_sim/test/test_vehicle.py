@@ -15,7 +15,8 @@ import rostest
 from aura_msgs.msg import Collision, DrvCommand, MotorCommand, Panic
 from aura_msgs.srv import DrvPrimitive, DrvPrimitiveRequest, GetDrvStatus
 from aura_drv_sim.lockstep import LockstepClient
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import Odometry, Path
+from visualization_msgs.msg import MarkerArray
 
 
 class VehicleTest(unittest.TestCase):
@@ -75,6 +76,17 @@ class VehicleTest(unittest.TestCase):
             m.header.stamp = rospy.Time.now()
             self.motor.publish(m)
             self.lock.sleep(0.05)
+
+    def test_0_rviz_sees_the_world_and_the_paths(self):
+        world = rospy.wait_for_message('drv_sim/world', MarkerArray, timeout=10)  # latched
+        kinds = {m.ns for m in world.markers}
+        self.assertTrue({'floor', 'border', 'obstacles', 'unmodeled', 'goal'} <= kinds, kinds)
+        box = [m for m in world.markers if m.ns == 'obstacles'][0]
+        self.assertAlmostEqual(max(p.z for p in box.points), 2.0)  # the box's height
+        self.assertEqual(len(box.points) % 3, 0)
+        path = rospy.wait_for_message('drv_sim/true_path', Path, timeout=10)
+        self.assertEqual(path.header.frame_id, 'map')
+        self.assertGreaterEqual(len(path.poses), 1)
 
     def test_1_deadman_stops_a_robot_whose_commands_cease(self):
         self.drive(0.3, 2.0)

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,10 @@ struct Box {
   }
 };
 Box boundingBox(const Polygon& p);
+
+// Triangles covering a simple polygon exactly (ear clipping, O(n^2)); each triangle
+// counter-clockwise. Collinear vertices are kept (as zero-area ears are skipped, not emitted).
+std::vector<std::array<Vec2, 3>> triangulate(const Polygon& p);
 
 }  // namespace geom
 }  // namespace aura

@@ -6,6 +6,7 @@
 #include "aura_drv_sim/drv_world.h"
 #include "aura_drv_sim/robot_model.h"
 #include "aura_drv_sim/sonar_plugin.h"
+#include "aura_drv_sim/world_markers.h"
 
 #include <aura_cartographer/map_file.h>
 #include <aura_cartographer/terrain.h>
@@ -16,6 +17,7 @@
 #include <aura_msgs/SonarScan.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -128,6 +130,13 @@ class DrvSim {
     enc_pub_ = nh.advertise<aura_msgs::ShaftEncoders>("drv/encoders", 10);
     scan_pub_ = nh.advertise<aura_msgs::SonarScan>("sonar/scan", 5);
     joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+    // For rviz: the world as markers, the moving obstacles, and the true and odometric paths.
+    world_pub_ = nh.advertise<visualization_msgs::MarkerArray>("drv_sim/world", 1, true);
+    moving_pub_ = nh.advertise<visualization_msgs::MarkerArray>("drv_sim/moving_obstacles", 2);
+    true_path_pub_ = nh.advertise<nav_msgs::Path>("drv_sim/true_path", 1, true);
+    odom_path_pub_ = nh.advertise<nav_msgs::Path>("drv_sim/odom_path", 1, true);
+    world_pub_.publish(worldMarkers(world_file_, "map"));
+    true_path_.header.frame_id = "map";
     cmd_sub_ = nh.subscribe("drv/cmd", 10, &DrvSim::onSetpoint, this, ros::TransportHints().tcpNoDelay());
     setxy_srv_ = nh.advertiseService("drv/setxy", &DrvSim::onSetXY, this);
     for (const std::string& t : topics) {
@@ -138,6 +147,7 @@ class DrvSim {
     // Scripts and checkers join the lockstep by publishing holds (aura_drv_sim.lockstep).
     if (lockstep_) hold_sub_ = nh.subscribe("drv_sim/lockstep_hold", 100, &DrvSim::onHold, this, ros::TransportHints().tcpNoDelay());
     pnh.param<std::string>("tf_prefix", prefix_, "");
+    odom_path_.header.frame_id = prefix_ + "odom";
     geometry_msgs::TransformStamped map_odom;
     map_odom.header.stamp = ros::Time(0);
     map_odom.header.frame_id = "map";
@@ -152,7 +162,7 @@ class DrvSim {
 
   void run() {
     ros::WallTime wall_start = ros::WallTime::now();
-    double next_clock = 0.0, next_odom = odom_period_, next_lockstep = 0.0, next_bank = 0.0;
+    double next_clock = 0.0, next_odom = odom_period_, next_viz = 0.0, next_lockstep = 0.0, next_bank = 0.0;
     size_t bank = 0;
     if (lockstep_ && std::fabs(lockstep_period_ - odom_period_) > 1e-9)
       ROS_WARN("drv_sim: lockstep period %.4f s differs from the encoder period %.4f s; consumers driven by the "
@@ -187,6 +197,10 @@ class DrvSim {
       if (now + 1e-9 >= next_odom) {
         publishState();
         next_odom += odom_period_;
+      }
+      if (now + 1e-9 >= next_viz) {
+        publishViz();
+        next_viz += 0.2;
       }
       if (rtf_ > 0) {
         const double wall_target = now / rtf_;
@@ -379,6 +393,36 @@ class DrvSim {
     scan_pub_.publish(m);
   }
 
+  // Paths grow by a pose every 5 cm or 3 degrees; the moving obstacles at 5 Hz (simulated).
+  void publishViz() {
+    const ros::Time stamp(world_->time());
+    const Pose2D p = world_->robotPose();
+    const EncoderReport e = encoders_.report();
+    auto grow = [&](nav_msgs::Path* path, double x, double y, double yaw, const ros::Publisher& pub) {
+      if (!path->poses.empty()) {
+        const auto& last = path->poses.back().pose;
+        const double last_yaw = 2 * std::atan2(last.orientation.z, last.orientation.w);
+        if (std::hypot(x - last.position.x, y - last.position.y) < 0.05 &&
+            std::fabs(std::remainder(yaw - last_yaw, 2 * M_PI)) < 0.05)
+          return;
+      }
+      if (path->poses.size() >= 20000) path->poses.erase(path->poses.begin(), path->poses.begin() + 10000);
+      geometry_msgs::PoseStamped ps;
+      ps.header.stamp = stamp;
+      ps.header.frame_id = path->header.frame_id;
+      ps.pose.position.x = x;
+      ps.pose.position.y = y;
+      ps.pose.orientation = yawQuaternion(yaw);
+      path->poses.push_back(ps);
+      path->header.stamp = stamp;
+      pub.publish(*path);
+    };
+    grow(&true_path_, p.x, p.y, p.yaw, true_path_pub_);
+    grow(&odom_path_, e.x, e.y, e.heading, odom_path_pub_);
+    if (!world_file_.moving_obstacles.empty())
+      moving_pub_.publish(movingMarkers(world_file_, world_->movingObstaclePositions(), "map"));
+  }
+
   void publishClock() {
     rosgraph_msgs::Clock c;
     c.clock = ros::Time(world_->time());
@@ -392,7 +436,7 @@ class DrvSim {
     nav_msgs::Odometry truth;
     truth.header.stamp = stamp;
     truth.header.frame_id = "map";
-    truth.child_frame_id = prefix_ + "base_link";
+    truth.child_frame_id = prefix_ + "base_footprint";
     truth.pose.pose.position.x = p.x;
     truth.pose.pose.position.y = p.y;
     truth.pose.pose.orientation = yawQuaternion(p.yaw);
@@ -412,7 +456,8 @@ class DrvSim {
     nav_msgs::Odometry odom;
     odom.header.stamp = stamp;
     odom.header.frame_id = prefix_ + "odom";
-    odom.child_frame_id = prefix_ + "base_link";
+    // The URDF's root is base_footprint (base_link, the turret, sits on it): odometry moves it.
+    odom.child_frame_id = prefix_ + "base_footprint";
     odom.pose.pose.position.x = e.x;
     odom.pose.pose.position.y = e.y;
     odom.pose.pose.orientation = yawQuaternion(e.heading);
@@ -469,6 +514,8 @@ class DrvSim {
   double scan_start_ = 0.0, wheel_angle_ = 0.0;
   bool emergency_ = false;
   std::ofstream log_;
+  ros::Publisher world_pub_, moving_pub_, true_path_pub_, odom_path_pub_;
+  nav_msgs::Path true_path_, odom_path_;
   ros::Time last_logged_;
   bool logged_any_ = false;
   double dt_ = 0.002, rtf_ = 1.0, clock_period_ = 0.01, odom_period_ = 0.02;
