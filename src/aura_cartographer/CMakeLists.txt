@@ -27,6 +27,8 @@ add_library(aura_ltm
   src/geometry.cpp
   src/terrain.cpp
   src/map_file.cpp
+  src/meadow_builder.cpp
+  src/meadow_check.cpp
 )
 target_include_directories(aura_ltm PUBLIC include ${EIGEN3_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
 target_link_libraries(aura_ltm yaml-cpp)
@@ -36,7 +38,11 @@ add_executable(aura_map_tool src/tools/aura_map_tool.cpp)
 target_link_libraries(aura_map_tool aura_ltm)
 target_compile_options(aura_map_tool PRIVATE ${AURA_WARNINGS})
 
-install(TARGETS aura_ltm aura_map_tool
+add_executable(aura_meadows src/tools/aura_meadows.cpp)
+target_link_libraries(aura_meadows aura_ltm)
+target_compile_options(aura_meadows PRIVATE ${AURA_WARNINGS})
+
+install(TARGETS aura_ltm aura_map_tool aura_meadows
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

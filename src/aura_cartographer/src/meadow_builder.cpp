@@ -1,0 +1,1016 @@
+#include "aura_cartographer/meadow_builder.h"
+
+// GCC 12 reports false -Wmaybe-uninitialized warnings deep inside Boost.Geometry (1.74).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/box.hpp>
+#include <boost/geometry/geometries/multi_polygon.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#include <boost/geometry/index/rtree.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <queue>
+#include <sstream>
+#include <unordered_map>
+
+namespace aura {
+namespace ltm {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using geom::Polygon;
+using geom::Vec2;
+using BPoint = bg::model::d2::point_xy<double>;
+using BPolygon = bg::model::polygon<BPoint, false /*ccw*/, false /*open*/>;
+using BMulti = bg::model::multi_polygon<BPolygon>;
+using BBox = bg::model::box<BPoint>;
+using BoxValue = std::pair<BBox, int>;
+using PointValue = std::pair<BPoint, int>;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+double orient(const Vec2& o, const Vec2& a, const Vec2& b) { return cross(a - o, b - o); }
+// Angle of the CCW rotation taking direction a to direction b, in [0, 2 pi).
+double ccwAngle(const Vec2& a, const Vec2& b) {
+  double t = std::atan2(cross(a, b), a.dot(b));
+  if (t < 0) t += 2 * kPi;
+  return t;
+}
+Vec2 leftNormal(const Vec2& d) { return Vec2(-d.y(), d.x()).normalized(); }
+
+BPolygon toBoost(const Polygon& p) {
+  BPolygon out;
+  for (const Vec2& v : geom::counterClockwise(p)) out.outer().emplace_back(v.x(), v.y());
+  bg::correct(out);
+  return out;
+}
+Polygon ringOf(const std::vector<BPoint>& r) {
+  Polygon out;
+  for (const BPoint& q : r) out.emplace_back(q.x(), q.y());
+  return out;
+}
+
+// Cascaded union: pairwise, so that n pieces cost O(n log n) merges of growing size.
+BMulti unionAll(std::vector<BMulti> parts) {
+  if (parts.empty()) return {};
+  while (parts.size() > 1) {
+    std::vector<BMulti> next;
+    for (size_t i = 0; i + 1 < parts.size(); i += 2) {
+      BMulti u;
+      bg::union_(parts[i], parts[i + 1], u);
+      next.push_back(std::move(u));
+    }
+    if (parts.size() % 2) next.push_back(std::move(parts.back()));
+    parts.swap(next);
+  }
+  return parts.front();
+}
+
+// Quantized-coordinate lookup from generated C-space vertices to the original vertex they came
+// from; Boolean operations keep input vertices exactly, new intersection points are looked up
+// by nearest original.
+class OriginLookup {
+ public:
+  void add(const Vec2& p, int orig) { map_[key(p)] = orig; }
+  int find(const Vec2& p) const {
+    const auto k = key(p);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        auto it = map_.find({k.first + dx, k.second + dy});
+        if (it != map_.end()) return it->second;
+      }
+    return -1;
+  }
+
+ private:
+  struct Hash {
+    size_t operator()(const std::pair<long long, long long>& k) const {
+      return std::hash<long long>()(k.first * 1000003LL) ^ std::hash<long long>()(k.second);
+    }
+  };
+  static std::pair<long long, long long> key(const Vec2& p) {
+    return {std::llround(p.x() * 1e6), std::llround(p.y() * 1e6)};
+  }
+  std::unordered_map<std::pair<long long, long long>, int, Hash> map_;
+};
+
+struct Grower {
+  double d;
+  const BuildParams& p;
+  double chop_distance;
+  double chop_max_angle;  // rad
+  OriginLookup* origins;
+
+  // The chain of C-space vertices that replaces a corner around which free space wraps:
+  // from V + d n1 to V + d n2 (n1, n2 unit normals into free space of the two edges).
+  std::vector<Vec2> corner(const Vec2& V, const Vec2& n1, const Vec2& n2, int orig) const {
+    std::vector<Vec2> out;
+    const double delta = std::atan2(cross(n1, n2), n1.dot(n2));  // signed turn from n1 to n2
+    const double turn = std::fabs(delta);
+    out.push_back(V + d * n1);
+    if (turn < 1e-9) {
+      return out;  // collinear edges: one point
+    }
+    const Vec2 b = (n1 + n2).normalized();
+    const double alpha = kPi - turn;  // obstacle-side interior angle
+    const double miter = d / std::cos(turn / 2);
+    CornerMode mode = p.corner;
+    if (mode == CornerMode::kChop && !(chop_distance < miter && alpha < chop_max_angle)) mode = CornerMode::kExtend;
+    if (mode == CornerMode::kExtend) {
+      out.push_back(V + miter * b);
+    } else if (mode == CornerMode::kChop) {
+      // The cut: points X with (X - V).b = chop_distance, met on each extended offset line.
+      for (const Vec2* n : {&n1, &n2}) {
+        Vec2 e = b - b.dot(*n) * *n;
+        e.normalize();
+        const double s = (chop_distance - d * n->dot(b)) / e.dot(b);
+        out.push_back(V + d * *n + s * e);
+      }
+    } else {
+      const double tmax = 2 * std::acos(d / (d + p.arc_tolerance));
+      const int k = std::max(1, static_cast<int>(std::ceil(turn / tmax)));
+      const double r = d / std::cos(turn / (2 * k));
+      const double a0 = std::atan2(n1.y(), n1.x());
+      for (int j = 0; j < k; ++j) {
+        const double a = a0 + (j + 0.5) * delta / k;
+        out.push_back(V + r * Vec2(std::cos(a), std::sin(a)));
+      }
+    }
+    out.push_back(V + d * n2);
+    for (const Vec2& q : out) origins->add(q, orig);
+    return out;
+  }
+
+  // An obstacle grown by d. ids: original vertex index per vertex.
+  BMulti growObstacle(const Polygon& poly_in, const std::vector<int>& ids_in) const {
+    Polygon poly = poly_in;
+    std::vector<int> ids = ids_in;
+    if (geom::signedArea(poly) < 0) {
+      std::reverse(poly.begin(), poly.end());
+      std::reverse(ids.begin(), ids.end());
+    }
+    const size_t n = poly.size();
+    bool convex = true;
+    for (size_t i = 0; i < n; ++i)
+      if (orient(poly[(i + n - 1) % n], poly[i], poly[(i + 1) % n]) < -1e-12) convex = false;
+    auto normal = [&](size_t i) {  // outward (right-hand) normal of edge i -> i+1
+      const Vec2 e = poly[(i + 1) % n] - poly[i];
+      return Vec2(e.y(), -e.x()).normalized();
+    };
+    if (convex) {
+      BPolygon out;
+      for (size_t i = 0; i < n; ++i) {
+        const Vec2 n1 = normal((i + n - 1) % n), n2 = normal(i);
+        auto chain = corner(poly[i], n1, n2, ids[i]);
+        for (const Vec2& q : chain) out.outer().emplace_back(q.x(), q.y());
+      }
+      bg::correct(out);
+      return BMulti{out};
+    }
+    std::vector<BMulti> pieces;
+    pieces.push_back(BMulti{toBoost(poly)});
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 a = poly[i], b = poly[(i + 1) % n], nn = normal(i);
+      origins->add(a + d * nn, ids[i]);
+      origins->add(b + d * nn, ids[(i + 1) % n]);
+      pieces.push_back(BMulti{toBoost({a, b, b + d * nn, a + d * nn})});
+      const Vec2 n1 = normal((i + n - 1) % n), n2 = nn;
+      if (orient(poly[(i + n - 1) % n], a, b) > 1e-12) {
+        auto chain = corner(a, n1, n2, ids[i]);
+        chain.insert(chain.begin(), a);
+        pieces.push_back(BMulti{toBoost(chain)});
+      }
+    }
+    return unionAll(std::move(pieces));
+  }
+
+  // What the walls of a domain boundary (counter-clockwise, free space inside) forbid: a strip
+  // of half-width d along every edge and the corner pieces where free space wraps round a
+  // wall corner that juts in.
+  BMulti wallZone(const Polygon& ring, const std::vector<int>& ids) const {
+    const size_t n = ring.size();
+    std::vector<BMulti> pieces;
+    auto inward = [&](size_t i) { return leftNormal(ring[(i + 1) % n] - ring[i]); };
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 a = ring[i], b = ring[(i + 1) % n], nn = inward(i);
+      origins->add(a + d * nn, ids[i]);
+      origins->add(b + d * nn, ids[(i + 1) % n]);
+      pieces.push_back(BMulti{toBoost({a - d * nn, b - d * nn, b + d * nn, a + d * nn})});
+      if (orient(ring[(i + n - 1) % n], a, b) < -1e-12) {  // reflex: juts into free space
+        auto chain = corner(a, inward((i + n - 1) % n), nn, ids[i]);
+        chain.insert(chain.begin(), a);
+        pieces.push_back(BMulti{toBoost(chain)});
+      }
+    }
+    return unionAll(std::move(pieces));
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// A region of the decomposition: a ring of vertex occurrences (bridge endpoints occur twice),
+// free space on the left, with the kind and link of the edge that leaves each vertex.
+
+struct RVertex {
+  Vec2 p;
+  int orig = -1;
+  long seq = 0;  // position in the bridged ring: FIRST mode scans from the lowest
+};
+struct REdge {
+  std::string kind;
+  int link = -1;
+};
+struct Region {
+  std::vector<RVertex> v;
+  std::vector<REdge> e;  // e[i]: v[i] -> v[i+1]
+  int component = 0;
+  std::string terrain;
+};
+
+// All edges laid so far (walls, bridges, diagonals), for clear-segment tests.
+class EdgeIndex {
+ public:
+  explicit EdgeIndex(double eps) : eps_(eps) {}
+  void add(const Vec2& a, const Vec2& b) {
+    const int id = static_cast<int>(segs_.size());
+    segs_.push_back({a, b});
+    BBox box(BPoint(std::min(a.x(), b.x()), std::min(a.y(), b.y())), BPoint(std::max(a.x(), b.x()), std::max(a.y(), b.y())));
+    tree_.insert({box, id});
+  }
+  // The open segment a-b crosses no edge and passes through no edge endpoint.
+  bool clear(const Vec2& a, const Vec2& b) const {
+    const Vec2 d = b - a;
+    const double len = d.norm();
+    if (len < eps_) return false;
+    BBox box(BPoint(std::min(a.x(), b.x()) - eps_, std::min(a.y(), b.y()) - eps_),
+             BPoint(std::max(a.x(), b.x()) + eps_, std::max(a.y(), b.y()) + eps_));
+    bool ok = true;
+    tree_.query(bgi::intersects(box), boost::make_function_output_iterator([&](const BoxValue& bv) {
+                  if (!ok) return;
+                  const auto& s = segs_[static_cast<size_t>(bv.second)];
+                  if (blocks(a, b, d, len, s.first, s.second)) ok = false;
+                }));
+    return ok;
+  }
+
+ private:
+  bool same(const Vec2& x, const Vec2& y) const { return (x - y).squaredNorm() < eps_ * eps_; }
+  bool onOpen(const Vec2& a, const Vec2& d, double len, const Vec2& q) const {
+    const double dist = cross(d, q - a) / len;
+    if (std::fabs(dist) > eps_) return false;
+    const double t = d.dot(q - a) / (len * len);
+    return t > eps_ / len && t < 1 - eps_ / len;
+  }
+  bool blocks(const Vec2& a, const Vec2& b, const Vec2& d, double len, const Vec2& p, const Vec2& q) const {
+    if (!same(p, a) && !same(p, b) && onOpen(a, d, len, p)) return true;
+    if (!same(q, a) && !same(q, b) && onOpen(a, d, len, q)) return true;
+    const bool shares = same(p, a) || same(p, b) || same(q, a) || same(q, b);
+    if (shares) return false;
+    const double o1 = orient(a, b, p), o2 = orient(a, b, q);
+    const Vec2 e = q - p;
+    const double elen = e.norm();
+    if (elen < eps_) return false;
+    const double o3 = orient(p, q, a), o4 = orient(p, q, b);
+    const double t1 = eps_ * len, t2 = eps_ * elen;
+    return ((o1 > t1 && o2 < -t1) || (o1 < -t1 && o2 > t1)) && ((o3 > t2 && o4 < -t2) || (o3 < -t2 && o4 > t2));
+  }
+
+  double eps_;
+  std::vector<std::pair<Vec2, Vec2>> segs_;
+  bgi::rtree<BoxValue, bgi::quadratic<16>> tree_;
+};
+
+// Interior angle at occurrence i of a ring (free space on the left), in [0, 2 pi).
+double interiorAngle(const std::vector<RVertex>& v, size_t i) {
+  const size_t n = v.size();
+  const Vec2& c = v[i].p;
+  const Vec2 out = v[(i + 1) % n].p - c, in = v[(i + n - 1) % n].p - c;
+  return ccwAngle(out, in);
+}
+
+// Direction dir leaves occurrence i into the free space strictly inside its wedge.
+bool inWedge(const std::vector<RVertex>& v, size_t i, const Vec2& dir, double eps_angle) {
+  const size_t n = v.size();
+  const Vec2 out = v[(i + 1) % n].p - v[i].p;
+  const double theta = interiorAngle(v, i);
+  const double a = ccwAngle(out, dir);
+  return a > eps_angle && a < theta - eps_angle;
+}
+
+struct Decomposer {
+  const BuildParams& p;
+  EdgeIndex& edges;
+  int& next_link;
+  BuildStats& stats;
+  double eps_angle = 1e-9;
+
+  // Splits until every region is convex; explicit stack (L1504).
+  std::vector<Region> run(std::vector<Region> initial) {
+    std::vector<Region> stack = std::move(initial), out;
+    while (!stack.empty()) {
+      Region r = std::move(stack.back());
+      stack.pop_back();
+      const size_t n = r.v.size();
+      std::vector<double> theta(n);
+      for (size_t i = 0; i < n; ++i) theta[i] = interiorAngle(r.v, i);
+      // Concave (reflex) vertex by mode (A5).
+      long c = -1;
+      for (size_t i = 0; i < n; ++i) {
+        if (theta[i] <= kPi + 1e-9) continue;
+        if (c < 0) {
+          c = static_cast<long>(i);
+          if (p.split == SplitMode::kFirst) break;
+          continue;
+        }
+        if (p.split == SplitMode::kMost && theta[i] > theta[static_cast<size_t>(c)] + 1e-12) c = static_cast<long>(i);
+        if (p.split == SplitMode::kLeast && theta[i] < theta[static_cast<size_t>(c)] - 1e-12) c = static_cast<long>(i);
+      }
+      if (c < 0) {
+        out.push_back(std::move(r));
+        continue;
+      }
+      const size_t ci = static_cast<size_t>(c);
+      const long vi = victim(r, ci, theta[ci]);
+      if (vi < 0) {
+        std::ostringstream os;
+        os << "no clear split from the concave vertex at (" << r.v[ci].p.x() << ", " << r.v[ci].p.y()
+           << ") of a " << n << "-vertex region";
+        throw BuildError(os.str());
+      }
+      split(std::move(r), ci, static_cast<size_t>(vi), &stack);
+      ++stats.splits;
+    }
+    return out;
+  }
+
+  long victim(const Region& r, size_t ci, double theta_c) const {
+    const size_t n = r.v.size();
+    const Vec2& c = r.v[ci].p;
+    const Vec2 out = r.v[(ci + 1) % n].p - c;
+    // Bisector of the reflex interior angle, into the region.
+    const double a_out = std::atan2(out.y(), out.x());
+    const Vec2 u(std::cos(a_out + theta_c / 2), std::sin(a_out + theta_c / 2));
+    struct Cand {
+      double key;
+      double phi;
+      size_t i;
+      bool wedge;
+    };
+    std::vector<Cand> cands;
+    for (size_t i = 0; i < n; ++i) {
+      if (i == ci || i == (ci + 1) % n || i == (ci + n - 1) % n) continue;
+      const Vec2 d = r.v[i].p - c;
+      if (d.squaredNorm() < 1e-18) continue;
+      const double phi = std::atan2(cross(u, d), u.dot(d));  // + to the left
+      const double from_out = ccwAngle(out, d);
+      const bool wedge = from_out >= theta_c - kPi - 1e-9 && from_out <= kPi + 1e-9;
+      double key;
+      switch (p.victim) {
+        case VictimMode::kOpposite: key = std::fabs(phi) + (phi < 0 ? 0.0 : 1e-12); break;
+        case VictimMode::kLeftmost: key = -phi; break;
+        default: key = phi; break;
+      }
+      cands.push_back({key, phi, i, wedge});
+    }
+    std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
+      return a.key != b.key ? a.key < b.key : a.i < b.i;
+    });
+    for (int pass = p.resolving_wedge ? 0 : 1; pass < 2; ++pass) {
+      for (const Cand& k : cands) {
+        if (pass == 0 && !k.wedge) continue;
+        if (clear(r, ci, k.i)) return static_cast<long>(k.i);
+      }
+    }
+    return -1;
+  }
+
+  bool clear(const Region& r, size_t a, size_t b) const {
+    const Vec2 d = r.v[b].p - r.v[a].p;
+    if (!inWedge(r.v, a, d, eps_angle) || !inWedge(r.v, b, -d, eps_angle)) return false;
+    return edges.clear(r.v[a].p, r.v[b].p);
+  }
+
+  void split(Region r, size_t a, size_t b, std::vector<Region>* stack) {
+    const int link = next_link++;
+    edges.add(r.v[a].p, r.v[b].p);
+    const size_t n = r.v.size();
+    Region r1, r2;
+    r1.component = r2.component = r.component;
+    r1.terrain = r2.terrain = r.terrain;
+    for (size_t i = a; i != b; i = (i + 1) % n) {
+      r1.v.push_back(r.v[i]);
+      r1.e.push_back(r.e[i]);
+    }
+    r1.v.push_back(r.v[b]);
+    r1.e.push_back({"split", link});
+    for (size_t i = b; i != a; i = (i + 1) % n) {
+      r2.v.push_back(r.v[i]);
+      r2.e.push_back(r.e[i]);
+    }
+    r2.v.push_back(r.v[a]);
+    r2.e.push_back({"split", link});
+    for (Region* child : {&r1, &r2}) {
+      // Children keep the parent's order, starting from the lowest surviving index (A5).
+      size_t lo = 0;
+      for (size_t i = 1; i < child->v.size(); ++i)
+        if (child->v[i].seq < child->v[lo].seq) lo = i;
+      std::rotate(child->v.begin(), child->v.begin() + static_cast<long>(lo), child->v.end());
+      std::rotate(child->e.begin(), child->e.begin() + static_cast<long>(lo), child->e.end());
+      stack->push_back(std::move(*child));
+    }
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Attaching the obstacles (holes) of a free-space component to its border (L1439, A4): the
+// globally nearest pair (vertex of an unattached obstacle, vertex of the region so far) whose
+// segment is clear, repeatedly, each as two coincident passable links.
+
+struct Ring {
+  std::vector<RVertex> v;
+  std::vector<REdge> e;
+};
+
+Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIndex& edges, int& next_link,
+                       BuildStats& stats, double eps) {
+  Region region;
+  region.v = outer.v;
+  region.e = outer.e;
+  if (holes.empty()) return region;
+
+  // Region vertices searchable by position; each entry names an occurrence in region.v by a
+  // stable id (occurrence ids survive insertions through `where`).
+  bgi::rtree<PointValue, bgi::quadratic<16>> points;
+  std::vector<size_t> where;  // occurrence id -> index in region.v (rebuilt after each splice)
+  std::vector<int> occ_of;    // index in region.v -> occurrence id
+  auto reindex = [&]() {
+    where.assign(occ_of.size(), 0);
+    for (size_t i = 0; i < occ_of.size(); ++i) where[static_cast<size_t>(occ_of[i])] = i;
+  };
+  for (size_t i = 0; i < region.v.size(); ++i) {
+    occ_of.push_back(static_cast<int>(i));
+    points.insert({BPoint(region.v[i].p.x(), region.v[i].p.y()), static_cast<int>(i)});
+  }
+  reindex();
+  int version = 0;
+
+  struct Best {
+    double dist = std::numeric_limits<double>::infinity();
+    size_t hole_vertex = 0;
+    int occ = -1;
+    int version = -1;
+  };
+  auto findBest = [&](size_t h) {
+    Best best;
+    best.version = version;
+    const Ring& hole = holes[h];
+    for (size_t k = 0; k < hole.v.size(); ++k) {
+      const Vec2& q = hole.v[k].p;
+      // Candidates nearest first; the first clear one is this vertex's answer.
+      for (auto it = points.qbegin(bgi::nearest(BPoint(q.x(), q.y()), static_cast<unsigned>(points.size())));
+           it != points.qend(); ++it) {
+        const Vec2 r(bg::get<0>(it->first), bg::get<1>(it->first));
+        const double dist = (r - q).norm();
+        if (dist >= best.dist) break;
+        if (dist < eps) continue;
+        const size_t ri = where[static_cast<size_t>(it->second)];
+        if (!inWedge(region.v, ri, q - r, 1e-9)) {
+          // A bridge endpoint occurs twice: the other occurrence may face q.
+          continue;
+        }
+        if (!inWedge(hole.v, k, r - q, 1e-9)) continue;
+        if (!edges.clear(r, q)) continue;
+        best.dist = dist;
+        best.hole_vertex = k;
+        best.occ = it->second;
+        break;
+      }
+    }
+    return best;
+  };
+
+  using Entry = std::pair<double, size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  std::vector<Best> best(holes.size());
+  std::vector<bool> attached(holes.size(), false);
+  for (size_t h = 0; h < holes.size(); ++h) {
+    best[h] = findBest(h);
+    queue.push({best[h].dist, h});
+  }
+  size_t left = holes.size();
+  while (left > 0) {
+    if (queue.empty()) throw BuildError("an obstacle cannot be tied to the border by a clear link");
+    const auto [dist, h] = queue.top();
+    queue.pop();
+    if (attached[h] || dist != best[h].dist) continue;
+    if (best[h].version != version) {
+      // The region grew since: a nearer vertex may exist, or the old link may be blocked.
+      best[h] = findBest(h);
+      queue.push({best[h].dist, h});
+      continue;
+    }
+    if (!std::isfinite(dist)) throw BuildError("an obstacle cannot be tied to the border by a clear link");
+    const Ring& hole = holes[h];
+    const size_t ri = where[static_cast<size_t>(best[h].occ)];
+    const size_t k = best[h].hole_vertex;
+    const int link = next_link++;
+    const Vec2 r = region.v[ri].p, q = hole.v[k].p;
+    edges.add(r, q);
+    // Splice: ... r -> [q, hole..., q] -> r' -> (what followed r) ...
+    std::vector<RVertex> nv;
+    std::vector<REdge> ne;
+    std::vector<int> nocc;
+    const int base_occ = static_cast<int>(occ_of.size()) + 0;
+    int fresh = base_occ;
+    for (size_t i = 0; i <= ri; ++i) {
+      nv.push_back(region.v[i]);
+      ne.push_back(region.e[i]);
+      nocc.push_back(occ_of[i]);
+    }
+    ne.back() = {"bridge", link};
+    const size_t m = hole.v.size();
+    std::vector<int> hole_occ;
+    for (size_t j = 0; j <= m; ++j) {
+      const size_t hi = (k + j) % m;
+      nv.push_back(hole.v[hi]);
+      ne.push_back(j == m ? REdge{"bridge", link} : hole.e[hi]);
+      nocc.push_back(fresh);
+      hole_occ.push_back(fresh++);
+    }
+    nv.push_back(region.v[ri]);  // r again
+    ne.push_back(region.e[ri]);
+    nocc.push_back(fresh++);
+    const int r_again = nocc.back();
+    for (size_t i = ri + 1; i < region.v.size(); ++i) {
+      nv.push_back(region.v[i]);
+      ne.push_back(region.e[i]);
+      nocc.push_back(occ_of[i]);
+    }
+    region.v.swap(nv);
+    region.e.swap(ne);
+    occ_of.swap(nocc);
+    reindex();
+    for (size_t j = 0; j <= m; ++j) {
+      const Vec2& hp = hole.v[(k + j) % m].p;
+      points.insert({BPoint(hp.x(), hp.y()), hole_occ[j]});
+    }
+    points.insert({BPoint(r.x(), r.y()), r_again});
+    attached[h] = true;
+    --left;
+    ++version;
+    ++stats.bridges;
+  }
+  // The ring order of the bridged region, for FIRST mode.
+  for (size_t i = 0; i < region.v.size(); ++i) region.v[i].seq = static_cast<long>(i);
+  return region;
+}
+
+// Union of two meadows across shared link edge ia (in a) / ib (in b), if it is convex.
+bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Region* out, double eps) {
+  const size_t na = a.v.size(), nb = b.v.size();
+  Region u;
+  u.component = a.component;
+  u.terrain = a.terrain;
+  // a from q = a[ia+1] round to p = a[ia], then b after p: b[ib+2] ... b[ib-1], back to q.
+  for (size_t j = 0; j < na; ++j) {
+    const size_t i = (ia + 1 + j) % na;
+    u.v.push_back(a.v[i]);
+    u.e.push_back(a.e[i]);
+  }
+  // u.e.back() is a.e[ia] (the shared edge p->q): replace by b's edge leaving p.
+  u.e.back() = b.e[(ib + 1) % nb];
+  for (size_t j = 2; j < nb; ++j) {
+    const size_t i = (ib + j) % nb;
+    u.v.push_back(b.v[i]);
+    u.e.push_back(b.e[i]);
+  }
+  const size_t n = u.v.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 &x = u.v[(i + n - 1) % n].p, &y = u.v[i].p, &z = u.v[(i + 1) % n].p;
+    const double s = std::max((y - x).norm(), (z - y).norm());
+    if (orient(x, y, z) < -eps * s * s) return false;
+  }
+  *out = std::move(u);
+  return true;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+std::string toString(CornerMode m) {
+  return m == CornerMode::kExtend ? "extend" : m == CornerMode::kChop ? "chop" : "arc";
+}
+std::string toString(SplitMode m) { return m == SplitMode::kMost ? "most" : m == SplitMode::kLeast ? "least" : "first"; }
+std::string toString(VictimMode m) {
+  return m == VictimMode::kOpposite ? "opposite" : m == VictimMode::kLeftmost ? "leftmost" : "rightmost";
+}
+std::optional<CornerMode> parseCornerMode(const std::string& s) {
+  if (s == "extend") return CornerMode::kExtend;
+  if (s == "chop") return CornerMode::kChop;
+  if (s == "arc") return CornerMode::kArc;
+  return std::nullopt;
+}
+std::optional<SplitMode> parseSplitMode(const std::string& s) {
+  if (s == "most") return SplitMode::kMost;
+  if (s == "least") return SplitMode::kLeast;
+  if (s == "first") return SplitMode::kFirst;
+  return std::nullopt;
+}
+std::optional<VictimMode> parseVictimMode(const std::string& s) {
+  if (s == "opposite") return VictimMode::kOpposite;
+  if (s == "leftmost") return VictimMode::kLeftmost;
+  if (s == "rightmost") return VictimMode::kRightmost;
+  return std::nullopt;
+}
+
+int meadowAt(const MeadowMapData& m, const Vec2& q) {
+  for (const BuiltMeadow& md : m.meadows)
+    if (geom::coveredBy(q, md.polygon)) return md.id;
+  return -1;
+}
+
+MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
+  const auto t_start = Clock::now();
+  MeadowMapData out;
+  out.name = map.name;
+  out.source_file = map.source_file;
+  BuildParams params = params_in;
+  const double r = params.robot_radius >= 0 ? params.robot_radius : map.robot_radius;
+  const double m = params.safety_margin >= 0 ? params.safety_margin : map.safety_margin;
+  params.robot_radius = r;
+  params.safety_margin = m;
+  out.robot_radius = r;
+  out.safety_margin = m;
+  const double d = r + m;
+  const std::string where = map.source_file.empty() ? map.name : map.source_file;
+  auto fail = [&](const std::string& why) -> BuildError {
+    return BuildError(where + ": cannot build the meadow map: " + why);
+  };
+  if (!(d > 0) || !std::isfinite(d)) throw fail("robot radius + safety margin must be a positive number");
+  if (!(params.arc_tolerance > 0)) throw fail("arc_tolerance must be positive");
+  if (params.chop_distance < 0) params.chop_distance = std::max(2 * r, d);
+  out.params = params;
+  const double chop_max = params.chop_max_angle_deg < 0 ? kPi : params.chop_max_angle_deg * kPi / 180.0;
+
+  // Original vertices: border, obstacles, terrain regions.
+  std::vector<int> border_ids, obstacle_base, region_base;
+  for (const Vec2& v : map.border) {
+    border_ids.push_back(static_cast<int>(out.originals.size()));
+    out.originals.push_back({v, "border"});
+  }
+  for (const Obstacle& o : map.obstacles) {
+    obstacle_base.push_back(static_cast<int>(out.originals.size()));
+    for (const Vec2& v : o.polygon) out.originals.push_back({v, o.name});
+  }
+  for (const TerrainRegion& t : map.regions) {
+    region_base.push_back(static_cast<int>(out.originals.size()));
+    for (const Vec2& v : t.polygon) out.originals.push_back({v, "region:" + t.name});
+  }
+  out.stats.originals = static_cast<int>(out.originals.size());
+  bgi::rtree<PointValue, bgi::quadratic<16>> original_points;
+  for (size_t i = 0; i < out.originals.size(); ++i)
+    original_points.insert({BPoint(out.originals[i].position.x(), out.originals[i].position.y()), static_cast<int>(i)});
+
+  // Scale-relative tolerance for predicates.
+  const geom::Box bb = geom::boundingBox(map.border);
+  const double scale = std::max({1.0, bb.max.x() - bb.min.x(), bb.max.y() - bb.min.y()});
+  const double eps = 1e-9 * scale;
+
+  // Boost.Geometry (1.74) rounds intersection points to an integer grid scaled to the input
+  // (about 1e-7 of its size): grow by a hair more than d so that clearance is never below d.
+  const double guard = 2e-7 * scale;
+  OriginLookup origins;
+  Grower grower{d + guard, params, params.chop_distance + guard, chop_max, &origins};
+
+  // --- Configuration space --------------------------------------------------------------
+  auto t0 = Clock::now();
+  std::vector<BMulti> grown(map.obstacles.size());
+  for (size_t i = 0; i < map.obstacles.size(); ++i) {
+    std::vector<int> ids(map.obstacles[i].polygon.size());
+    std::iota(ids.begin(), ids.end(), obstacle_base[i]);
+    grown[i] = grower.growObstacle(map.obstacles[i].polygon, ids);
+  }
+  // Terrain parts (Fig. 33): each region is its own domain; the default terrain's domain is
+  // the border with the regions cut out. A single-terrain build uses the border alone.
+  struct Part {
+    std::string terrain;
+    BMulti domain;
+  };
+  std::vector<Part> parts;
+  const BPolygon border_poly = toBoost(map.border);
+  if (params.multi_terrain && !map.regions.empty()) {
+    BMulti rest{border_poly};
+    for (const TerrainRegion& t : map.regions) {
+      BMulti inside, next;
+      bg::intersection(border_poly, toBoost(t.polygon), inside);
+      if (!inside.empty()) parts.push_back({t.type, inside});
+      bg::difference(rest, toBoost(t.polygon), next);
+      rest.swap(next);
+    }
+    parts.insert(parts.begin(), Part{map.default_terrain, rest});
+  } else {
+    parts.push_back({map.default_terrain, BMulti{border_poly}});
+  }
+
+  // Obstacles: union those whose grown shapes meet (A3), in clusters.
+  bgi::rtree<BoxValue, bgi::quadratic<16>> grown_boxes;
+  for (size_t i = 0; i < grown.size(); ++i) grown_boxes.insert({bg::return_envelope<BBox>(grown[i]), static_cast<int>(i)});
+  std::vector<int> cluster(grown.size());
+  std::iota(cluster.begin(), cluster.end(), 0);
+  std::function<int(int)> findc = [&](int x) { return cluster[static_cast<size_t>(x)] == x ? x : cluster[static_cast<size_t>(x)] = findc(cluster[static_cast<size_t>(x)]); };
+  for (size_t i = 0; i < grown.size(); ++i) {
+    std::vector<BoxValue> hits;
+    grown_boxes.query(bgi::intersects(bg::return_envelope<BBox>(grown[i])), std::back_inserter(hits));
+    for (const BoxValue& h : hits) {
+      const size_t j = static_cast<size_t>(h.second);
+      if (j <= i || findc(static_cast<int>(i)) == findc(static_cast<int>(j))) continue;
+      if (bg::intersects(grown[i], grown[j])) cluster[static_cast<size_t>(findc(static_cast<int>(i)))] = findc(static_cast<int>(j));
+    }
+  }
+  std::map<int, std::vector<size_t>> clusters;
+  for (size_t i = 0; i < grown.size(); ++i) clusters[findc(static_cast<int>(i))].push_back(i);
+  std::vector<BMulti> blobs;
+  std::vector<std::vector<size_t>> blob_members;
+  for (auto& [root, members] : clusters) {
+    std::vector<BMulti> ps;
+    for (size_t i : members) ps.push_back(grown[i]);
+    blobs.push_back(members.size() == 1 ? ps.front() : unionAll(std::move(ps)));
+    blob_members.push_back(members);
+  }
+
+  struct Component {
+    std::string terrain;
+    BPolygon poly;
+  };
+  std::vector<Component> comps;
+  std::vector<bool> merged(map.obstacles.size(), false);
+  for (const Part& part : parts) {
+    // Shrink the domain: its outer rings are walls; its inner rings (other terrains, for the
+    // default part) are grown like obstacles.
+    std::vector<BMulti> walls;
+    for (const BPolygon& piece : part.domain) {
+      const Polygon outer = ringOf(piece.outer());
+      std::vector<int> ids;
+      for (const Vec2& v : outer) {
+        int id = origins.find(v);
+        if (id < 0) {
+          std::vector<PointValue> nn;
+          original_points.query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
+          id = nn.empty() ? -1 : nn.front().second;
+        }
+        ids.push_back(id);
+      }
+      walls.push_back(grower.wallZone(outer, ids));
+      for (const auto& inner : piece.inners()) {
+        Polygon hole = ringOf(inner);
+        std::vector<int> hids;
+        for (const Vec2& v : hole) {
+          std::vector<PointValue> nn;
+          original_points.query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
+          hids.push_back(nn.empty() ? -1 : nn.front().second);
+        }
+        walls.push_back(grower.growObstacle(hole, hids));
+      }
+    }
+    BMulti free_part;
+    BMulti domain_outer;
+    for (const BPolygon& piece : part.domain) {
+      BPolygon o;
+      o.outer() = piece.outer();
+      domain_outer.push_back(o);
+    }
+    bg::difference(domain_outer, unionAll(walls), free_part);
+    // Obstacles: a blob clear of the shrunken boundary becomes a hole; one that reaches it
+    // merges into it (L1437).
+    const BBox part_box = bg::return_envelope<BBox>(part.domain);
+    for (size_t bi = 0; bi < blobs.size(); ++bi) {
+      if (!bg::intersects(bg::return_envelope<BBox>(blobs[bi]), part_box)) continue;
+      BMulti next;
+      bool fast = false;
+      if (blobs[bi].size() == 1 && blobs[bi].front().inners().empty()) {
+        for (BPolygon& fp : free_part) {
+          if (bg::within(blobs[bi].front(), fp)) {
+            bool touches = bg::distance(blobs[bi].front(), BPolygon{fp.outer()}) <= 0.0;
+            // Outer boundary touch or a hole touch both need the Boolean path.
+            if (!touches)
+              for (const auto& inner : fp.inners()) {
+                BPolygon ip;
+                ip.outer() = inner;
+                bg::correct(ip);
+                if (bg::intersects(blobs[bi].front(), ip)) touches = true;
+              }
+            if (!touches) {
+              auto ring = blobs[bi].front().outer();
+              std::reverse(ring.begin(), ring.end());
+              fp.inners().push_back(ring);
+              fast = true;
+            }
+            break;
+          }
+        }
+      }
+      if (fast) continue;
+      bg::difference(free_part, blobs[bi], next);
+      free_part.swap(next);
+      for (size_t oi : blob_members[bi]) merged[oi] = true;
+    }
+    for (BPolygon& fp : free_part) {
+      if (bg::area(fp) < eps * eps) continue;
+      comps.push_back({part.terrain, fp});
+    }
+  }
+  for (bool b : merged) out.stats.merged_into_border += b ? 1 : 0;
+  out.stats.ms_cspace = msSince(t0);
+  if (comps.empty()) throw fail("no free space is left once the border is shrunk and the obstacles grown by " + std::to_string(d) + " m");
+
+  // --- Bridging and decomposition --------------------------------------------------------
+  auto lookupOrig = [&](const Vec2& v) {
+    int id = origins.find(v);
+    if (id >= 0) return id;
+    std::vector<PointValue> nn;
+    original_points.query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
+    return nn.empty() ? -1 : nn.front().second;
+  };
+  auto makeRing = [&](const std::vector<BPoint>& pts, const std::string& kind) {
+    Ring ring;
+    for (const BPoint& q : pts) {
+      const Vec2 v(q.x(), q.y());
+      if (!ring.v.empty() && (ring.v.back().p - v).norm() < eps) continue;
+      ring.v.push_back({v, lookupOrig(v), 0});
+    }
+    while (ring.v.size() > 1 && (ring.v.back().p - ring.v.front().p).norm() < eps) ring.v.pop_back();
+    ring.e.assign(ring.v.size(), REdge{kind, -1});
+    return ring;
+  };
+  EdgeIndex edge_index(eps);
+  int next_link = 0;
+  std::vector<Region> regions;
+  double free_area = 0.0;
+  t0 = Clock::now();
+  for (size_t ci = 0; ci < comps.size(); ++ci) {
+    const BPolygon& fp = comps[ci].poly;
+    free_area += bg::area(fp);
+    std::vector<Polygon> fs{ringOf(fp.outer())};
+    Ring outer = makeRing(fp.outer(), "wall");
+    std::vector<Ring> holes;
+    for (const auto& inner : fp.inners()) {
+      holes.push_back(makeRing(inner, "obstacle"));
+      fs.push_back(ringOf(inner));
+    }
+    out.free_space.push_back(fs);
+    out.stats.cspace_vertices += static_cast<int>(outer.v.size());
+    for (const Ring& h : holes) out.stats.cspace_vertices += static_cast<int>(h.v.size());
+    if (outer.v.size() < 3) continue;
+    for (const Ring* ring : {&outer}) {
+      for (size_t i = 0; i < ring->v.size(); ++i) edge_index.add(ring->v[i].p, ring->v[(i + 1) % ring->v.size()].p);
+    }
+    for (const Ring& h : holes)
+      for (size_t i = 0; i < h.v.size(); ++i) edge_index.add(h.v[i].p, h.v[(i + 1) % h.v.size()].p);
+    Region reg = bridgeComponent(outer, holes, edge_index, next_link, out.stats, eps);
+    reg.component = static_cast<int>(ci);
+    reg.terrain = comps[ci].terrain;
+    regions.push_back(std::move(reg));
+  }
+  out.stats.components = static_cast<int>(comps.size());
+  out.stats.free_area = free_area;
+  out.stats.ms_bridge = msSince(t0);
+
+  t0 = Clock::now();
+  Decomposer dec{params, edge_index, next_link, out.stats};
+  std::vector<Region> pieces;
+  try {
+    pieces = dec.run(std::move(regions));
+  } catch (const BuildError& e) {
+    throw fail(e.what());
+  }
+  out.stats.ms_decompose = msSince(t0);
+
+  // --- Clean-up merge (L1508, A9) -----------------------------------------------------------
+  t0 = Clock::now();
+  std::vector<bool> alive(pieces.size(), true);
+  // link -> (piece, edge) for both copies
+  std::unordered_map<int, std::vector<std::pair<size_t, size_t>>> link_owner;
+  auto index_piece = [&](size_t pi) {
+    for (size_t k = 0; k < pieces[pi].e.size(); ++k)
+      if (pieces[pi].e[k].link >= 0) link_owner[pieces[pi].e[k].link].push_back({pi, k});
+  };
+  for (size_t pi = 0; pi < pieces.size(); ++pi) index_piece(pi);
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (int link = 0; link < next_link; ++link) {
+      auto it = link_owner.find(link);
+      if (it == link_owner.end() || it->second.size() != 2) continue;
+      const auto [pa, ea] = it->second[0];
+      const auto [pb, eb] = it->second[1];
+      if (pa == pb || !alive[pa] || !alive[pb]) continue;
+      Region u;
+      if (!mergeIfConvex(pieces[pa], ea, pieces[pb], eb, &u, 1e-9)) continue;
+      // Drop every link entry of both pieces, then index the union.
+      for (size_t pi : {pa, pb})
+        for (size_t k = 0; k < pieces[pi].e.size(); ++k) {
+          const int l = pieces[pi].e[k].link;
+          if (l < 0) continue;
+          auto& owners = link_owner[l];
+          owners.erase(std::remove_if(owners.begin(), owners.end(), [&](const auto& o) { return o.first == pi; }), owners.end());
+        }
+      link_owner.erase(link);
+      alive[pa] = alive[pb] = false;
+      pieces.push_back(std::move(u));
+      alive.push_back(true);
+      index_piece(pieces.size() - 1);
+      ++out.stats.merges;
+      changed = true;
+    }
+    if (params.single_pass_merge) break;
+  }
+  out.stats.ms_merge = msSince(t0);
+
+  // --- Meadows with their attributes (§1.2) ----------------------------------------------------
+  std::vector<int> meadow_of(pieces.size(), -1);
+  for (size_t pi = 0; pi < pieces.size(); ++pi) {
+    if (!alive[pi]) continue;
+    meadow_of[pi] = static_cast<int>(out.meadows.size());
+    BuiltMeadow md;
+    md.id = meadow_of[pi];
+    md.component = pieces[pi].component;
+    md.terrain = pieces[pi].terrain;
+    for (const RVertex& v : pieces[pi].v) {
+      md.polygon.push_back(v.p);
+      md.original_vertex.push_back(v.orig);
+    }
+    auto tit = map.traversability.find(md.terrain);
+    md.traversability = tit != map.traversability.end() ? tit->second : 1.0;
+    md.stats = table3Stats(md.terrain);
+    out.meadows.push_back(std::move(md));
+  }
+  for (size_t pi = 0; pi < pieces.size(); ++pi) {
+    if (!alive[pi]) continue;
+    BuiltMeadow& md = out.meadows[static_cast<size_t>(meadow_of[pi])];
+    for (size_t k = 0; k < pieces[pi].e.size(); ++k) {
+      const REdge& e = pieces[pi].e[k];
+      BuiltEdge be;
+      be.kind = e.kind;
+      be.link_id = e.link;
+      be.passable = e.link >= 0;
+      if (e.link >= 0) {
+        for (const auto& [oq, ok] : link_owner[e.link])
+          if (oq != pi && alive[oq]) be.neighbor = meadow_of[oq];
+        if (be.neighbor < 0) throw fail("internal: a passable link lost its twin");
+      }
+      md.edges.push_back(be);
+    }
+  }
+  // Landmarks visible from a meadow: within 30 m of its centroid or a vertex, with a line of
+  // sight that crosses no obstacle (the thesis's lists were hand-made, L3278).
+  for (BuiltMeadow& md : out.meadows) {
+    Vec2 c = Vec2::Zero();
+    for (const Vec2& v : md.polygon) c += v;
+    c /= static_cast<double>(md.polygon.size());
+    for (size_t li = 0; li < map.landmarks.size(); ++li) {
+      const Vec2& L = map.landmarks[li].position;
+      std::vector<Vec2> eyes = md.polygon;
+      eyes.push_back(c);
+      bool seen = false;
+      for (const Vec2& eye : eyes) {
+        if ((eye - L).norm() > 30.0) continue;
+        bg::model::linestring<BPoint> sight{BPoint(eye.x(), eye.y()), BPoint(L.x(), L.y())};
+        bool blocked = false;
+        for (const Obstacle& o : map.obstacles) {
+          if (geom::coveredBy(L, o.polygon)) continue;  // the landmark's own building
+          if (bg::intersects(sight, toBoost(o.polygon))) {
+            blocked = true;
+            break;
+          }
+        }
+        if (!blocked) {
+          seen = true;
+          break;
+        }
+      }
+      if (seen) md.visible_landmarks.push_back(static_cast<int>(li));
+    }
+  }
+  out.stats.meadows = static_cast<int>(out.meadows.size());
+  out.stats.ms_total = msSince(t_start);
+  return out;
+}
+
+}  // namespace ltm
+}  // namespace aura

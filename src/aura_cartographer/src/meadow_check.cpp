@@ -1,0 +1,165 @@
+#include "aura_cartographer/meadow_check.h"
+
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/box.hpp>
+#include <boost/geometry/geometries/linestring.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+#include <cmath>
+#include <sstream>
+
+namespace aura {
+namespace ltm {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using geom::Polygon;
+using geom::Vec2;
+using BPoint = bg::model::d2::point_xy<double>;
+using BPolygon = bg::model::polygon<BPoint, false, false>;
+using BLine = bg::model::linestring<BPoint>;
+using BBox = bg::model::box<BPoint>;
+using BoxValue = std::pair<BBox, int>;
+
+namespace {
+BPolygon toBoost(const Polygon& p) {
+  BPolygon out;
+  for (const Vec2& v : geom::counterClockwise(p)) out.outer().emplace_back(v.x(), v.y());
+  bg::correct(out);
+  return out;
+}
+BLine ringLine(const Polygon& p) {
+  BLine l;
+  for (const Vec2& v : p) l.emplace_back(v.x(), v.y());
+  if (!p.empty()) l.emplace_back(p.front().x(), p.front().y());
+  return l;
+}
+BBox boxOf(const Polygon& p, double grow) {
+  const geom::Box b = geom::boundingBox(p);
+  return BBox(BPoint(b.min.x() - grow, b.min.y() - grow), BPoint(b.max.x() + grow, b.max.y() + grow));
+}
+}  // namespace
+
+std::vector<std::string> checkMeadowMap(const MapFile& map, const MeadowMapData& m, const CheckOptions& opt) {
+  std::vector<std::string> problems;
+  auto say = [&](const std::string& s) {
+    if (problems.size() < 50) problems.push_back(s);
+  };
+  const double d = m.robot_radius + m.safety_margin;
+  double sum = 0.0;
+  bgi::rtree<BoxValue, bgi::quadratic<16>> boxes;
+  std::vector<BPolygon> polys;
+  for (const BuiltMeadow& md : m.meadows) {
+    std::ostringstream who;
+    who << "meadow " << md.id;
+    const size_t n = md.polygon.size();
+    if (n < 3) {
+      say(who.str() + ": fewer than 3 vertices");
+      polys.emplace_back();
+      continue;
+    }
+    const double a = geom::signedArea(md.polygon);
+    if (!(a > 0)) say(who.str() + ": not counter-clockwise with positive area");
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 &x = md.polygon[(i + n - 1) % n], &y = md.polygon[i], &z = md.polygon[(i + 1) % n];
+      const double s = std::max((y - x).norm(), (z - y).norm());
+      const double turn = (y - x).x() * (z - y).y() - (y - x).y() * (z - y).x();
+      if (turn < -1e-8 * s * s) {
+        std::ostringstream os;
+        os << who.str() << ": not convex at vertex " << i << " (" << y.x() << ", " << y.y() << ")";
+        say(os.str());
+      }
+      if (md.original_vertex.size() != n || md.original_vertex[i] < 0 ||
+          md.original_vertex[i] >= static_cast<int>(m.originals.size()))
+        say(who.str() + ": a vertex without an original vertex");
+    }
+    if (md.edges.size() != n) say(who.str() + ": edge list does not match the polygon");
+    sum += std::fabs(a);
+    polys.push_back(toBoost(md.polygon));
+    boxes.insert({boxOf(md.polygon, 0.0), md.id});
+  }
+  // Tiling: no overlap, and the areas add up to the free configuration space.
+  if (std::fabs(sum - m.stats.free_area) > opt.area_tolerance * std::max(1.0, m.stats.free_area)) {
+    std::ostringstream os;
+    os << "meadow areas add up to " << sum << " m^2, free configuration space is " << m.stats.free_area << " m^2";
+    say(os.str());
+  }
+  for (const BuiltMeadow& md : m.meadows) {
+    if (md.polygon.size() < 3) continue;
+    std::vector<BoxValue> hits;
+    boxes.query(bgi::intersects(boxOf(md.polygon, 0.0)), std::back_inserter(hits));
+    for (const BoxValue& h : hits) {
+      if (h.second <= md.id) continue;
+      const double ov = geom::intersectionArea(md.polygon, m.meadows[static_cast<size_t>(h.second)].polygon);
+      if (ov > opt.overlap_tolerance) {
+        std::ostringstream os;
+        os << "meadows " << md.id << " and " << h.second << " overlap by " << ov << " m^2";
+        say(os.str());
+      }
+    }
+  }
+  // Adjacency: every passable edge has its twin in the neighbour, pointing back.
+  for (const BuiltMeadow& md : m.meadows) {
+    const size_t n = md.polygon.size();
+    for (size_t i = 0; i < md.edges.size() && i < n; ++i) {
+      const BuiltEdge& e = md.edges[i];
+      if (!e.passable) continue;
+      std::ostringstream who;
+      who << "meadow " << md.id << " edge " << i;
+      if (e.neighbor < 0 || e.neighbor >= static_cast<int>(m.meadows.size())) {
+        say(who.str() + ": passable without a neighbour");
+        continue;
+      }
+      const BuiltMeadow& nb = m.meadows[static_cast<size_t>(e.neighbor)];
+      const Vec2 &a = md.polygon[i], &b = md.polygon[(i + 1) % n];
+      bool twin = false;
+      for (size_t k = 0; k < nb.edges.size(); ++k) {
+        const Vec2 &c = nb.polygon[k], &dd = nb.polygon[(k + 1) % nb.polygon.size()];
+        if (nb.edges[k].neighbor == md.id && nb.edges[k].link_id == e.link_id && (c - b).norm() < 1e-9 &&
+            (dd - a).norm() < 1e-9)
+          twin = true;
+      }
+      if (!twin) say(who.str() + ": its neighbour has no twin edge pointing back");
+    }
+  }
+  // Clearance from every original wall and obstacle edge.
+  if (opt.check_clearance) {
+    const BLine border = ringLine(map.border);
+    std::vector<BPolygon> obstacles;
+    bgi::rtree<BoxValue, bgi::quadratic<16>> obox;
+    for (size_t i = 0; i < map.obstacles.size(); ++i) {
+      obstacles.push_back(toBoost(map.obstacles[i].polygon));
+      obox.insert({boxOf(map.obstacles[i].polygon, 0.0), static_cast<int>(i)});
+    }
+    for (const BuiltMeadow& md : m.meadows) {
+      if (md.polygon.size() < 3) continue;
+      const BPolygon& mp = polys[static_cast<size_t>(md.id)];
+      const double wall = bg::distance(mp, border);
+      if (wall < d - opt.clearance_tolerance) {
+        std::ostringstream os;
+        os << "meadow " << md.id << " comes " << wall << " m from the border (d = " << d << " m)";
+        say(os.str());
+      }
+      if (!bg::covered_by(mp, toBoost(map.border))) say("meadow " + std::to_string(md.id) + " leaves the border");
+      std::vector<BoxValue> hits;
+      obox.query(bgi::intersects(boxOf(md.polygon, d)), std::back_inserter(hits));
+      for (const BoxValue& h : hits) {
+        const double dist = bg::distance(mp, obstacles[static_cast<size_t>(h.second)]);
+        if (dist < d - opt.clearance_tolerance) {
+          std::ostringstream os;
+          os << "meadow " << md.id << " comes " << dist << " m from obstacle '"
+             << map.obstacles[static_cast<size_t>(h.second)].name << "' (d = " << d << " m)";
+          say(os.str());
+        }
+      }
+    }
+  }
+  return problems;
+}
+
+}  // namespace ltm
+}  // namespace aura
