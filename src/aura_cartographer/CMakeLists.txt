@@ -29,9 +29,12 @@ add_library(aura_ltm
   src/map_file.cpp
   src/meadow_builder.cpp
   src/meadow_check.cpp
+  src/random_map.cpp
 )
 target_include_directories(aura_ltm PUBLIC include ${EIGEN3_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
-target_link_libraries(aura_ltm yaml-cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(POLYCLIPPING REQUIRED polyclipping)
+target_link_libraries(aura_ltm yaml-cpp ${POLYCLIPPING_LIBRARIES})
 target_compile_options(aura_ltm PRIVATE ${AURA_WARNINGS})
 
 add_executable(aura_map_tool src/tools/aura_map_tool.cpp)
@@ -52,7 +55,7 @@ if(CATKIN_ENABLE_TESTING)
   # The maps and worlds the tests read: every shipped one, found from the workspace root.
   get_filename_component(AURA_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
   set(_test_defs AURA_ROOT="${AURA_ROOT}")
-  foreach(t geometry map_validation map_roundtrip map_fuzz)
+  foreach(t geometry map_validation map_roundtrip map_fuzz meadow_builder)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} aura_ltm gtest_main)
     target_compile_definitions(test_${t} PRIVATE ${_test_defs})

@@ -15,6 +15,7 @@
   <depend>boost</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>libpolyclipping-dev</depend>
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>rosunit</test_depend>
 </package>

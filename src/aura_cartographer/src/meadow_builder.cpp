@@ -10,9 +10,12 @@
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/index/rtree.hpp>
 #include <boost/iterator/function_output_iterator.hpp>
+#include <polyclipping/clipper.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -66,22 +69,6 @@ Polygon ringOf(const std::vector<BPoint>& r) {
   return out;
 }
 
-// Cascaded union: pairwise, so that n pieces cost O(n log n) merges of growing size.
-BMulti unionAll(std::vector<BMulti> parts) {
-  if (parts.empty()) return {};
-  while (parts.size() > 1) {
-    std::vector<BMulti> next;
-    for (size_t i = 0; i + 1 < parts.size(); i += 2) {
-      BMulti u;
-      bg::union_(parts[i], parts[i + 1], u);
-      next.push_back(std::move(u));
-    }
-    if (parts.size() % 2) next.push_back(std::move(parts.back()));
-    parts.swap(next);
-  }
-  return parts.front();
-}
-
 // Quantized-coordinate lookup from generated C-space vertices to the original vertex they came
 // from; Boolean operations keep input vertices exactly, new intersection points are looked up
 // by nearest original.
@@ -116,6 +103,7 @@ struct Grower {
   double chop_distance;
   double chop_max_angle;  // rad
   OriginLookup* origins;
+  double overlap;  // m: pieces overlap by this much
 
   // The chain of C-space vertices that replaces a corner around which free space wraps:
   // from V + d n1 to V + d n2 (n1, n2 unit normals into free space of the two edges).
@@ -157,8 +145,12 @@ struct Grower {
     return out;
   }
 
-  // An obstacle grown by d. ids: original vertex index per vertex.
-  BMulti growObstacle(const Polygon& poly_in, const std::vector<int>& ids_in) const {
+  // The pieces whose union is an obstacle grown by d (ids: original vertex per vertex): for a
+  // convex obstacle one convex ring; otherwise the polygon, a strip along every edge and a
+  // corner piece at every convex corner. Strips are symmetric about their edge (their inner
+  // half lies within d of the edge, inside the grown shape whatever the corner rule) and
+  // overlap their neighbours, so the union never rests on pieces that merely abut.
+  void growObstacle(const Polygon& poly_in, const std::vector<int>& ids_in, std::vector<Polygon>* pieces) const {
     Polygon poly = poly_in;
     std::vector<int> ids = ids_in;
     if (geom::signedArea(poly) < 0) {
@@ -174,51 +166,47 @@ struct Grower {
       return Vec2(e.y(), -e.x()).normalized();
     };
     if (convex) {
-      BPolygon out;
+      Polygon ring;
       for (size_t i = 0; i < n; ++i) {
-        const Vec2 n1 = normal((i + n - 1) % n), n2 = normal(i);
-        auto chain = corner(poly[i], n1, n2, ids[i]);
-        for (const Vec2& q : chain) out.outer().emplace_back(q.x(), q.y());
+        auto chain = corner(poly[i], normal((i + n - 1) % n), normal(i), ids[i]);
+        ring.insert(ring.end(), chain.begin(), chain.end());
       }
-      bg::correct(out);
-      return BMulti{out};
+      pieces->push_back(ring);
+      return;
     }
-    std::vector<BMulti> pieces;
-    pieces.push_back(BMulti{toBoost(poly)});
+    pieces->push_back(poly);
     for (size_t i = 0; i < n; ++i) {
       const Vec2 a = poly[i], b = poly[(i + 1) % n], nn = normal(i);
       origins->add(a + d * nn, ids[i]);
       origins->add(b + d * nn, ids[(i + 1) % n]);
-      pieces.push_back(BMulti{toBoost({a, b, b + d * nn, a + d * nn})});
-      const Vec2 n1 = normal((i + n - 1) % n), n2 = nn;
+      const Vec2 t = (b - a).normalized() * overlap;
+      pieces->push_back({a - t - d * nn, b + t - d * nn, b + t + d * nn, a - t + d * nn});
       if (orient(poly[(i + n - 1) % n], a, b) > 1e-12) {
-        auto chain = corner(a, n1, n2, ids[i]);
+        auto chain = corner(a, normal((i + n - 1) % n), nn, ids[i]);
         chain.insert(chain.begin(), a);
-        pieces.push_back(BMulti{toBoost(chain)});
+        pieces->push_back(chain);
       }
     }
-    return unionAll(std::move(pieces));
   }
 
-  // What the walls of a domain boundary (counter-clockwise, free space inside) forbid: a strip
-  // of half-width d along every edge and the corner pieces where free space wraps round a
-  // wall corner that juts in.
-  BMulti wallZone(const Polygon& ring, const std::vector<int>& ids) const {
+  // The pieces of what the walls of a domain boundary (counter-clockwise, free space inside)
+  // forbid: a strip of half-width d along every edge and the corner pieces where free space
+  // wraps round a wall corner that juts in.
+  void wallZone(const Polygon& ring, const std::vector<int>& ids, std::vector<Polygon>* pieces) const {
     const size_t n = ring.size();
-    std::vector<BMulti> pieces;
     auto inward = [&](size_t i) { return leftNormal(ring[(i + 1) % n] - ring[i]); };
     for (size_t i = 0; i < n; ++i) {
       const Vec2 a = ring[i], b = ring[(i + 1) % n], nn = inward(i);
       origins->add(a + d * nn, ids[i]);
       origins->add(b + d * nn, ids[(i + 1) % n]);
-      pieces.push_back(BMulti{toBoost({a - d * nn, b - d * nn, b + d * nn, a + d * nn})});
+      const Vec2 t = (b - a).normalized() * overlap;
+      pieces->push_back({a - t - d * nn, b + t - d * nn, b + t + d * nn, a - t + d * nn});
       if (orient(ring[(i + n - 1) % n], a, b) < -1e-12) {  // reflex: juts into free space
         auto chain = corner(a, inward((i + n - 1) % n), nn, ids[i]);
         chain.insert(chain.begin(), a);
-        pieces.push_back(BMulti{toBoost(chain)});
+        pieces->push_back(chain);
       }
     }
-    return unionAll(std::move(pieces));
   }
 };
 
@@ -350,6 +338,12 @@ struct Decomposer {
         std::ostringstream os;
         os << "no clear split from the concave vertex at (" << r.v[ci].p.x() << ", " << r.v[ci].p.y()
            << ") of a " << n << "-vertex region";
+        if (std::getenv("AURA_DEBUG_SPLIT")) {
+          os.precision(12);
+          for (size_t i = 0; i < n; ++i)
+            os << "\n  " << i << " (" << r.v[i].p.x() << ", " << r.v[i].p.y() << ") theta " << theta[i] * 180 / kPi
+               << " edge " << r.e[i].kind;
+        }
         throw BuildError(os.str());
       }
       split(std::move(r), ci, static_cast<size_t>(vi), &stack);
@@ -600,11 +594,18 @@ bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Regio
     u.e.push_back(b.e[i]);
   }
   const size_t n = u.v.size();
+  double turning = 0.0;
   for (size_t i = 0; i < n; ++i) {
     const Vec2 &x = u.v[(i + n - 1) % n].p, &y = u.v[i].p, &z = u.v[(i + 1) % n].p;
     const double s = std::max((y - x).norm(), (z - y).norm());
-    if (orient(x, y, z) < -eps * s * s) return false;
+    const double o = orient(x, y, z);
+    if (o < -eps * s * s) return false;
+    // A collinear u-turn (the two meadows also share another link) is no convex region.
+    if (std::fabs(o) <= eps * s * s && (y - x).dot(z - y) <= 0) return false;
+    turning += std::atan2(o, (y - x).dot(z - y));
   }
+  // Convex and simple: the exterior angles add up to one full turn.
+  if (std::fabs(turning - 2 * kPi) > 1e-6) return false;
   *out = std::move(u);
   return true;
 }
@@ -694,148 +695,144 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
 
   // Boost.Geometry (1.74) rounds intersection points to an integer grid scaled to the input
   // (about 1e-7 of its size): grow by a hair more than d so that clearance is never below d.
-  const double guard = 2e-7 * scale;
+  const double guard = 5e-7 * scale;
+  const double sliver = 1e-8 * scale * scale;  // m^2: holes and pieces below this are rounding debris
   OriginLookup origins;
-  Grower grower{d + guard, params, params.chop_distance + guard, chop_max, &origins};
+  Grower grower{d + guard, params, params.chop_distance + guard, chop_max, &origins, 1e-7 * scale};
 
   // --- Configuration space --------------------------------------------------------------
+  // Pieces are built in floating point (with their back-pointers); the one Boolean operation,
+  // domain minus the union of every piece, is Clipper's (integer coordinates at 0.1 um, exact
+  // predicates): robust where abutting or nearly coincident pieces meet.
   auto t0 = Clock::now();
-  std::vector<BMulti> grown(map.obstacles.size());
+  auto nearestOriginal = [&](const Vec2& v) {
+    std::vector<PointValue> nn;
+    original_points.query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
+    return nn.empty() ? -1 : nn.front().second;
+  };
+  std::vector<std::vector<Polygon>> grown(map.obstacles.size());
+  std::vector<geom::Box> grown_box(map.obstacles.size());
   for (size_t i = 0; i < map.obstacles.size(); ++i) {
     std::vector<int> ids(map.obstacles[i].polygon.size());
     std::iota(ids.begin(), ids.end(), obstacle_base[i]);
-    grown[i] = grower.growObstacle(map.obstacles[i].polygon, ids);
+    grower.growObstacle(map.obstacles[i].polygon, ids, &grown[i]);
+    grown_box[i] = geom::boundingBox(map.obstacles[i].polygon);
+    grown_box[i].min -= Vec2(3 * d, 3 * d);
+    grown_box[i].max += Vec2(3 * d, 3 * d);
   }
   // Terrain parts (Fig. 33): each region is its own domain; the default terrain's domain is
   // the border with the regions cut out. A single-terrain build uses the border alone.
   struct Part {
     std::string terrain;
-    BMulti domain;
+    std::vector<std::vector<Polygon>> domain;  // polygons: outer ring (ccw), then holes
   };
   std::vector<Part> parts;
   const BPolygon border_poly = toBoost(map.border);
+  auto fromMulti = [&](const BMulti& mp) {
+    std::vector<std::vector<Polygon>> out_polys;
+    for (const BPolygon& q : mp) {
+      std::vector<Polygon> rings{geom::counterClockwise(ringOf(q.outer()))};
+      for (const auto& in : q.inners()) rings.push_back(geom::counterClockwise(ringOf(in)));
+      out_polys.push_back(rings);
+    }
+    return out_polys;
+  };
   if (params.multi_terrain && !map.regions.empty()) {
     BMulti rest{border_poly};
     for (const TerrainRegion& t : map.regions) {
       BMulti inside, next;
       bg::intersection(border_poly, toBoost(t.polygon), inside);
-      if (!inside.empty()) parts.push_back({t.type, inside});
+      if (!inside.empty()) parts.push_back({t.type, fromMulti(inside)});
       bg::difference(rest, toBoost(t.polygon), next);
       rest.swap(next);
     }
-    parts.insert(parts.begin(), Part{map.default_terrain, rest});
+    parts.insert(parts.begin(), Part{map.default_terrain, fromMulti(rest)});
   } else {
-    parts.push_back({map.default_terrain, BMulti{border_poly}});
+    parts.push_back({map.default_terrain, {{geom::counterClockwise(map.border)}}});
   }
 
-  // Obstacles: union those whose grown shapes meet (A3), in clusters.
-  bgi::rtree<BoxValue, bgi::quadratic<16>> grown_boxes;
-  for (size_t i = 0; i < grown.size(); ++i) grown_boxes.insert({bg::return_envelope<BBox>(grown[i]), static_cast<int>(i)});
-  std::vector<int> cluster(grown.size());
-  std::iota(cluster.begin(), cluster.end(), 0);
-  std::function<int(int)> findc = [&](int x) { return cluster[static_cast<size_t>(x)] == x ? x : cluster[static_cast<size_t>(x)] = findc(cluster[static_cast<size_t>(x)]); };
-  for (size_t i = 0; i < grown.size(); ++i) {
-    std::vector<BoxValue> hits;
-    grown_boxes.query(bgi::intersects(bg::return_envelope<BBox>(grown[i])), std::back_inserter(hits));
-    for (const BoxValue& h : hits) {
-      const size_t j = static_cast<size_t>(h.second);
-      if (j <= i || findc(static_cast<int>(i)) == findc(static_cast<int>(j))) continue;
-      if (bg::intersects(grown[i], grown[j])) cluster[static_cast<size_t>(findc(static_cast<int>(i)))] = findc(static_cast<int>(j));
-    }
-  }
-  std::map<int, std::vector<size_t>> clusters;
-  for (size_t i = 0; i < grown.size(); ++i) clusters[findc(static_cast<int>(i))].push_back(i);
-  std::vector<BMulti> blobs;
-  std::vector<std::vector<size_t>> blob_members;
-  for (auto& [root, members] : clusters) {
-    std::vector<BMulti> ps;
-    for (size_t i : members) ps.push_back(grown[i]);
-    blobs.push_back(members.size() == 1 ? ps.front() : unionAll(std::move(ps)));
-    blob_members.push_back(members);
-  }
+  constexpr double kClipScale = 1e7;  // integer units of 0.1 um
+  auto toClip = [&](const Polygon& p) {
+    ClipperLib::Path path;
+    for (const Vec2& v : p)
+      path.push_back(ClipperLib::IntPoint(static_cast<ClipperLib::cInt>(std::llround(v.x() * kClipScale)),
+                                          static_cast<ClipperLib::cInt>(std::llround(v.y() * kClipScale))));
+    return path;
+  };
+  auto fromClip = [&](const ClipperLib::Path& path) {
+    Polygon p;
+    for (const auto& q : path) p.emplace_back(static_cast<double>(q.X) / kClipScale, static_cast<double>(q.Y) / kClipScale);
+    return p;
+  };
 
   struct Component {
     std::string terrain;
-    BPolygon poly;
+    Polygon outer;               // ccw
+    std::vector<Polygon> holes;  // cw
   };
   std::vector<Component> comps;
-  std::vector<bool> merged(map.obstacles.size(), false);
   for (const Part& part : parts) {
-    // Shrink the domain: its outer rings are walls; its inner rings (other terrains, for the
-    // default part) are grown like obstacles.
-    std::vector<BMulti> walls;
-    for (const BPolygon& piece : part.domain) {
-      const Polygon outer = ringOf(piece.outer());
+    ClipperLib::Paths subject, clip;
+    geom::Box part_box{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
+    for (const auto& poly : part.domain) {
+      const Polygon& outer = poly.front();
+      const geom::Box ob = geom::boundingBox(outer);
+      part_box.min = part_box.min.cwiseMin(ob.min);
+      part_box.max = part_box.max.cwiseMax(ob.max);
+      subject.push_back(toClip(outer));
       std::vector<int> ids;
-      for (const Vec2& v : outer) {
-        int id = origins.find(v);
-        if (id < 0) {
-          std::vector<PointValue> nn;
-          original_points.query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
-          id = nn.empty() ? -1 : nn.front().second;
-        }
-        ids.push_back(id);
-      }
-      walls.push_back(grower.wallZone(outer, ids));
-      for (const auto& inner : piece.inners()) {
-        Polygon hole = ringOf(inner);
+      for (const Vec2& v : outer) ids.push_back(origins.find(v) >= 0 ? origins.find(v) : nearestOriginal(v));
+      std::vector<Polygon> pieces;
+      grower.wallZone(outer, ids, &pieces);
+      // Holes of the domain (the other terrains, for the default part) grow like obstacles.
+      for (size_t h = 1; h < poly.size(); ++h) {
         std::vector<int> hids;
-        for (const Vec2& v : hole) {
-          std::vector<PointValue> nn;
-          original_points.query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
-          hids.push_back(nn.empty() ? -1 : nn.front().second);
-        }
-        walls.push_back(grower.growObstacle(hole, hids));
+        for (const Vec2& v : poly[h]) hids.push_back(nearestOriginal(v));
+        grower.growObstacle(poly[h], hids, &pieces);
       }
+      for (const Polygon& pc : pieces) clip.push_back(toClip(pc));
     }
-    BMulti free_part;
-    BMulti domain_outer;
-    for (const BPolygon& piece : part.domain) {
-      BPolygon o;
-      o.outer() = piece.outer();
-      domain_outer.push_back(o);
+    for (size_t i = 0; i < grown.size(); ++i) {
+      if (!grown_box[i].overlaps(part_box)) continue;
+      for (const Polygon& pc : grown[i]) clip.push_back(toClip(pc));
     }
-    bg::difference(domain_outer, unionAll(walls), free_part);
-    // Obstacles: a blob clear of the shrunken boundary becomes a hole; one that reaches it
-    // merges into it (L1437).
-    const BBox part_box = bg::return_envelope<BBox>(part.domain);
-    for (size_t bi = 0; bi < blobs.size(); ++bi) {
-      if (!bg::intersects(bg::return_envelope<BBox>(blobs[bi]), part_box)) continue;
-      BMulti next;
-      bool fast = false;
-      if (blobs[bi].size() == 1 && blobs[bi].front().inners().empty()) {
-        for (BPolygon& fp : free_part) {
-          if (bg::within(blobs[bi].front(), fp)) {
-            bool touches = bg::distance(blobs[bi].front(), BPolygon{fp.outer()}) <= 0.0;
-            // Outer boundary touch or a hole touch both need the Boolean path.
-            if (!touches)
-              for (const auto& inner : fp.inners()) {
-                BPolygon ip;
-                ip.outer() = inner;
-                bg::correct(ip);
-                if (bg::intersects(blobs[bi].front(), ip)) touches = true;
-              }
-            if (!touches) {
-              auto ring = blobs[bi].front().outer();
-              std::reverse(ring.begin(), ring.end());
-              fp.inners().push_back(ring);
-              fast = true;
-            }
-            break;
-          }
-        }
+    for (auto& path : clip)
+      if (!ClipperLib::Orientation(path)) ClipperLib::ReversePath(path);
+    ClipperLib::Clipper clipper;
+    clipper.AddPaths(subject, ClipperLib::ptSubject, true);
+    clipper.AddPaths(clip, ClipperLib::ptClip, true);
+    ClipperLib::PolyTree tree;
+    if (!clipper.Execute(ClipperLib::ctDifference, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero))
+      throw fail("the configuration-space Boolean operation failed");
+    // Outer nodes with their hole children are components; islands inside holes are outers too.
+    std::vector<const ClipperLib::PolyNode*> stack;
+    for (const ClipperLib::PolyNode* c : tree.Childs) stack.push_back(c);
+    while (!stack.empty()) {
+      const ClipperLib::PolyNode* node = stack.back();
+      stack.pop_back();
+      if (node->IsHole()) continue;
+      Component comp;
+      comp.terrain = part.terrain;
+      comp.outer = geom::counterClockwise(fromClip(node->Contour));
+      for (const ClipperLib::PolyNode* h : node->Childs) {
+        Polygon hole = geom::counterClockwise(fromClip(h->Contour));
+        std::reverse(hole.begin(), hole.end());
+        if (std::fabs(geom::signedArea(hole)) >= sliver) comp.holes.push_back(hole);
+        for (const ClipperLib::PolyNode* island : h->Childs) stack.push_back(island);
       }
-      if (fast) continue;
-      bg::difference(free_part, blobs[bi], next);
-      free_part.swap(next);
-      for (size_t oi : blob_members[bi]) merged[oi] = true;
-    }
-    for (BPolygon& fp : free_part) {
-      if (bg::area(fp) < eps * eps) continue;
-      comps.push_back({part.terrain, fp});
+      if (geom::area(comp.outer) >= sliver) comps.push_back(std::move(comp));
     }
   }
-  for (bool b : merged) out.stats.merged_into_border += b ? 1 : 0;
+  // Which obstacles merged into the border: those not inside a hole of the free space.
+  for (const Obstacle& o : map.obstacles) {
+    bool tied = false;
+    for (const Component& c : comps) {
+      for (const Polygon& h : c.holes)
+        if (geom::strictlyInside(o.polygon.front(), h)) tied = true;
+      if (tied) break;
+    }
+    if (!tied) ++out.stats.merged_into_border;
+  }
   out.stats.ms_cspace = msSince(t0);
   if (comps.empty()) throw fail("no free space is left once the border is shrunk and the obstacles grown by " + std::to_string(d) + " m");
 
@@ -847,14 +844,33 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     original_points.query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
     return nn.empty() ? -1 : nn.front().second;
   };
-  auto makeRing = [&](const std::vector<BPoint>& pts, const std::string& kind) {
-    Ring ring;
-    for (const BPoint& q : pts) {
-      const Vec2 v(q.x(), q.y());
-      if (!ring.v.empty() && (ring.v.back().p - v).norm() < eps) continue;
-      ring.v.push_back({v, lookupOrig(v), 0});
+  // Rings as the Boolean operations left them, cleaned of their rounding debris: vertices
+  // closer than `dup` merged, needle spikes (the ring doubling back on itself) removed.
+  const double dup = 1e-7 * scale;
+  auto makeRing = [&](const Polygon& pts, const std::string& kind) {
+    std::vector<Vec2> q = pts;
+    bool changed = true;
+    while (changed && q.size() >= 3) {
+      changed = false;
+      std::vector<Vec2> next;
+      for (const Vec2& v : q)
+        if (next.empty() || (next.back() - v).norm() >= dup) next.push_back(v);
+      while (next.size() > 1 && (next.back() - next.front()).norm() < dup) next.pop_back();
+      changed = next.size() != q.size();
+      q.swap(next);
+      for (size_t i = 0; q.size() >= 3 && i < q.size(); ++i) {
+        const size_t n = q.size();
+        const Vec2 a = q[(i + n - 1) % n] - q[i], b = q[(i + 1) % n] - q[i];
+        const double ang = std::fabs(std::atan2(cross(a, b), a.dot(b)));
+        if (ang < 1e-7) {  // a needle: a and b point the same way
+          q.erase(q.begin() + static_cast<long>(i));
+          changed = true;
+          break;
+        }
+      }
     }
-    while (ring.v.size() > 1 && (ring.v.back().p - ring.v.front().p).norm() < eps) ring.v.pop_back();
+    Ring ring;
+    for (const Vec2& v : q) ring.v.push_back({v, lookupOrig(v), 0});
     ring.e.assign(ring.v.size(), REdge{kind, -1});
     return ring;
   };
@@ -864,15 +880,23 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   double free_area = 0.0;
   t0 = Clock::now();
   for (size_t ci = 0; ci < comps.size(); ++ci) {
-    const BPolygon& fp = comps[ci].poly;
-    free_area += bg::area(fp);
-    std::vector<Polygon> fs{ringOf(fp.outer())};
-    Ring outer = makeRing(fp.outer(), "wall");
+    Ring outer = makeRing(comps[ci].outer, "wall");
     std::vector<Ring> holes;
-    for (const auto& inner : fp.inners()) {
-      holes.push_back(makeRing(inner, "obstacle"));
-      fs.push_back(ringOf(inner));
+    auto ringPoly = [](const Ring& r) {
+      Polygon p;
+      for (const RVertex& v : r.v) p.push_back(v.p);
+      return p;
+    };
+    std::vector<Polygon> fs{ringPoly(outer)};
+    double a = geom::signedArea(fs.front());
+    for (const Polygon& inner : comps[ci].holes) {
+      Ring h = makeRing(inner, "obstacle");
+      if (h.v.size() < 3) continue;
+      fs.push_back(ringPoly(h));
+      a += geom::signedArea(fs.back());
+      holes.push_back(std::move(h));
     }
+    free_area += a;
     out.free_space.push_back(fs);
     out.stats.cspace_vertices += static_cast<int>(outer.v.size());
     for (const Ring& h : holes) out.stats.cspace_vertices += static_cast<int>(h.v.size());

@@ -42,6 +42,27 @@ BBox boxOf(const Polygon& p, double grow) {
   const geom::Box b = geom::boundingBox(p);
   return BBox(BPoint(b.min.x() - grow, b.min.y() - grow), BPoint(b.max.x() + grow, b.max.y() + grow));
 }
+// Area of the intersection of two convex counter-clockwise polygons (Sutherland-Hodgman):
+// robust for slivers, where a general Boolean operation is not.
+double convexOverlap(const Polygon& a, const Polygon& b) {
+  Polygon out = a;
+  const size_t m = b.size();
+  for (size_t j = 0; j < m && !out.empty(); ++j) {
+    const Vec2 &p = b[j], &q = b[(j + 1) % m];
+    const Vec2 e = q - p;
+    auto side = [&](const Vec2& x) { return e.x() * (x.y() - p.y()) - e.y() * (x.x() - p.x()); };
+    Polygon next;
+    for (size_t i = 0; i < out.size(); ++i) {
+      const Vec2 &u = out[i], &v = out[(i + 1) % out.size()];
+      const double su = side(u), sv = side(v);
+      if (su >= 0) next.push_back(u);
+      if ((su >= 0) != (sv >= 0)) next.push_back(u + (v - u) * (su / (su - sv)));
+    }
+    out.swap(next);
+  }
+  return out.size() < 3 ? 0.0 : std::fabs(geom::signedArea(out));
+}
+
 }  // namespace
 
 std::vector<std::string> checkMeadowMap(const MapFile& map, const MeadowMapData& m, const CheckOptions& opt) {
@@ -78,6 +99,12 @@ std::vector<std::string> checkMeadowMap(const MapFile& map, const MeadowMapData&
         say(who.str() + ": a vertex without an original vertex");
     }
     if (md.edges.size() != n) say(who.str() + ": edge list does not match the polygon");
+    double turning = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 e1 = md.polygon[i] - md.polygon[(i + n - 1) % n], e2 = md.polygon[(i + 1) % n] - md.polygon[i];
+      turning += std::atan2(e1.x() * e2.y() - e1.y() * e2.x(), e1.dot(e2));
+    }
+    if (std::fabs(turning - 2 * M_PI) > 1e-6) say(who.str() + ": not a simple polygon (it winds more than once)");
     sum += std::fabs(a);
     polys.push_back(toBoost(md.polygon));
     boxes.insert({boxOf(md.polygon, 0.0), md.id});
@@ -94,7 +121,7 @@ std::vector<std::string> checkMeadowMap(const MapFile& map, const MeadowMapData&
     boxes.query(bgi::intersects(boxOf(md.polygon, 0.0)), std::back_inserter(hits));
     for (const BoxValue& h : hits) {
       if (h.second <= md.id) continue;
-      const double ov = geom::intersectionArea(md.polygon, m.meadows[static_cast<size_t>(h.second)].polygon);
+      const double ov = convexOverlap(md.polygon, m.meadows[static_cast<size_t>(h.second)].polygon);
       if (ov > opt.overlap_tolerance) {
         std::ostringstream os;
         os << "meadows " << md.id << " and " << h.second << " overlap by " << ov << " m^2";

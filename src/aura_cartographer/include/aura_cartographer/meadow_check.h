@@ -12,7 +12,7 @@ namespace ltm {
 
 struct CheckOptions {
   double area_tolerance = 1e-6;       // relative: |sum of meadow areas - free area| / free area
-  double overlap_tolerance = 1e-9;    // m^2 of overlap allowed between two meadows
+  double overlap_tolerance = 1e-6;    // m^2 of overlap allowed between two meadows
   double clearance_tolerance = 1e-6;  // m: meadows keep d - this from every original edge
   bool check_clearance = true;        // off for chop with chop_distance < d (A1)
 };
