@@ -22,9 +22,9 @@ obstacles:
 terrain:
   default: concrete
   regions:
-    - {name: grass_west, type: grass, polygon: [[15, 20], [108, 20], [108, 100], [15, 100]]}
+    - {name: grass_west, type: grass, polygon: [[15, 20], [110, 20], [110, 100], [15, 100]]}
     - {name: gravel_path, type: gravel, polygon: [[110, 15], [124, 15], [124, 108], [110, 108]]}
-    - {name: grass_east, type: grass, polygon: [[126, 20], [200, 20], [200, 100], [126, 100]]}
+    - {name: grass_east, type: grass, polygon: [[124, 20], [200, 20], [200, 100], [124, 100]]}
     - {name: parking_lot, type: parking, polygon: [[215, 10], [310, 10], [310, 70], [215, 70]]}
 traversability: {concrete: 1.0, parking: 1.0, gravel: 1.2, grass: 1.5}   # L1890
 landmarks:

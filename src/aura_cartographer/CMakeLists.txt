@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS aura_msgs)
+find_package(catkin REQUIRED COMPONENTS aura_msgs roscpp geometry_msgs visualization_msgs)
 find_package(Boost REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -18,7 +18,7 @@ catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES aura_ltm
-  CATKIN_DEPENDS aura_msgs
+  CATKIN_DEPENDS aura_msgs roscpp geometry_msgs visualization_msgs
   DEPENDS Boost
 )
 
@@ -45,7 +45,14 @@ add_executable(aura_meadows src/tools/aura_meadows.cpp)
 target_link_libraries(aura_meadows aura_ltm)
 target_compile_options(aura_meadows PRIVATE ${AURA_WARNINGS})
 
-install(TARGETS aura_ltm aura_map_tool aura_meadows
+# The cartographer node: a thin wrapper that serves the library's meadow map on ROS.
+add_executable(cartographer src/nodes/cartographer_node.cpp)
+target_include_directories(cartographer PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(cartographer aura_ltm ${catkin_LIBRARIES})
+add_dependencies(cartographer ${catkin_EXPORTED_TARGETS})
+target_compile_options(cartographer PRIVATE ${AURA_WARNINGS})
+
+install(TARGETS aura_ltm aura_map_tool aura_meadows cartographer
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

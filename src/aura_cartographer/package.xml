@@ -3,8 +3,8 @@
   <name>aura_cartographer</name>
   <version>0.1.0</version>
   <description>
-    AuRA's cartographic subsystem (Arkin 1987, Ch. IV): long-term memory (the map file loader and
-    validator now; the meadow map builder, feature editor and cartographer node next), short-term
+    AuRA's cartographic subsystem (Arkin 1987, Ch. IV): long-term memory (map files, the meadow map
+    builder, the cartographer node), short-term
     memory and the meadow instantiator.
   </description>
   <maintainer email="aura@example.org">AuRA developers</maintainer>
@@ -12,6 +12,9 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>aura_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
   <depend>boost</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

@@ -1001,6 +1001,235 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       md.edges.push_back(be);
     }
   }
+  // --- Transition zones (Fig. 34, L1825-1858, digest A19) -------------------------------------
+  // Where two terrain domains share an original border segment S, the meadows of each side
+  // end on a grown edge d from S. Every pair of such edges (one per side) whose projections on
+  // S overlap gets a rectangle 2d wide across S, its two long sides passable and linked to the
+  // two meadows (their edges split where the rectangle ends), its short sides impassable; the
+  // corners of the first quadrilateral outside the rectangle are forbidden zones.
+  if (parts.size() > 1) {
+    t0 = Clock::now();
+    struct Seg {
+      Vec2 a, b;
+      size_t part;
+    };
+    std::vector<Seg> segs;
+    for (size_t pi = 0; pi < parts.size(); ++pi)
+      for (const auto& poly : parts[pi].domain)
+        for (const Polygon& ring : poly)
+          for (size_t i = 0; i < ring.size(); ++i) segs.push_back({ring[i], ring[(i + 1) % ring.size()], pi});
+    const double tol = 1e-5 * scale;
+    bg::model::linestring<BPoint> border_line;
+    for (const Vec2& v : map.border) border_line.emplace_back(v.x(), v.y());
+    border_line.emplace_back(map.border.front().x(), map.border.front().y());
+    const double min_width = 2 * params.arc_tolerance + tol;
+    auto terrainOf = [&](size_t pi) { return parts[pi].terrain; };
+    auto tau = [&](const std::string& t) {
+      auto it = map.traversability.find(t);
+      return it != map.traversability.end() ? it->second : 1.0;
+    };
+    struct EdgeRef {
+      int meadow;
+      size_t edge;
+      double t0, t1;  // extent along S
+    };
+    // Wall edges of meadows lying on the line S + off * n (|off| = d), with their extents.
+    auto edgesOnLine = [&](const Vec2& s0, const Vec2& u, const Vec2& n, double off, const std::string& terrain) {
+      std::vector<EdgeRef> found;
+      for (const BuiltMeadow& md : out.meadows) {
+        if (md.transition_zone || md.terrain != terrain) continue;
+        const size_t k = md.polygon.size();
+        for (size_t i = 0; i < k; ++i) {
+          if (md.edges[i].passable) continue;
+          const Vec2 &p = md.polygon[i], &q = md.polygon[(i + 1) % k];
+          if (std::fabs((p - s0).dot(n) - off) > tol || std::fabs((q - s0).dot(n) - off) > tol) continue;
+          const double a = (p - s0).dot(u), b = (q - s0).dot(u);
+          found.push_back({md.id, i, std::min(a, b), std::max(a, b)});
+        }
+      }
+      return found;
+    };
+    std::vector<std::pair<Vec2, Vec2>> shared;  // (S start, S end) with part A on the left
+    std::vector<std::pair<size_t, size_t>> shared_parts;
+    for (size_t i = 0; i < segs.size(); ++i)
+      for (size_t j = i + 1; j < segs.size(); ++j) {
+        if (segs[i].part == segs[j].part) continue;
+        const Vec2 u = (segs[i].b - segs[i].a).normalized();
+        const Vec2 n = leftNormal(segs[i].b - segs[i].a);
+        if (std::fabs((segs[j].a - segs[i].a).dot(n)) > tol || std::fabs((segs[j].b - segs[i].a).dot(n)) > tol) continue;
+        const double L = (segs[i].b - segs[i].a).norm();
+        const double ja = (segs[j].a - segs[i].a).dot(u), jb = (segs[j].b - segs[i].a).dot(u);
+        const double lo = std::max(0.0, std::min(ja, jb)), hi = std::min(L, std::max(ja, jb));
+        if (hi - lo <= min_width) continue;
+        shared.push_back({segs[i].a + lo * u, segs[i].a + hi * u});
+        shared_parts.push_back({segs[i].part, segs[j].part});
+      }
+    // Returns the meadow's own points at t_lo and t_hi, which the zone then shares exactly.
+    auto splitEdgeAt = [&](BuiltMeadow& md, size_t edge, const Vec2& s0, const Vec2& u, double t_lo, double t_hi,
+                           int link, int neighbor) -> std::pair<Vec2, Vec2> {
+      // Replace edge (p -> q) by p -> x -> y -> q with x -> y the passable part.
+      const size_t k = md.polygon.size();
+      const Vec2 p = md.polygon[edge], q = md.polygon[(edge + 1) % k];
+      const double off = (p - s0).dot(leftNormal(u));
+      const bool forward = (q - p).dot(u) > 0;
+      const Vec2 x = s0 + (forward ? t_lo : t_hi) * u + off * leftNormal(u);
+      const Vec2 y = s0 + (forward ? t_hi : t_lo) * u + off * leftNormal(u);
+      const BuiltEdge wall = md.edges[edge];
+      const int orig = md.original_vertex[edge];
+      BuiltEdge pass;
+      pass.passable = true;
+      pass.neighbor = neighbor;
+      pass.link_id = link;
+      pass.kind = "tz_link";
+      // Rebuild the ring with the new vertices after `edge`.
+      std::vector<Vec2> np;
+      std::vector<BuiltEdge> ne;
+      std::vector<int> no;
+      for (size_t i = 0; i < k; ++i) {
+        if (i != edge) {
+          np.push_back(md.polygon[i]);
+          ne.push_back(md.edges[i]);
+          no.push_back(md.original_vertex[i]);
+          continue;
+        }
+        np.push_back(p);
+        no.push_back(md.original_vertex[i]);
+        if ((x - p).norm() > tol) {
+          ne.push_back(wall);
+          np.push_back(x);
+          no.push_back(orig);
+        }
+        ne.push_back(pass);
+        if ((q - y).norm() > tol) {
+          np.push_back(y);
+          no.push_back(orig);
+          ne.push_back(wall);
+        }
+      }
+      md.polygon = np;
+      md.edges = ne;
+      md.original_vertex = no;
+      const Vec2 at_lo = (x - p).norm() > tol ? x : p, at_hi = (q - y).norm() > tol ? y : q;
+      return forward ? std::make_pair(at_lo, at_hi) : std::make_pair(at_hi, at_lo);
+    };
+    for (size_t si = 0; si < shared.size(); ++si) {
+      const Vec2 s0 = shared[si].first, s1 = shared[si].second;
+      const Vec2 u = (s1 - s0).normalized(), n = leftNormal(s1 - s0);
+      const double L = (s1 - s0).norm();
+      const double off = d + guard;
+      // Which part lies on the left of S (n side)?
+      size_t pa = shared_parts[si].first, pb = shared_parts[si].second;
+      auto sideA = edgesOnLine(s0, u, n, off, terrainOf(pa));
+      auto sideB = edgesOnLine(s0, u, n, -off, terrainOf(pb));
+      if (sideA.empty() || sideB.empty()) {
+        std::swap(pa, pb);
+        sideA = edgesOnLine(s0, u, n, off, terrainOf(pa));
+        sideB = edgesOnLine(s0, u, n, -off, terrainOf(pb));
+      }
+      for (const EdgeRef& ea : sideA)
+        for (const EdgeRef& eb : sideB) {
+          double lo = std::max({ea.t0, eb.t0, 0.0}), hi = std::min({ea.t1, eb.t1, L});
+          if (hi - lo <= min_width) continue;
+          // Keep the whole rectangle d clear of every obstacle (their grown shapes bulge past
+          // the meadows' edge ends at the terrain line).
+          auto rect = [&](double a, double b) {
+            return Polygon{s0 + a * u - off * n, s0 + b * u - off * n, s0 + b * u + off * n, s0 + a * u + off * n};
+          };
+          auto clear = [&](double a, double b) {
+            const BPolygon r = toBoost(rect(a, b));
+            if (bg::distance(r, border_line) < d || !bg::covered_by(r, border_poly)) return false;
+            for (const Obstacle& o : map.obstacles)
+              if (bg::distance(r, toBoost(o.polygon)) < d) return false;
+            return true;
+          };
+          if (!clear(lo, hi)) {
+            // Shrink from the end that is too close, by bisection.
+            double a = lo, b = hi;
+            for (int it = 0; it < 40 && !clear(a, b) && b - a > min_width; ++it) {
+              const double mid = 0.5 * (a + b);
+              if (!clear(a, mid) || !clear(mid, b)) {
+                if (!clear(a, mid)) a += 0.25 * (mid - a);
+                if (!clear(mid, b)) b -= 0.25 * (b - mid);
+              }
+            }
+            if (!clear(a, b) || b - a <= min_width) continue;
+            lo = a;
+            hi = b;
+          }
+          BuiltMeadow tzm;
+          tzm.id = static_cast<int>(out.meadows.size());
+          tzm.polygon = rect(lo, hi);
+          const int oa = lookupOrig(s0 + lo * u), ob = lookupOrig(s0 + hi * u);
+          tzm.original_vertex = {oa, ob, ob, oa};
+          const int link_b = next_link++, link_a = next_link++;
+          BuiltEdge side_b{true, eb.meadow, link_b, "tz_link"}, side_a{true, ea.meadow, link_a, "tz_link"};
+          BuiltEdge end_side{false, -1, -1, "tz_side"};
+          tzm.edges = {side_b, end_side, side_a, end_side};
+          tzm.terrain = terrainOf(pa) < terrainOf(pb) ? terrainOf(pa) + "|" + terrainOf(pb) : terrainOf(pb) + "|" + terrainOf(pa);
+          tzm.traversability = tau(terrainOf(pa)) + tau(terrainOf(pb));  // L1858: the sum of its neighbours'
+          tzm.transition_zone = true;
+          tzm.component = out.meadows[static_cast<size_t>(ea.meadow)].component;
+          const auto A = splitEdgeAt(out.meadows[static_cast<size_t>(ea.meadow)], ea.edge, s0, u, lo, hi, link_a, tzm.id);
+          const auto B = splitEdgeAt(out.meadows[static_cast<size_t>(eb.meadow)], eb.edge, s0, u, lo, hi, link_b, tzm.id);
+          tzm.polygon = {B.first, B.second, A.second, A.first};
+          BuiltTransitionZone z;
+          z.meadow_id = tzm.id;
+          z.terrain_a = terrainOf(pa);
+          z.terrain_b = terrainOf(pb);
+          z.meadow_a = ea.meadow;
+          z.meadow_b = eb.meadow;
+          z.shared_start = s0 + lo * u;
+          z.shared_end = s0 + hi * u;
+          z.width = 2 * off;
+          // The first quadrilateral (the two grown edges' ends) minus the rectangle (Fig. 34b-c).
+          // Clipped to 2d beyond the rectangle: where one side's edge runs on far past the
+          // other's, the rest faces no free space of the other terrain and is no corner.
+          const double qa0 = std::max({0.0, std::min(ea.t0, eb.t0), lo - 2 * off});
+          const double qa1 = std::min({L, std::max(ea.t1, eb.t1), hi + 2 * off});
+          if (lo - qa0 > tol) {
+            const Vec2 pa0 = s0 + std::max(qa0, ea.t0) * u + off * n, pb0 = s0 + std::max(qa0, eb.t0) * u - off * n;
+            z.forbidden_zones.push_back(geom::counterClockwise({pa0, s0 + lo * u + off * n, s0 + lo * u - off * n, pb0}));
+          }
+          if (qa1 - hi > tol) {
+            const Vec2 pa1 = s0 + std::min(qa1, ea.t1) * u + off * n, pb1 = s0 + std::min(qa1, eb.t1) * u - off * n;
+            z.forbidden_zones.push_back(geom::counterClockwise({s0 + hi * u + off * n, pa1, pb1, s0 + hi * u - off * n}));
+          }
+          for (auto it = z.forbidden_zones.begin(); it != z.forbidden_zones.end();)
+            it = geom::area(*it) < sliver ? z.forbidden_zones.erase(it) : it + 1;
+          out.stats.free_area += geom::area(tzm.polygon);
+          out.meadows.push_back(std::move(tzm));
+          out.transition_zones.push_back(std::move(z));
+          // The split edges changed the meadows: refresh the extents for later pairs.
+          sideA = edgesOnLine(s0, u, n, off, terrainOf(pa));
+          sideB = edgesOnLine(s0, u, n, -off, terrainOf(pb));
+          goto next_shared_pair;
+        }
+      continue;
+    next_shared_pair:
+      --si;  // look at the same shared segment again: more pairs may face each other
+    }
+    // A corner of one zone's quadrilateral may reach into a neighbouring zone (several zones
+    // along one border) or a meadow: the forbidden zones are what is left outside all of them.
+    for (BuiltTransitionZone& z : out.transition_zones) {
+      std::vector<Polygon> kept;
+      for (const Polygon& f : z.forbidden_zones) {
+        const geom::Box fb = geom::boundingBox(f);
+        ClipperLib::Clipper clipper;
+        clipper.AddPath(toClip(f), ClipperLib::ptSubject, true);
+        for (const BuiltMeadow& md : out.meadows)
+          if (geom::boundingBox(md.polygon).overlaps(fb, tol)) clipper.AddPath(toClip(md.polygon), ClipperLib::ptClip, true);
+        ClipperLib::Paths rest;
+        clipper.Execute(ClipperLib::ctDifference, rest, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+        for (const auto& path : rest) {
+          const Polygon q = geom::counterClockwise(fromClip(path));
+          if (geom::area(q) >= sliver) kept.push_back(q);
+        }
+      }
+      z.forbidden_zones = kept;
+    }
+    out.stats.ms_merge += msSince(t0);
+  }
+
   // Landmarks visible from a meadow: within 30 m of its centroid or a vertex, with a line of
   // sight that crosses no obstacle (the thesis's lists were hand-made, L3278).
   for (BuiltMeadow& md : out.meadows) {

@@ -153,6 +153,55 @@ std::vector<std::string> checkMeadowMap(const MapFile& map, const MeadowMapData&
       if (!twin) say(who.str() + ": its neighbour has no twin edge pointing back");
     }
   }
+  // Transition zones (scenario 8): rectangles exactly 2r + 2m wide, traversability the sum of
+  // their neighbours', long sides passable to one meadow of each terrain, forbidden zones
+  // outside every meadow.
+  const double width_tol = 2e-6 * std::max(1.0, m.stats.free_area > 0 ? std::sqrt(m.stats.free_area) : 1.0) + 1e-6;
+  for (const BuiltTransitionZone& t : m.transition_zones) {
+    std::ostringstream who;
+    who << "transition zone " << t.meadow_id;
+    if (t.meadow_id < 0 || t.meadow_id >= static_cast<int>(m.meadows.size())) {
+      say(who.str() + ": no meadow");
+      continue;
+    }
+    const BuiltMeadow& z = m.meadows[static_cast<size_t>(t.meadow_id)];
+    if (!z.transition_zone) say(who.str() + ": its meadow is not tagged as a transition zone");
+    if (z.polygon.size() != 4) {
+      say(who.str() + ": not a rectangle (" + std::to_string(z.polygon.size()) + " vertices)");
+      continue;
+    }
+    for (size_t i = 0; i < 4; ++i) {
+      const Vec2 e1 = z.polygon[(i + 1) % 4] - z.polygon[i], e2 = z.polygon[(i + 2) % 4] - z.polygon[(i + 1) % 4];
+      if (std::fabs(e1.normalized().dot(e2.normalized())) > 1e-6) say(who.str() + ": a corner is not a right angle");
+    }
+    const double w = (z.polygon[1] - z.polygon[2]).norm();
+    if (std::fabs(w - 2 * d) > width_tol + 2e-6 * 2 * d + 1e-5) {
+      std::ostringstream os;
+      os << who.str() << ": " << w << " m wide, not 2r + 2m = " << 2 * d << " m";
+      say(os.str());
+    }
+    double tau_a = -1, tau_b = -1;
+    auto ta = map.traversability.find(t.terrain_a), tb = map.traversability.find(t.terrain_b);
+    if (ta != map.traversability.end()) tau_a = ta->second;
+    if (tb != map.traversability.end()) tau_b = tb->second;
+    if (tau_a >= 0 && tau_b >= 0 && std::fabs(z.traversability - (tau_a + tau_b)) > 1e-9)
+      say(who.str() + ": traversability is not the sum of its neighbours'");
+    if (!z.edges[0].passable || !z.edges[2].passable || z.edges[1].passable || z.edges[3].passable)
+      say(who.str() + ": long sides must be passable, short sides impassable");
+    for (int nb : {z.edges[0].neighbor, z.edges[2].neighbor})
+      if (nb >= 0 && m.meadows[static_cast<size_t>(nb)].transition_zone) say(who.str() + ": links to another zone");
+    for (const Polygon& f : t.forbidden_zones) {
+      const Polygon fz = geom::counterClockwise(f);
+      for (const BuiltMeadow& md : m.meadows) {
+        const double ov = convexOverlap(md.polygon, fz);
+        if (ov > opt.overlap_tolerance) {
+          std::ostringstream os;
+          os << who.str() << ": a forbidden zone overlaps meadow " << md.id << " by " << ov << " m^2";
+          say(os.str());
+        }
+      }
+    }
+  }
   // Clearance from every original wall and obstacle edge.
   if (opt.check_clearance) {
     const BLine border = ringLine(map.border);

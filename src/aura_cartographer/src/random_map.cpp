@@ -125,6 +125,24 @@ MapFile randomMap(uint32_t seed, const RandomMapSpec& spec) {
     }
   }
   for (size_t i = 0; i < placed.size(); ++i) m.obstacles.push_back({"o" + std::to_string(i), placed[i], 2.0});
+  // Terrain regions: axis-aligned rectangles inside the border, not overlapping each other;
+  // every other one placed flush against the previous, so that two terrains share a border.
+  const char* types[] = {"grass", "gravel", "parking"};
+  std::vector<Polygon> regions;
+  for (int k = 0, tries = 0; k < spec.terrain_regions && tries < 200; ++tries) {
+    const double w = (0.1 + 0.3 * u(rng)) * (bb.max.x() - bb.min.x()), h = (0.1 + 0.3 * u(rng)) * (bb.max.y() - bb.min.y());
+    Vec2 o = randomPoint();
+    if (!regions.empty() && k % 2 == 1) o = Vec2(geom::boundingBox(regions.back()).max.x(), geom::boundingBox(regions.back()).min.y());
+    const Polygon r{o, o + Vec2(w, 0), o + Vec2(w, h), o + Vec2(0, h)};
+    if (!geom::coveredBy(r, m.border)) continue;
+    bool ok = true;
+    for (const Polygon& q : regions)
+      if (geom::intersectionArea(r, q) > 1e-9) ok = false;
+    if (!ok) continue;
+    regions.push_back(r);
+    m.regions.push_back({"region_" + std::to_string(k), types[k % 3], r});
+    ++k;
+  }
   // Through the loader's own validation.
   std::ostringstream text;
   writeMap(m, text);

@@ -114,13 +114,14 @@ TEST(MeadowBuilder, ThousandRandomMapsHoldEveryInvariant) {
   const SplitMode splits[] = {SplitMode::kMost, SplitMode::kLeast, SplitMode::kFirst};
   const VictimMode victims[] = {VictimMode::kOpposite, VictimMode::kLeftmost, VictimMode::kRightmost};
   const CornerMode corners[] = {CornerMode::kArc, CornerMode::kExtend, CornerMode::kChop};
-  int built = 0, meadows = 0, bridges = 0, merged = 0;
+  int built = 0, meadows = 0, bridges = 0, merged = 0, zones = 0;
   for (uint32_t seed = 0; seed < 1000; ++seed) {
     RandomMapSpec spec;
     spec.kind = seed % 5 == 4 ? RandomMapSpec::Kind::kStructured : RandomMapSpec::Kind::kScatter;
     spec.star_border = seed % 3 == 1;
     spec.obstacles = 2 + static_cast<int>(seed % 29);
     spec.size = 30.0 + (seed % 7) * 20.0;
+    spec.terrain_regions = seed % 4 == 2 ? 1 + static_cast<int>(seed % 3) : 0;  // a quarter multi-terrain
     MapFile map = randomMap(seed, spec);
     // Whatever the order of the obstacles: shuffle them.
     std::mt19937 rng(seed);
@@ -135,10 +136,12 @@ TEST(MeadowBuilder, ThousandRandomMapsHoldEveryInvariant) {
     meadows += m.stats.meadows;
     bridges += m.stats.bridges;
     merged += m.stats.merged_into_border;
+    zones += static_cast<int>(m.transition_zones.size());
   }
   EXPECT_EQ(built, 1000);
   std::cout << "1000 random maps: " << meadows << " meadows, " << bridges << " obstacle links, " << merged
-            << " obstacles merged into the border\n";
+            << " obstacles merged into the border, " << zones << " transition zones\n";
+  EXPECT_GT(zones, 100);  // and multi-terrain maps
   EXPECT_GT(bridges, 1000);  // the maps really exercise attachment
   EXPECT_GT(merged, 100);    // and merging into the border
 }

@@ -1,0 +1,20 @@
+<!-- The AuRA nodes (everything but the simulator), for any robot (interfaces.md section 4).
+     Today: the cartographer (long-term memory). The planner, pilot, schema manager and
+     perception nodes join as their issues land. -->
+<launch>
+  <arg name="map" default="$(dirname)/../maps/umass_grc_outdoor.yaml"/>
+  <arg name="ns" default=""/>
+  <arg name="corner" default="arc"/>        <!-- arc | extend | chop (Fig. 17) -->
+  <arg name="split" default="most"/>        <!-- most | least | first (Fig. 20) -->
+  <arg name="victim" default="opposite"/>   <!-- opposite | leftmost | rightmost (Fig. 21) -->
+
+  <group ns="$(eval arg('ns') if arg('ns') else '/')">
+    <node pkg="aura_cartographer" type="cartographer" name="cartographer" output="screen" required="true">
+      <rosparam file="$(find aura_cartographer)/config/cartographer.yaml" command="load"/>
+      <param name="map" value="$(arg map)"/>
+      <param name="corner" value="$(arg corner)"/>
+      <param name="split" value="$(arg split)"/>
+      <param name="victim" value="$(arg victim)"/>
+    </node>
+  </group>
+</launch>

@@ -1,0 +1,11 @@
+# cartographer defaults. Lengths in metres; the text's values (feet) beside them.
+# Growth distance d = robot_radius + safety_margin (L1412); negative = the map file's values
+# (default 1.5 ft radius, L4359, and 0.5 ft margin).
+robot_radius: -1.0
+safety_margin: -1.0
+corner: arc              # arc (exact Minkowski arc, beyond the text) | extend | chop (Fig. 17, L1414)
+arc_tolerance: 0.01      # m: the arc's circumscribing segments stay within 1 cm of it
+split: most              # concave-vertex mode, the text's choice (L1474)
+victim: opposite         # split-partner mode, the text's choice (L1474)
+multi_terrain: true      # build each terrain region separately (Fig. 33)
+nearby_distance: 3.048   # m (10 ft): "other" meadows of the STM query (digest A25)
