@@ -21,4 +21,5 @@
   <depend>libpolyclipping-dev</depend>
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
 </package>

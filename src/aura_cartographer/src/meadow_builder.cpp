@@ -9,7 +9,6 @@
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/index/rtree.hpp>
-#include <boost/iterator/function_output_iterator.hpp>
 #include <polyclipping/clipper.hpp>
 
 #include <algorithm>
@@ -219,8 +218,17 @@ struct RVertex {
   int orig = -1;
   long seq = 0;  // position in the bridged ring: FIRST mode scans from the lowest
 };
+enum class EdgeKind : uint8_t { kWall, kObstacle, kSplit, kBridge };
+const char* kindName(EdgeKind k) {
+  switch (k) {
+    case EdgeKind::kWall: return "wall";
+    case EdgeKind::kObstacle: return "obstacle";
+    case EdgeKind::kSplit: return "split";
+    default: return "bridge";
+  }
+}
 struct REdge {
-  std::string kind;
+  EdgeKind kind = EdgeKind::kWall;
   int link = -1;
 };
 struct Region {
@@ -247,13 +255,12 @@ class EdgeIndex {
     if (len < eps_) return false;
     BBox box(BPoint(std::min(a.x(), b.x()) - eps_, std::min(a.y(), b.y()) - eps_),
              BPoint(std::max(a.x(), b.x()) + eps_, std::max(a.y(), b.y()) + eps_));
-    bool ok = true;
-    tree_.query(bgi::intersects(box), boost::make_function_output_iterator([&](const BoxValue& bv) {
-                  if (!ok) return;
-                  const auto& s = segs_[static_cast<size_t>(bv.second)];
-                  if (blocks(a, b, d, len, s.first, s.second)) ok = false;
-                }));
-    return ok;
+    // Stop at the first edge in the way.
+    for (auto it = tree_.qbegin(bgi::intersects(box)); it != tree_.qend(); ++it) {
+      const auto& s = segs_[static_cast<size_t>(it->second)];
+      if (blocks(a, b, d, len, s.first, s.second)) return false;
+    }
+    return true;
   }
 
  private:
@@ -342,7 +349,7 @@ struct Decomposer {
           os.precision(12);
           for (size_t i = 0; i < n; ++i)
             os << "\n  " << i << " (" << r.v[i].p.x() << ", " << r.v[i].p.y() << ") theta " << theta[i] * 180 / kPi
-               << " edge " << r.e[i].kind;
+               << " edge " << kindName(r.e[i].kind);
         }
         throw BuildError(os.str());
       }
@@ -411,13 +418,13 @@ struct Decomposer {
       r1.e.push_back(r.e[i]);
     }
     r1.v.push_back(r.v[b]);
-    r1.e.push_back({"split", link});
+    r1.e.push_back({EdgeKind::kSplit, link});
     for (size_t i = b; i != a; i = (i + 1) % n) {
       r2.v.push_back(r.v[i]);
       r2.e.push_back(r.e[i]);
     }
     r2.v.push_back(r.v[a]);
-    r2.e.push_back({"split", link});
+    r2.e.push_back({EdgeKind::kSplit, link});
     for (Region* child : {&r1, &r2}) {
       // Children keep the parent's order, starting from the lowest surviving index (A5).
       size_t lo = 0;
@@ -446,110 +453,204 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   region.v = outer.v;
   region.e = outer.e;
   if (holes.empty()) return region;
+  const size_t H = holes.size();
+  // Rings: 0 is the region's border, 1..H the holes. Prim's order from the border: each step
+  // ties the unattached hole with the shortest clear link to what is attached so far. Link
+  // lengths are computed between a hole and its nearest rings (by bounding box) and the
+  // border, so each step costs a few nearest-vertex queries, not a scan of the map.
+  std::vector<const Ring*> ring(H + 1);
+  ring[0] = &outer;
+  for (size_t h = 0; h < H; ++h) ring[h + 1] = &holes[h];
+  std::vector<bgi::rtree<PointValue, bgi::quadratic<16>>> vtree(H + 1);
+  std::vector<BBox> rbox(H + 1);
+  for (size_t g = 0; g <= H; ++g) {
+    for (size_t k = 0; k < ring[g]->v.size(); ++k)
+      vtree[g].insert({BPoint(ring[g]->v[k].p.x(), ring[g]->v[k].p.y()), static_cast<int>(k)});
+    const auto bb = vtree[g].bounds();
+    rbox[g] = BBox(BPoint(bg::get<bg::min_corner, 0>(bb), bg::get<bg::min_corner, 1>(bb)),
+                   BPoint(bg::get<bg::max_corner, 0>(bb), bg::get<bg::max_corner, 1>(bb)));
+  }
+  bgi::rtree<BoxValue, bgi::quadratic<16>> hole_boxes;
+  for (size_t h = 1; h <= H; ++h) hole_boxes.insert({rbox[h], static_cast<int>(h)});
+  constexpr unsigned kNeighbours = 8;
+  std::vector<std::vector<size_t>> near(H + 1);  // symmetric candidate graph
+  for (size_t h = 1; h <= H; ++h) {
+    std::vector<BoxValue> nn;
+    hole_boxes.query(bgi::nearest(rbox[h], kNeighbours + 1), std::back_inserter(nn));
+    for (const BoxValue& bv : nn) {
+      const size_t g = static_cast<size_t>(bv.second);
+      if (g == h) continue;
+      near[h].push_back(g);
+      near[g].push_back(h);
+    }
+  }
+  for (auto& v : near) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
 
-  // Region vertices searchable by position; each entry names an occurrence in region.v by a
-  // stable id (occurrence ids survive insertions through `where`).
-  bgi::rtree<PointValue, bgi::quadratic<16>> points;
-  std::vector<size_t> where;  // occurrence id -> index in region.v (rebuilt after each splice)
-  std::vector<int> occ_of;    // index in region.v -> occurrence id
+  // Where each attached ring vertex sits in region.v (all its occurrences: a link endpoint
+  // occurs twice). Occurrence ids are stable; `where` maps them to positions.
+  std::vector<std::vector<std::vector<int>>> occ(H + 1);
+  std::vector<size_t> where;
+  std::vector<int> occ_of;
+  occ[0].resize(outer.v.size());
+  std::vector<std::pair<size_t, size_t>> owner;  // occurrence id -> (ring, vertex)
+  for (size_t i = 0; i < region.v.size(); ++i) {
+    occ[0][i].push_back(static_cast<int>(i));
+    owner.push_back({0, i});
+    occ_of.push_back(static_cast<int>(i));
+  }
   auto reindex = [&]() {
     where.assign(occ_of.size(), 0);
     for (size_t i = 0; i < occ_of.size(); ++i) where[static_cast<size_t>(occ_of[i])] = i;
   };
-  for (size_t i = 0; i < region.v.size(); ++i) {
-    occ_of.push_back(static_cast<int>(i));
-    points.insert({BPoint(region.v[i].p.x(), region.v[i].p.y()), static_cast<int>(i)});
-  }
   reindex();
-  int version = 0;
+  std::vector<bool> attached(H + 1, false);
+  attached[0] = true;
 
-  struct Best {
+  struct Link {
     double dist = std::numeric_limits<double>::infinity();
     size_t hole_vertex = 0;
-    int occ = -1;
-    int version = -1;
+    int occ = -1;  // region occurrence
   };
-  auto findBest = [&](size_t h) {
-    Best best;
-    best.version = version;
-    const Ring& hole = holes[h];
-    for (size_t k = 0; k < hole.v.size(); ++k) {
+  // The shortest clear link from hole h to attached ring g.
+  auto linkTo = [&](size_t h, size_t g) {
+    Link best;
+    const Ring& hole = *ring[h];
+    // Hole vertices nearest the target's box first, so that a short link found early prunes
+    // the rest.
+    std::vector<std::pair<double, size_t>> order;
+    for (size_t k = 0; k < hole.v.size(); ++k)
+      order.push_back({bg::distance(BPoint(hole.v[k].p.x(), hole.v[k].p.y()), rbox[g]), k});
+    std::sort(order.begin(), order.end());
+    for (const auto& [box_dist, k] : order) {
+      if (box_dist >= best.dist) break;
       const Vec2& q = hole.v[k].p;
-      // Candidates nearest first; the first clear one is this vertex's answer.
-      for (auto it = points.qbegin(bgi::nearest(BPoint(q.x(), q.y()), static_cast<unsigned>(points.size())));
-           it != points.qend(); ++it) {
-        const Vec2 r(bg::get<0>(it->first), bg::get<1>(it->first));
-        const double dist = (r - q).norm();
-        if (dist >= best.dist) break;
-        if (dist < eps) continue;
-        const size_t ri = where[static_cast<size_t>(it->second)];
-        if (!inWedge(region.v, ri, q - r, 1e-9)) {
-          // A bridge endpoint occurs twice: the other occurrence may face q.
-          continue;
+      const unsigned total = static_cast<unsigned>(vtree[g].size());
+      for (unsigned want = std::min(16u, total);; want = std::min(total, want * 8)) {
+        unsigned seen = 0;
+        bool done = false;
+        for (auto it = vtree[g].qbegin(bgi::nearest(BPoint(q.x(), q.y()), want)); it != vtree[g].qend(); ++it) {
+          ++seen;
+          const Vec2 r(bg::get<0>(it->first), bg::get<1>(it->first));
+          const double dist = (r - q).norm();
+          if (dist >= best.dist) {
+            done = true;
+            break;
+          }
+          if (dist < eps || !inWedge(hole.v, k, r - q, 1e-9)) continue;
+          for (int o : occ[g][static_cast<size_t>(it->second)]) {
+            const size_t ri = where[static_cast<size_t>(o)];
+            if (!inWedge(region.v, ri, q - r, 1e-9)) continue;
+            if (!edges.clear(r, q)) break;
+            best = {dist, k, o};
+            done = true;
+            break;
+          }
+          if (done) break;
         }
-        if (!inWedge(hole.v, k, r - q, 1e-9)) continue;
-        if (!edges.clear(r, q)) continue;
-        best.dist = dist;
-        best.hole_vertex = k;
-        best.occ = it->second;
-        break;
+        if (done || seen < want || want == total) break;
       }
     }
     return best;
   };
-
+  std::vector<Link> best(H + 1);
   using Entry = std::pair<double, size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  std::vector<Best> best(holes.size());
-  std::vector<bool> attached(holes.size(), false);
-  for (size_t h = 0; h < holes.size(); ++h) {
-    best[h] = findBest(h);
-    queue.push({best[h].dist, h});
+  auto refresh = [&](size_t h) {  // from every attached candidate ring and the border
+    Link b = linkTo(h, 0);
+    for (size_t g : near[h])
+      if (attached[g]) {
+        const Link c = linkTo(h, g);
+        if (c.dist < b.dist) b = c;
+      }
+    best[h] = b;
+    queue.push({b.dist, h});
+  };
+  // The link to the border is measured only when its lower bound (the hole's distance to the
+  // border's edges, seen or not) comes up in the queue: most holes attach to nearer holes.
+  std::vector<bool> measured(H + 1, false);
+  for (size_t h = 1; h <= H; ++h) {
+    double lb = std::numeric_limits<double>::infinity();
+    for (const RVertex& x : ring[h]->v)
+      for (size_t i = 0; i < outer.v.size(); ++i) {
+        const Vec2 &a = outer.v[i].p, &b = outer.v[(i + 1) % outer.v.size()].p;
+        const Vec2 dd = b - a;
+        const double t = std::clamp((x.p - a).dot(dd) / std::max(dd.squaredNorm(), 1e-300), 0.0, 1.0);
+        lb = std::min(lb, (a + t * dd - x.p).norm());
+      }
+    best[h].dist = lb;
+    queue.push({lb, h});
   }
-  size_t left = holes.size();
+  size_t left = H;
   while (left > 0) {
     if (queue.empty()) throw BuildError("an obstacle cannot be tied to the border by a clear link");
     const auto [dist, h] = queue.top();
     queue.pop();
     if (attached[h] || dist != best[h].dist) continue;
-    if (best[h].version != version) {
-      // The region grew since: a nearer vertex may exist, or the old link may be blocked.
-      best[h] = findBest(h);
-      queue.push({best[h].dist, h});
+    if (!measured[h]) {
+      measured[h] = true;
+      const Link lb = best[h];
+      refresh(h);
+      if (best[h].occ < 0 && lb.occ >= 0) best[h] = lb;  // keep a neighbour's link found meanwhile
       continue;
     }
-    if (!std::isfinite(dist)) throw BuildError("an obstacle cannot be tied to the border by a clear link");
-    const Ring& hole = holes[h];
+    if (!std::isfinite(dist)) {
+      // None of its near rings nor the border sees it: try every attached ring.
+      Link b;
+      for (size_t g = 0; g <= H; ++g)
+        if (attached[g]) {
+          const Link c = linkTo(h, g);
+          if (c.dist < b.dist) b = c;
+        }
+      if (!std::isfinite(b.dist)) throw BuildError("an obstacle cannot be tied to the border by a clear link");
+      best[h] = b;
+      queue.push({b.dist, h});
+      continue;
+    }
+    const Ring& hole = *ring[h];
     const size_t ri = where[static_cast<size_t>(best[h].occ)];
     const size_t k = best[h].hole_vertex;
-    const int link = next_link++;
     const Vec2 r = region.v[ri].p, q = hole.v[k].p;
+    // An earlier link may have come between since this one was measured.
+    if (!edges.clear(r, q) || !inWedge(region.v, ri, q - r, 1e-9)) {
+      refresh(h);
+      continue;
+    }
+    const int link = next_link++;
     edges.add(r, q);
     // Splice: ... r -> [q, hole..., q] -> r' -> (what followed r) ...
     std::vector<RVertex> nv;
     std::vector<REdge> ne;
     std::vector<int> nocc;
-    const int base_occ = static_cast<int>(occ_of.size()) + 0;
-    int fresh = base_occ;
+    int fresh = static_cast<int>(occ_of.size());
     for (size_t i = 0; i <= ri; ++i) {
       nv.push_back(region.v[i]);
       ne.push_back(region.e[i]);
       nocc.push_back(occ_of[i]);
     }
-    ne.back() = {"bridge", link};
+    ne.back() = {EdgeKind::kBridge, link};
     const size_t m = hole.v.size();
-    std::vector<int> hole_occ;
+    occ[h].assign(m, {});
     for (size_t j = 0; j <= m; ++j) {
       const size_t hi = (k + j) % m;
       nv.push_back(hole.v[hi]);
-      ne.push_back(j == m ? REdge{"bridge", link} : hole.e[hi]);
+      ne.push_back(j == m ? REdge{EdgeKind::kBridge, link} : hole.e[hi]);
       nocc.push_back(fresh);
-      hole_occ.push_back(fresh++);
+      owner.push_back({h, hi});
+      occ[h][hi].push_back(fresh++);
     }
     nv.push_back(region.v[ri]);  // r again
     ne.push_back(region.e[ri]);
-    nocc.push_back(fresh++);
-    const int r_again = nocc.back();
+    nocc.push_back(fresh);
+    // The ring vertex at r gains its second occurrence.
+    {
+      const auto [og, ov] = owner[static_cast<size_t>(best[h].occ)];
+      occ[og][ov].push_back(fresh);
+      owner.push_back({og, ov});
+    }
+    ++fresh;
     for (size_t i = ri + 1; i < region.v.size(); ++i) {
       nv.push_back(region.v[i]);
       ne.push_back(region.e[i]);
@@ -559,15 +660,23 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
     region.e.swap(ne);
     occ_of.swap(nocc);
     reindex();
-    for (size_t j = 0; j <= m; ++j) {
-      const Vec2& hp = hole.v[(k + j) % m].p;
-      points.insert({BPoint(hp.x(), hp.y()), hole_occ[j]});
-    }
-    points.insert({BPoint(r.x(), r.y()), r_again});
     attached[h] = true;
     --left;
-    ++version;
     ++stats.bridges;
+    // Its unattached neighbours may now have a shorter link (to it); a link the new one
+    // crosses is found stale when popped.
+    for (size_t g : near[h]) {
+      if (attached[g]) continue;
+      const Link c = linkTo(g, h);
+      if (c.occ >= 0 && (c.dist < best[g].dist || !measured[g])) {
+        // A real link below the border's lower bound: the border need not be measured.
+        if (!measured[g] && c.dist <= best[g].dist) measured[g] = true;
+        if (c.dist < best[g].dist || best[g].occ < 0) {
+          best[g] = c;
+          queue.push({c.dist, g});
+        }
+      }
+    }
   }
   // The ring order of the bridged region, for FIRST mode.
   for (size_t i = 0; i < region.v.size(); ++i) region.v[i].seq = static_cast<long>(i);
@@ -847,7 +956,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   // Rings as the Boolean operations left them, cleaned of their rounding debris: vertices
   // closer than `dup` merged, needle spikes (the ring doubling back on itself) removed.
   const double dup = 1e-7 * scale;
-  auto makeRing = [&](const Polygon& pts, const std::string& kind) {
+  auto makeRing = [&](const Polygon& pts, EdgeKind kind) {
     std::vector<Vec2> q = pts;
     bool changed = true;
     while (changed && q.size() >= 3) {
@@ -880,7 +989,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   double free_area = 0.0;
   t0 = Clock::now();
   for (size_t ci = 0; ci < comps.size(); ++ci) {
-    Ring outer = makeRing(comps[ci].outer, "wall");
+    Ring outer = makeRing(comps[ci].outer, EdgeKind::kWall);
     std::vector<Ring> holes;
     auto ringPoly = [](const Ring& r) {
       Polygon p;
@@ -890,7 +999,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     std::vector<Polygon> fs{ringPoly(outer)};
     double a = geom::signedArea(fs.front());
     for (const Polygon& inner : comps[ci].holes) {
-      Ring h = makeRing(inner, "obstacle");
+      Ring h = makeRing(inner, EdgeKind::kObstacle);
       if (h.v.size() < 3) continue;
       fs.push_back(ringPoly(h));
       a += geom::signedArea(fs.back());
@@ -990,7 +1099,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     for (size_t k = 0; k < pieces[pi].e.size(); ++k) {
       const REdge& e = pieces[pi].e[k];
       BuiltEdge be;
-      be.kind = e.kind;
+      be.kind = kindName(e.kind);
       be.link_id = e.link;
       be.passable = e.link >= 0;
       if (e.link >= 0) {

@@ -95,7 +95,7 @@ MapFile randomMap(uint32_t seed, const RandomMapSpec& spec) {
       }
   } else {
     while (static_cast<int>(placed.size()) < spec.obstacles && attempts++ < spec.obstacles * 40) {
-      const double kind = u(rng);
+      const double kind = spec.convex_only ? 0.0 : u(rng);
       const Vec2 c = randomPoint();
       const double r = (0.3 + 4.0 * u(rng) * u(rng)) * std::max(1.0, S / 100.0);
       Polygon p;

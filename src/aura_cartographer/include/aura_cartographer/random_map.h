@@ -20,6 +20,7 @@ struct RandomMapSpec {
   bool star_border = false;    // a star-shaped many-vertex border instead of a rectangle
   bool degenerate = true;      // collinear vertices, touching obstacles, obstacles touching the border
   int max_obstacle_vertices = 12;
+  bool convex_only = false;    // only convex obstacles (MissionLab's benchmark case)
   int terrain_regions = 0;     // rectangular regions of other terrains, some sharing borders
 };
 

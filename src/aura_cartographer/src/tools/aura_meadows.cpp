@@ -8,6 +8,7 @@
 #include "aura_cartographer/map_file.h"
 #include "aura_cartographer/meadow_builder.h"
 #include "aura_cartographer/meadow_check.h"
+#include "aura_cartographer/random_map.h"
 
 #include <algorithm>
 #include <cmath>
@@ -148,8 +149,10 @@ int main(int argc, char** argv) {
   if (args.empty()) return usage("a map file is required");
   std::string map_path, json_out;
   BuildParams p;
-  bool check = false, all_modes = false;
+  bool check = false, all_modes = false, random = false;
   int repeat = 1;
+  uint32_t seed = 0;
+  RandomMapSpec spec;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const std::string& name) -> std::string {
@@ -185,6 +188,20 @@ int main(int argc, char** argv) {
         all_modes = true;
       } else if (a == "--json") {
         json_out = value(a);
+      } else if (a == "--random") {  // for benchmarks: a seeded random map instead of a file
+        random = true;
+        seed = static_cast<uint32_t>(std::stoul(value(a)));
+      } else if (a == "--obstacles") {
+        spec.obstacles = std::stoi(value(a));
+      } else if (a == "--size") {
+        spec.size = std::stod(value(a));
+      } else if (a == "--structured") {
+        spec.kind = RandomMapSpec::Kind::kStructured;
+      } else if (a == "--convex-only") {
+        spec.convex_only = true;
+        spec.degenerate = false;
+      } else if (a == "--max-obstacle-vertices") {
+        spec.max_obstacle_vertices = std::stoi(value(a));
       } else if (a == "--repeat") {
         repeat = std::max(1, std::stoi(value(a)));
       } else if (!a.empty() && a[0] == '-') {
@@ -198,10 +215,10 @@ int main(int argc, char** argv) {
       return usage(e.what());
     }
   }
-  if (map_path.empty()) return usage("a map file is required");
+  if (map_path.empty() && !random) return usage("a map file is required");
   MapFile map;
   try {
-    map = loadMap(map_path);
+    map = random ? randomMap(seed, spec) : loadMap(map_path);
   } catch (const MapError& e) {
     std::cerr << e.what() << "\n";
     return 1;
