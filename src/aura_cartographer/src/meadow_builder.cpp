@@ -569,17 +569,16 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
     queue.push({b.dist, h});
   };
   // The link to the border is measured only when its lower bound (the hole's distance to the
-  // border's edges, seen or not) comes up in the queue: most holes attach to nearer holes.
+  // nearest border vertex, seen or not: links join vertices) comes up in the queue; most
+  // holes attach to nearer holes first.
   std::vector<bool> measured(H + 1, false);
   for (size_t h = 1; h <= H; ++h) {
     double lb = std::numeric_limits<double>::infinity();
-    for (const RVertex& x : ring[h]->v)
-      for (size_t i = 0; i < outer.v.size(); ++i) {
-        const Vec2 &a = outer.v[i].p, &b = outer.v[(i + 1) % outer.v.size()].p;
-        const Vec2 dd = b - a;
-        const double t = std::clamp((x.p - a).dot(dd) / std::max(dd.squaredNorm(), 1e-300), 0.0, 1.0);
-        lb = std::min(lb, (a + t * dd - x.p).norm());
-      }
+    for (const RVertex& x : ring[h]->v) {
+      std::vector<PointValue> nn;
+      vtree[0].query(bgi::nearest(BPoint(x.p.x(), x.p.y()), 1), std::back_inserter(nn));
+      if (!nn.empty()) lb = std::min(lb, bg::distance(nn.front().first, BPoint(x.p.x(), x.p.y())));
+    }
     best[h].dist = lb;
     queue.push({lb, h});
   }
