@@ -45,6 +45,10 @@ add_executable(aura_meadows src/tools/aura_meadows.cpp)
 target_link_libraries(aura_meadows aura_ltm)
 target_compile_options(aura_meadows PRIVATE ${AURA_WARNINGS})
 
+add_executable(aura_map_edit src/tools/aura_map_edit.cpp)
+target_link_libraries(aura_map_edit aura_ltm)
+target_compile_options(aura_map_edit PRIVATE ${AURA_WARNINGS})
+
 # The cartographer node: a thin wrapper that serves the library's meadow map on ROS.
 add_executable(cartographer src/nodes/cartographer_node.cpp)
 target_include_directories(cartographer PRIVATE ${catkin_INCLUDE_DIRS})
@@ -52,7 +56,7 @@ target_link_libraries(cartographer aura_ltm ${catkin_LIBRARIES})
 add_dependencies(cartographer ${catkin_EXPORTED_TARGETS})
 target_compile_options(cartographer PRIVATE ${AURA_WARNINGS})
 
-install(TARGETS aura_ltm aura_map_tool aura_meadows cartographer
+install(TARGETS aura_ltm aura_map_tool aura_meadows aura_map_edit cartographer
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -69,6 +73,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_options(test_${t} PRIVATE ${AURA_WARNINGS})
   endforeach()
   catkin_add_nosetests(test/test_map_tool.py DEPENDENCIES aura_map_tool)
+  catkin_add_nosetests(test/test_map_edit.py DEPENDENCIES aura_map_edit aura_meadows)
   find_package(rostest REQUIRED)
   add_rostest(test/cartographer.test DEPENDENCIES cartographer)
 endif()
