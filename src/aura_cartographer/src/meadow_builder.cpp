@@ -21,6 +21,7 @@
 #include <map>
 #include <numeric>
 #include <queue>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -1369,6 +1370,23 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     }
   }
   out.stats.meadows = static_cast<int>(out.meadows.size());
+  // Connected pieces of the meadow graph (transition zones join the terrains).
+  {
+    std::vector<int> parent(out.meadows.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    std::function<int(int)> root = [&](int x) {
+      return parent[static_cast<size_t>(x)] == x ? x : parent[static_cast<size_t>(x)] = root(parent[static_cast<size_t>(x)]);
+    };
+    for (const BuiltMeadow& md : out.meadows)
+      for (const BuiltEdge& e : md.edges)
+        if (e.passable && e.neighbor >= 0) parent[static_cast<size_t>(root(md.id))] = root(e.neighbor);
+    std::set<int> roots;
+    for (const BuiltMeadow& md : out.meadows) roots.insert(root(md.id));
+    out.stats.components = static_cast<int>(roots.size());
+    for (BuiltMeadow& md : out.meadows) md.component = root(md.id);
+    std::map<int, int> renumber;
+    for (BuiltMeadow& md : out.meadows) md.component = renumber.emplace(md.component, static_cast<int>(renumber.size())).first->second;
+  }
   out.stats.ms_total = msSince(t_start);
   return out;
 }

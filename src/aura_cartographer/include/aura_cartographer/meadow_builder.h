@@ -68,7 +68,7 @@ struct BuiltMeadow {
   double unmodeled_obstacle_density = 0.0;  // per m^2; the map format has no figure yet: 0
   bool transition_zone = false;
   std::vector<int> visible_landmarks;
-  int component = 0;  // connected piece of free space it belongs to
+  int component = 0;  // connected piece of the meadow graph it belongs to
 };
 
 struct BuiltTransitionZone {
@@ -83,7 +83,7 @@ struct BuiltTransitionZone {
 struct BuildStats {
   int originals = 0;          // original vertices
   int cspace_vertices = 0;    // vertices of the free configuration space before bridging
-  int components = 0;         // connected pieces of free space
+  int components = 0;         // connected pieces of the meadow graph (transition zones join terrains)
   int merged_into_border = 0; // obstacles whose grown shape reached the shrunken border
   int bridges = 0;            // obstacle attachments (each two coincident passable links)
   int splits = 0;
