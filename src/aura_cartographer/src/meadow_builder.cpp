@@ -389,12 +389,18 @@ struct Decomposer {
       }
       cands.push_back({key, phi, i, wedge});
     }
-    std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
-      return a.key != b.key ? a.key < b.key : a.i < b.i;
-    });
+    // Best key first, lazily: the first or second candidate is usually clear, so a heap
+    // (linear to build) beats sorting them all.
+    auto worse = [](const Cand& a, const Cand& b) { return a.key != b.key ? a.key > b.key : a.i > b.i; };
     for (int pass = p.resolving_wedge ? 0 : 1; pass < 2; ++pass) {
-      for (const Cand& k : cands) {
-        if (pass == 0 && !k.wedge) continue;
+      std::vector<Cand> heap;
+      for (const Cand& k : cands)
+        if (pass == 1 || k.wedge) heap.push_back(k);
+      std::make_heap(heap.begin(), heap.end(), worse);
+      while (!heap.empty()) {
+        std::pop_heap(heap.begin(), heap.end(), worse);
+        const Cand k = heap.back();
+        heap.pop_back();
         if (clear(r, ci, k.i)) return static_cast<long>(k.i);
       }
     }
@@ -933,14 +939,24 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     }
   }
   // Which obstacles merged into the border: those not inside a hole of the free space.
-  for (const Obstacle& o : map.obstacles) {
-    bool tied = false;
-    for (const Component& c : comps) {
-      for (const Polygon& h : c.holes)
-        if (geom::strictlyInside(o.polygon.front(), h)) tied = true;
-      if (tied) break;
+  {
+    std::vector<const Polygon*> holes_all;
+    bgi::rtree<BoxValue, bgi::quadratic<16>> hole_index;
+    for (const Component& c : comps)
+      for (const Polygon& h : c.holes) {
+        const geom::Box b = geom::boundingBox(h);
+        hole_index.insert({BBox(BPoint(b.min.x(), b.min.y()), BPoint(b.max.x(), b.max.y())), static_cast<int>(holes_all.size())});
+        holes_all.push_back(&h);
+      }
+    for (const Obstacle& o : map.obstacles) {
+      const Vec2& v = o.polygon.front();
+      std::vector<BoxValue> hits;
+      hole_index.query(bgi::contains(BPoint(v.x(), v.y())), std::back_inserter(hits));
+      bool tied = false;
+      for (const BoxValue& hv : hits)
+        if (geom::strictlyInside(v, *holes_all[static_cast<size_t>(hv.second)])) tied = true;
+      if (!tied) ++out.stats.merged_into_border;
     }
-    if (!tied) ++out.stats.merged_into_border;
   }
   out.stats.ms_cspace = msSince(t0);
   if (comps.empty()) throw fail("no free space is left once the border is shrunk and the obstacles grown by " + std::to_string(d) + " m");
