@@ -1,14 +1,7 @@
 #include "aura_cartographer/meadow_builder.h"
 
-// GCC 12 reports false -Wmaybe-uninitialized warnings deep inside Boost.Geometry (1.74).
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "boost_geometry.h"
 
-#include <boost/geometry.hpp>
-#include <boost/geometry/geometries/box.hpp>
-#include <boost/geometry/geometries/multi_polygon.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/polygon.hpp>
-#include <boost/geometry/index/rtree.hpp>
 #include <polyclipping/clipper.hpp>
 
 #include <algorithm>
@@ -28,16 +21,9 @@
 namespace aura {
 namespace ltm {
 
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
+using namespace bgeo;
 using geom::Polygon;
 using geom::Vec2;
-using BPoint = bg::model::d2::point_xy<double>;
-using BPolygon = bg::model::polygon<BPoint, false /*ccw*/, false /*open*/>;
-using BMulti = bg::model::multi_polygon<BPolygon>;
-using BBox = bg::model::box<BPoint>;
-using BoxValue = std::pair<BBox, int>;
-using PointValue = std::pair<BPoint, int>;
 
 namespace {
 
@@ -57,12 +43,6 @@ double ccwAngle(const Vec2& a, const Vec2& b) {
 }
 Vec2 leftNormal(const Vec2& d) { return Vec2(-d.y(), d.x()).normalized(); }
 
-BPolygon toBoost(const Polygon& p) {
-  BPolygon out;
-  for (const Vec2& v : geom::counterClockwise(p)) out.outer().emplace_back(v.x(), v.y());
-  bg::correct(out);
-  return out;
-}
 Polygon ringOf(const std::vector<BPoint>& r) {
   Polygon out;
   for (const BPoint& q : r) out.emplace_back(q.x(), q.y());

@@ -1,13 +1,6 @@
 #include "aura_cartographer/meadow_check.h"
 
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-
-#include <boost/geometry.hpp>
-#include <boost/geometry/geometries/box.hpp>
-#include <boost/geometry/geometries/linestring.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/polygon.hpp>
-#include <boost/geometry/index/rtree.hpp>
+#include "boost_geometry.h"
 
 #include <cmath>
 #include <sstream>
@@ -15,29 +8,11 @@
 namespace aura {
 namespace ltm {
 
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
+using namespace bgeo;
 using geom::Polygon;
 using geom::Vec2;
-using BPoint = bg::model::d2::point_xy<double>;
-using BPolygon = bg::model::polygon<BPoint, false, false>;
-using BLine = bg::model::linestring<BPoint>;
-using BBox = bg::model::box<BPoint>;
-using BoxValue = std::pair<BBox, int>;
 
 namespace {
-BPolygon toBoost(const Polygon& p) {
-  BPolygon out;
-  for (const Vec2& v : geom::counterClockwise(p)) out.outer().emplace_back(v.x(), v.y());
-  bg::correct(out);
-  return out;
-}
-BLine ringLine(const Polygon& p) {
-  BLine l;
-  for (const Vec2& v : p) l.emplace_back(v.x(), v.y());
-  if (!p.empty()) l.emplace_back(p.front().x(), p.front().y());
-  return l;
-}
 BBox boxOf(const Polygon& p, double grow) {
   const geom::Box b = geom::boundingBox(p);
   return BBox(BPoint(b.min.x() - grow, b.min.y() - grow), BPoint(b.max.x() + grow, b.max.y() + grow));
