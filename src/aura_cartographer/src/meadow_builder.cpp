@@ -236,8 +236,12 @@ class EdgeIndex {
     if (len < eps_) return false;
     BBox box(BPoint(std::min(a.x(), b.x()) - eps_, std::min(a.y(), b.y()) - eps_),
              BPoint(std::max(a.x(), b.x()) + eps_, std::max(a.y(), b.y()) + eps_));
-    // Stop at the first edge in the way.
-    for (auto it = tree_.qbegin(bgi::intersects(box)); it != tree_.qend(); ++it) {
+    // Stop at the first edge in the way. Only edges whose boxes the segment itself meets
+    // (slightly widened) are candidates: a long diagonal's bounding box holds far more.
+    (void)box;
+    const Vec2 ext = d / len * eps_;
+    const bg::model::segment<BPoint> seg(BPoint(a.x() - ext.x(), a.y() - ext.y()), BPoint(b.x() + ext.x(), b.y() + ext.y()));
+    for (auto it = tree_.qbegin(bgi::intersects(seg)); it != tree_.qend(); ++it) {
       const auto& s = segs_[static_cast<size_t>(it->second)];
       if (blocks(a, b, d, len, s.first, s.second)) return false;
     }
