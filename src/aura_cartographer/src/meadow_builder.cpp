@@ -42,6 +42,13 @@ double ccwAngle(const Vec2& a, const Vec2& b) {
   return t;
 }
 Vec2 leftNormal(const Vec2& d) { return Vec2(-d.y(), d.x()).normalized(); }
+// A monotone stand-in for atan2(y, x) on (-2, 2] (the "diamond angle"): same order, same sign.
+double pseudoAngle(double x, double y) {
+  const double s = std::fabs(x) + std::fabs(y);
+  if (s == 0) return 0.0;
+  double a = y >= 0 ? (x >= 0 ? y / s : 1 - x / s) : (x < 0 ? 2 - y / s : 3 + x / s);
+  return a > 2 ? a - 4 : a;
+}
 
 Polygon ringOf(const std::vector<BPoint>& r) {
   Polygon out;
@@ -306,8 +313,14 @@ struct Decomposer {
       Region r = std::move(stack.back());
       stack.pop_back();
       const size_t n = r.v.size();
-      std::vector<double> theta(n);
-      for (size_t i = 0; i < n; ++i) theta[i] = interiorAngle(r.v, i);
+      // Interior angles, computed only where the turn is to the right (a reflex vertex); a
+      // convex or straight vertex gets pi.
+      std::vector<double> theta(n, kPi);
+      for (size_t i = 0; i < n; ++i) {
+        const Vec2 &x = r.v[(i + n - 1) % n].p, &y = r.v[i].p, &z = r.v[(i + 1) % n].p;
+        const double o = orient(x, y, z);
+        if (o < 0 || (o == 0 && (y - x).dot(z - y) < 0)) theta[i] = interiorAngle(r.v, i);
+      }
       // Concave (reflex) vertex by mode (A5).
       long c = -1;
       for (size_t i = 0; i < n; ++i) {
@@ -348,6 +361,8 @@ struct Decomposer {
     const size_t n = r.v.size();
     const Vec2& c = r.v[ci].p;
     const Vec2 out = r.v[(ci + 1) % n].p - c;
+    const Vec2 in = r.v[(ci + n - 1) % n].p - c;
+    const double out_n = out.norm(), in_n = in.norm();
     // Bisector of the reflex interior angle, into the region.
     const double a_out = std::atan2(out.y(), out.x());
     const Vec2 u(std::cos(a_out + theta_c / 2), std::sin(a_out + theta_c / 2));
@@ -362,9 +377,12 @@ struct Decomposer {
       if (i == ci || i == (ci + 1) % n || i == (ci + n - 1) % n) continue;
       const Vec2 d = r.v[i].p - c;
       if (d.squaredNorm() < 1e-18) continue;
-      const double phi = std::atan2(cross(u, d), u.dot(d));  // + to the left
-      const double from_out = ccwAngle(out, d);
-      const bool wedge = from_out >= theta_c - kPi - 1e-9 && from_out <= kPi + 1e-9;
+      // Signed angle from the bisector (+ to the left) as a pseudo-angle: monotone in the
+      // angle, odd, no atan2 (this runs for every vertex of every region split).
+      const double phi = pseudoAngle(u.dot(d), cross(u, d));
+      // The resolving wedge: both new angles at c at most 180 degrees.
+      const double dn = d.norm();
+      const bool wedge = cross(out, d) >= -1e-9 * out_n * dn && cross(d, in) >= -1e-9 * in_n * dn;
       double key;
       switch (p.victim) {
         case VictimMode::kOpposite: key = std::fabs(phi) + (phi < 0 ? 0.0 : 1e-12); break;
