@@ -1,9 +1,14 @@
 // The ODE world: walls stop the robot, contacts are reported once, rays measure the geometry.
 #include "aura_drv_sim/drv_world.h"
+#include "aura_drv_sim/drive_model.h"
+
+#include <aura_cartographer/terrain.h>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 using namespace aura;
@@ -105,4 +110,54 @@ TEST(DrvWorld, MovingObstaclesWalkTheirWaypoints) {
   EXPECT_NEAR(world.movingObstaclePositions()[0].x(), 4.0, 1e-6);
   for (int i = 0; i < 2000; ++i) world.step(0.002);  // 4 more s: to (6, 9) and back 2 m
   EXPECT_NEAR(world.movingObstaclePositions()[0].x(), 4.0, 1e-6);
+}
+
+// Table 3 through the physics: the drive, the error model and the ODE body stepped exactly as
+// drv_sim steps them (physics step 2 ms), 10 ft moves on concrete and on grass. The body's true
+// travel falls short of the encoders' by the terrain's mean translational error (plus its
+// inertial loss), as in the kinematic test, now with ODE integrating the body: mean within 10%,
+// spread within 30% (80 seeded runs per terrain).
+TEST(DrvWorld, Table3LossesSurviveThePhysics) {
+  const double ft = 0.3048, dt = 0.002;
+  for (const std::string terrain : {"concrete", "grass"}) {
+    const auto stats = *ltm::table3Stats(terrain);
+    std::vector<double> loss;
+    for (std::uint32_t seed = 1; seed <= 80; ++seed) {
+      ltm::WorldFile w = room();
+      w.unmodeled_obstacles.clear();
+      w.moving_obstacles.clear();
+      w.map.default_terrain = terrain;
+      w.robot_start = {2.0, 5.0, 0.0};
+      DrvWorld world(w, drvModel());
+      SynchroDrive drive;
+      OdometryErrorModel error(seed * 2654435761u + 17u);
+      EncoderIntegrator enc;
+      const Pose2D start = world.robotPose();
+      double travelled = 0.0;
+      for (int k = 0; k < 20000; ++k) {
+        const double left = 10 * ft - travelled;
+        drive.command(left > 0 ? std::min(0.3, std::sqrt(2 * 0.5 * left)) : 0.0, 0.0);
+        drive.step(dt);
+        const BodyTwist b = error.apply(drive.v(), drive.w(), dt, &stats, terrain);
+        world.setBodyVelocity(b.forward, b.lateral, b.yaw_rate, false);
+        world.step(dt);
+        enc.step(drive.v(), drive.w(), dt);
+        travelled = enc.drivePosition();
+        if (left <= 1e-4 && std::fabs(drive.v()) < 1e-9 && k > 100) break;
+      }
+      const Pose2D end = world.robotPose();
+      const double truth = std::hypot(end.x - start.x, end.y - start.y) / ft, wheels = travelled / ft;
+      EXPECT_LE(truth, wheels + 1e-6) << "never further than the wheels";
+      loss.push_back((wheels - truth - stats.mean_inertial_error) / wheels);
+    }
+    double m = 0, sd = 0;
+    for (double x : loss) m += x;
+    m /= static_cast<double>(loss.size());
+    for (double x : loss) sd += (x - m) * (x - m);
+    sd = std::sqrt(sd / static_cast<double>(loss.size() - 1));
+    std::cout << terrain << " through ODE: loss " << m << " ft/ft (Table 3: " << stats.mean_translational_error
+              << "), sd " << sd << " (" << stats.translational_stddev << ")\n";
+    EXPECT_NEAR(m, stats.mean_translational_error, 0.1 * stats.mean_translational_error) << terrain;
+    EXPECT_NEAR(sd, stats.translational_stddev, 0.3 * stats.translational_stddev) << terrain;
+  }
 }
