@@ -714,11 +714,12 @@ bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Regio
   double turning = 0.0;
   for (size_t i = 0; i < n; ++i) {
     const Vec2 &x = u.v[(i + n - 1) % n].p, &y = u.v[i].p, &z = u.v[(i + 1) % n].p;
-    const double s = std::max((y - x).norm(), (z - y).norm());
+    // The turn's sine: a scale-free measure, as strict as the decomposition's reflex test.
     const double o = orient(x, y, z);
-    if (o < -eps * s * s) return false;
+    const double lens = (y - x).norm() * (z - y).norm();
+    if (o < -eps * lens) return false;
     // A collinear u-turn (the two meadows also share another link) is no convex region.
-    if (std::fabs(o) <= eps * s * s && (y - x).dot(z - y) <= 0) return false;
+    if (std::fabs(o) <= eps * lens && (y - x).dot(z - y) <= 0) return false;
     turning += std::atan2(o, (y - x).dot(z - y));
   }
   // Convex and simple: the exterior angles add up to one full turn.
@@ -782,6 +783,12 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   };
   if (!(d > 0) || !std::isfinite(d)) throw fail("robot radius + safety margin must be a positive number");
   if (!(params.arc_tolerance > 0)) throw fail("arc_tolerance must be positive");
+  // Clipper's integer grid (0.1 um) holds coordinates up to about 4.6e11 m; maps are far smaller.
+  {
+    double far = 0.0;
+    for (const Vec2& v : map.border) far = std::max({far, std::fabs(v.x()), std::fabs(v.y())});
+    if (far + d > 1e9) throw fail("coordinates beyond 1e9 m from the origin cannot be built");
+  }
   if (params.chop_distance < 0) params.chop_distance = std::max(2 * r, d);
   out.params = params;
   const double chop_max = params.chop_max_angle_deg < 0 ? kPi : params.chop_max_angle_deg * kPi / 180.0;
@@ -1197,10 +1204,13 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       // Replace edge (p -> q) by p -> x -> y -> q with x -> y the passable part.
       const size_t k = md.polygon.size();
       const Vec2 p = md.polygon[edge], q = md.polygon[(edge + 1) % k];
-      const double off = (p - s0).dot(leftNormal(u));
+      // The new vertices lie on the meadow's own edge (interpolated along it), so the meadow
+      // stays exactly convex however the edge deviates from the ideal offset line.
       const bool forward = (q - p).dot(u) > 0;
-      const Vec2 x = s0 + (forward ? t_lo : t_hi) * u + off * leftNormal(u);
-      const Vec2 y = s0 + (forward ? t_hi : t_lo) * u + off * leftNormal(u);
+      const double tp = (p - s0).dot(u), tq = (q - s0).dot(u);
+      auto along = [&](double t) { return p + (q - p) * ((t - tp) / (tq - tp)); };
+      const Vec2 x = along(forward ? t_lo : t_hi);
+      const Vec2 y = along(forward ? t_hi : t_lo);
       const BuiltEdge wall = md.edges[edge];
       const int orig = md.original_vertex[edge];
       BuiltEdge pass;

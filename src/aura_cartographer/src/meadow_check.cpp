@@ -62,9 +62,10 @@ std::vector<std::string> checkMeadowMap(const MapFile& map, const MeadowMapData&
     if (!(a > 0)) say(who.str() + ": not counter-clockwise with positive area");
     for (size_t i = 0; i < n; ++i) {
       const Vec2 &x = md.polygon[(i + n - 1) % n], &y = md.polygon[i], &z = md.polygon[(i + 1) % n];
-      const double s = std::max((y - x).norm(), (z - y).norm());
+      // The turn's sine, scale-free: at most 1e-8 rad the wrong way.
+      const double lens = (y - x).norm() * (z - y).norm();
       const double turn = (y - x).x() * (z - y).y() - (y - x).y() * (z - y).x();
-      if (turn < -1e-8 * s * s) {
+      if (turn < -1e-8 * lens) {
         std::ostringstream os;
         os << who.str() << ": not convex at vertex " << i << " (" << y.x() << ", " << y.y() << ")";
         say(os.str());

@@ -4,6 +4,8 @@
 // MapError whose every problem names the file. Nothing else may happen: no crash, no other
 // exception, no half-loaded map. The iteration count is fixed, so the run is the same every time.
 #include "aura_cartographer/map_file.h"
+#include "aura_cartographer/meadow_builder.h"
+#include "aura_cartographer/meadow_check.h"
 
 #include <gtest/gtest.h>
 
@@ -122,7 +124,7 @@ TEST(MapFuzz, MutatedMapsAreLoadedOrRefusedCleanly) {
   ASSERT_FALSE(corpus.empty());
   std::mt19937 rng(20261212);
   const int kIterations = 3000;
-  int accepted = 0, refused = 0;
+  int accepted = 0, refused = 0, built = 0, unbuildable = 0;
   for (int it = 0; it < kIterations; ++it) {
     std::string text = corpus[it % corpus.size()];
     const int rounds = 1 + it % 4;
@@ -136,6 +138,18 @@ TEST(MapFuzz, MutatedMapsAreLoadedOrRefusedCleanly) {
       writeMap(m, ss);
       EXPECT_NO_THROW(parseMap(ss.str(), name + " (rewritten)")) << "iteration " << it << "\n" << text;
       EXPECT_GE(m.border.size(), 3u);
+      // And its meadow map is built whole and valid, or refused with the map's name: a mutated
+      // but valid map (odd sizes, margins, overlapping regions cut apart) never half-builds.
+      try {
+        const MeadowMapData md = buildMeadowMap(m);
+        const auto problems = checkMeadowMap(m, md);
+        EXPECT_TRUE(problems.empty()) << "iteration " << it << ": " << (problems.empty() ? "" : problems.front()) << "\n"
+                                      << text;
+        ++built;
+      } catch (const BuildError& e) {
+        ++unbuildable;
+        EXPECT_EQ(std::string(e.what()).rfind(name, 0), 0u) << e.what();
+      }
     } catch (const MapError& e) {
       ++refused;
       ASSERT_FALSE(e.problems().empty()) << "iteration " << it;
@@ -147,7 +161,9 @@ TEST(MapFuzz, MutatedMapsAreLoadedOrRefusedCleanly) {
   // Both outcomes must really occur, or the mutations are not exercising the loader.
   EXPECT_GT(accepted, kIterations / 20);
   EXPECT_GT(refused, kIterations / 4);
-  std::cout << "fuzz: " << accepted << " accepted, " << refused << " refused\n";
+  std::cout << "fuzz: " << accepted << " accepted (" << built << " meadow maps built, " << unbuildable
+            << " refused by the builder), " << refused << " refused\n";
+  EXPECT_GT(built, accepted / 2);
 }
 
 TEST(MapFuzz, RandomBytesAreRefusedCleanly) {
