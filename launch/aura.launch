@@ -7,6 +7,7 @@
   <arg name="corner" default="arc"/>        <!-- arc | extend | chop (Fig. 17) -->
   <arg name="split" default="most"/>        <!-- most | least | first (Fig. 20) -->
   <arg name="victim" default="opposite"/>   <!-- opposite | leftmost | rightmost (Fig. 21) -->
+  <arg name="edit" default="false"/>        <!-- drag obstacles, landmarks and places in rviz: edits the map file -->
 
   <group ns="$(eval arg('ns') if arg('ns') else '/')">
     <node pkg="aura_cartographer" type="cartographer" name="cartographer" output="screen" required="true">
@@ -15,6 +16,9 @@
       <param name="corner" value="$(arg corner)"/>
       <param name="split" value="$(arg split)"/>
       <param name="victim" value="$(arg victim)"/>
+    </node>
+    <node if="$(arg edit)" pkg="aura_cartographer" type="map_editor.py" name="map_editor" output="screen">
+      <param name="map" value="$(arg map)"/>
     </node>
   </group>
 </launch>

@@ -54,6 +54,8 @@ def main():
                                                            'Queue Size': 10}),
         display('rviz/MarkerArray', 'Meadow map (cartographer)', **{'Marker Topic': 'aura/meadows',
                                                                     'Queue Size': 10}),
+        display('rviz/InteractiveMarkers', 'Map editor (edit:=true)', **{'Update Topic': 'aura_map_editor/update',
+                                                                         'Show Descriptions': True, 'Show Axes': False}),
         display('rviz/RobotModel', 'DRV', **{'Robot Description': 'robot_description', 'TF Prefix': '',
                                              'Alpha': 1, 'Visual Enabled': True, 'Collision Enabled': False}),
         display('rviz/Path', 'True path', Topic='drv_sim/true_path', Color='0; 200; 0', Alpha=1,

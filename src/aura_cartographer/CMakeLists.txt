@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS aura_msgs roscpp geometry_msgs visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS aura_msgs roscpp geometry_msgs std_srvs visualization_msgs)
 find_package(Boost REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -18,7 +18,7 @@ catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES aura_ltm
-  CATKIN_DEPENDS aura_msgs roscpp geometry_msgs visualization_msgs
+  CATKIN_DEPENDS aura_msgs roscpp geometry_msgs std_srvs visualization_msgs
   DEPENDS Boost
 )
 
@@ -61,6 +61,7 @@ install(TARGETS aura_ltm aura_map_tool aura_meadows aura_map_edit cartographer
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/map_editor.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # The maps and worlds the tests read: every shipped one, found from the workspace root.
@@ -76,4 +77,5 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_map_edit.py DEPENDENCIES aura_map_edit aura_meadows)
   find_package(rostest REQUIRED)
   add_rostest(test/cartographer.test DEPENDENCIES cartographer)
+  add_rostest(test/map_editor.test DEPENDENCIES cartographer aura_map_edit)
 endif()

@@ -15,6 +15,9 @@
   <depend>roscpp</depend>
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>std_srvs</depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>interactive_markers</exec_depend>
   <depend>boost</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

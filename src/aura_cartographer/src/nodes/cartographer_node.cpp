@@ -12,6 +12,7 @@
 #include <aura_msgs/GetMeadowsAlongRoute.h>
 #include <aura_msgs/MeadowMap.h>
 #include <ros/ros.h>
+#include <std_srvs/Trigger.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <algorithm>
@@ -97,6 +98,8 @@ class Cartographer {
     pnh.param("arc_tolerance", p.arc_tolerance, p.arc_tolerance);
     pnh.param("multi_terrain", p.multi_terrain, true);
     pnh.param("nearby_distance", nearby_, 10.0 * ltm::kMetresPerFoot);  // A25: 10 ft
+    path_ = path;
+    params_ = p;
     map_ = ltm::loadMap(path);           // throws MapError naming every problem
     data_ = ltm::buildMeadowMap(map_, p);  // throws BuildError
     ROS_INFO("cartographer: %s: %d meadows (%d splits, %d merges), %zu transition zones, built in %.2f ms",
@@ -110,6 +113,7 @@ class Cartographer {
     srv_map_ = nh.advertiseService("aura/get_meadow_map", &Cartographer::onGetMap, this);
     srv_at_ = nh.advertiseService("aura/get_meadow_at", &Cartographer::onGetAt, this);
     srv_route_ = nh.advertiseService("aura/get_meadows_along_route", &Cartographer::onAlongRoute, this);
+    srv_reload_ = nh.advertiseService("aura/reload_map", &Cartographer::onReload, this);
   }
 
  private:
@@ -261,6 +265,31 @@ class Cartographer {
     return out;
   }
 
+  // Reads the map file again (after the feature editor changed it) and rebuilds; a file that is
+  // now refused leaves the current meadow map in service.
+  bool onReload(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    try {
+      ltm::MapFile m = ltm::loadMap(path_);
+      ltm::MeadowMapData d = ltm::buildMeadowMap(m, params_);
+      map_ = std::move(m);
+      data_ = std::move(d);
+    } catch (const std::exception& e) {
+      res.success = false;
+      res.message = std::string("kept the current meadow map: ") + e.what();
+      ROS_WARN("cartographer: reload refused: %s", e.what());
+      return true;
+    }
+    msg_ = aura_msgs::MeadowMap();
+    toMessage();
+    map_pub_.publish(msg_);
+    marker_pub_.publish(markers());
+    res.success = true;
+    res.message = std::to_string(data_.stats.meadows) + " meadows, " + std::to_string(data_.transition_zones.size()) +
+                  " transition zones";
+    ROS_INFO("cartographer: reloaded %s: %s", path_.c_str(), res.message.c_str());
+    return true;
+  }
+
   bool onGetMap(aura_msgs::GetMeadowMap::Request&, aura_msgs::GetMeadowMap::Response& res) {
     res.map = msg_;
     return true;
@@ -380,12 +409,14 @@ class Cartographer {
     return best;
   }
 
+  std::string path_;
+  ltm::BuildParams params_;
   ltm::MapFile map_;
   MeadowMapData data_;
   aura_msgs::MeadowMap msg_;
   double nearby_ = 3.048;
   ros::Publisher map_pub_, marker_pub_;
-  ros::ServiceServer srv_map_, srv_at_, srv_route_;
+  ros::ServiceServer srv_map_, srv_at_, srv_route_, srv_reload_;
 };
 
 }  // namespace carto
