@@ -632,7 +632,15 @@ WorldFile parseWorldUnguarded(const std::string& yaml_text, const std::string& f
   w.source_file = file_name;
   if (!r.ok()) throw MapError(file_name, r.problems());
   r.mapping(root, "", {"map", "robot_start"},
-            {"name", "units", "goal", "unmodeled_obstacles", "moving_obstacles"});
+            {"name", "units", "goal", "unmodeled_obstacles", "moving_obstacles", "border"});
+  if (root["border"]) {
+    if (auto b = r.text(root["border"], "border")) {
+      if (*b == "open")
+        w.border_walls = false;
+      else if (*b != "wall")
+        r.problemAtLine(lineOf(root["border"]), "border", "border must be 'wall' or 'open', not '" + *b + "'");
+    }
+  }
 
   // The map first: its problems are reported with the map's own file name.
   bool map_ok = false;
@@ -1046,6 +1054,7 @@ void writeWorldJson(const WorldFile& w, std::ostream& out) {
   jsonString(out, w.file_units);
   out << ", \"map_path\": ";
   jsonString(out, w.map_path);
+  out << ", \"border\": \"" << (w.border_walls ? "wall" : "open") << "\"";
   out << ",\n \"robot_start\": {\"x\": " << w.robot_start.x << ", \"y\": " << w.robot_start.y
       << ", \"yaw\": " << w.robot_start.yaw << "}";
   out << ",\n \"goal\": ";

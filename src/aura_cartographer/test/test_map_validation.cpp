@@ -311,6 +311,11 @@ TEST_F(WorldRules, BadMapIsReportedWithTheMapsName) {
   write("bad_map.yaml", "units: feet\nborder: [[0, 0], [1, 1], [1, 0], [0, 1]]\n");
   expectRefused("map: bad_map.yaml\nrobot_start: {x: 5, y: 5}\n", {"bad_map.yaml", "border", "not simple"});
 }
+TEST_F(WorldRules, BorderIsAWallOrOpen) {
+  EXPECT_TRUE(loadWorld(world("map: map.yaml\nrobot_start: {x: 5, y: 5}\n")).border_walls);
+  EXPECT_FALSE(loadWorld(world("map: map.yaml\nborder: open\nrobot_start: {x: 5, y: 5}\n")).border_walls);
+  expectRefused("map: map.yaml\nborder: fence\nrobot_start: {x: 5, y: 5}\n", {"border", "'wall' or 'open'", "fence"});
+}
 TEST_F(WorldRules, MissingRobotStart) { expectRefused("map: map.yaml\n", {"robot_start", "missing required key"}); }
 TEST_F(WorldRules, StartInsideObstacle) {
   expectRefused("map: map.yaml\nrobot_start: {x: 15, y: 15}\n", {"robot_start", "inside obstacle 'box'"});

@@ -141,7 +141,7 @@ DrvWorld::DrvWorld(const ltm::WorldFile& w, const RobotModel& robot, const World
 
   // Static world. The border's walls are as tall as the robot's body: tall enough to be seen
   // by the ring and to stop the robot.
-  m.addPolygon(w.map.border, std::max(robot.body_height, 1.0), true, m.info("border", "border"));
+  if (w.border_walls) m.addPolygon(w.map.border, std::max(robot.body_height, 1.0), true, m.info("border", "border"));
   for (const auto& o : w.map.obstacles) m.addPolygon(o.polygon, o.height, false, m.info(o.name, "obstacle"));
   for (const auto& u : w.unmodeled_obstacles) {
     GeomInfo* gi = m.info(u.name, "unmodeled");

@@ -161,3 +161,14 @@ TEST(DrvWorld, Table3LossesSurviveThePhysics) {
     EXPECT_NEAR(sd, stats.translational_stddev, 0.3 * stats.translational_stddev) << terrain;
   }
 }
+
+// Outdoors the border is the edge of the map, not a wall (`border: open`): nothing to see or hit.
+TEST(DrvWorld, AnOpenBorderIsNoWall) {
+  ltm::WorldFile w = room();
+  w.border_walls = false;
+  DrvWorld world(w, drvModel());
+  EXPECT_FALSE(world.cast({8, 5, 0.76}, {0, -1}, 10.0).hit) << "no wall 5 m to the south";
+  EXPECT_EQ(world.cast({8, 5, 0.76}, {1, 0}, 10.0).object, "box") << "obstacles stay";
+  DrvWorld walled(room(), drvModel());
+  EXPECT_EQ(walled.cast({8, 5, 0.76}, {0, -1}, 10.0).object, "border");
+}

@@ -4,6 +4,8 @@
 # sidewalk (unmodeled, Fig. 5: small objects are left
 # to the planner) and a pedestrian walking the sidewalk in front of the buildings.
 map: ../../../maps/umass_grc_outdoor.yaml
+# Outdoors the border is the limit of the mapped area, not a wall (L1410).
+border: open
 units: feet
 robot_start: {x: 130.0, y: 118.0, yaw_deg: 0.0}
 goal: {x: 270.0, y: 100.0}

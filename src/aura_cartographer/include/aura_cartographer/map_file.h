@@ -106,6 +106,10 @@ struct WorldFile {
   Vec2 goal = Vec2::Zero();
   std::vector<UnmodeledObstacle> unmodeled_obstacles;
   std::vector<MovingObstacle> moving_obstacles;
+  // `border: wall` (default): the simulator raises the map's border as a wall (indoors).
+  // `border: open`: the border is only the limit of the mapped area, as outdoors, where it is
+  // "the limiting paths, or an imaginary polygon around the traversable area" (L1410).
+  bool border_walls = true;
 };
 
 class MapError : public std::runtime_error {
