@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_util.h"
+
 #include <dirent.h>
 
 #include <algorithm>
@@ -14,18 +16,7 @@ using namespace aura::ltm;
 
 namespace {
 
-std::vector<std::string> yamlFiles(const std::string& dir) {
-  std::vector<std::string> out;
-  if (DIR* d = opendir(dir.c_str())) {
-    while (dirent* e = readdir(d)) {
-      const std::string n = e->d_name;
-      if (n.size() > 5 && n.substr(n.size() - 5) == ".yaml") out.push_back(dir + "/" + n);
-    }
-    closedir(d);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+using aura::test::yamlFiles;
 
 void expectSamePolygon(const Polygon& a, const Polygon& b, const std::string& what) {
   ASSERT_EQ(a.size(), b.size()) << what;

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_util.h"
+
 #include <dirent.h>
 
 #include <algorithm>
@@ -23,19 +25,7 @@ using geom::Vec2;
 
 namespace {
 
-std::vector<std::string> shippedMaps() {
-  std::vector<std::string> out;
-  const std::string dir = std::string(AURA_ROOT) + "/maps";
-  if (DIR* d = opendir(dir.c_str())) {
-    while (dirent* e = readdir(d)) {
-      const std::string n = e->d_name;
-      if (n.size() > 5 && n.substr(n.size() - 5) == ".yaml") out.push_back(dir + "/" + n);
-    }
-    closedir(d);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::string> shippedMaps() { return aura::test::yamlFiles(std::string(AURA_ROOT) + "/maps"); }
 
 std::string describe(const BuildParams& p) {
   return toString(p.corner) + " " + toString(p.split) + "/" + toString(p.victim) +

@@ -1,6 +1,7 @@
 #include "aura_drv_sim/world_markers.h"
 
 #include <aura_cartographer/geometry.h>
+#include <aura_cartographer/markers.h>
 
 #include <cmath>
 
@@ -8,33 +9,10 @@ namespace aura {
 namespace drv {
 namespace {
 
-std_msgs::ColorRGBA rgba(double r, double g, double b, double a) {
-  std_msgs::ColorRGBA c;
-  c.r = static_cast<float>(r);
-  c.g = static_cast<float>(g);
-  c.b = static_cast<float>(b);
-  c.a = static_cast<float>(a);
-  return c;
-}
-
-geometry_msgs::Point pt(const Eigen::Vector2d& v, double z) {
-  geometry_msgs::Point p;
-  p.x = v.x();
-  p.y = v.y();
-  p.z = z;
-  return p;
-}
-
+using viz::rgba;
+geometry_msgs::Point pt(const Eigen::Vector2d& v, double z) { return viz::point(v, z); }
 visualization_msgs::Marker base(const std::string& frame, const std::string& ns, int id, int type) {
-  visualization_msgs::Marker m;
-  m.header.frame_id = frame;
-  m.ns = ns;
-  m.id = id;
-  m.type = type;
-  m.action = visualization_msgs::Marker::ADD;
-  m.pose.orientation.w = 1.0;
-  m.scale.x = m.scale.y = m.scale.z = 1.0;
-  return m;
+  return viz::marker(frame, ns, id, type);
 }
 
 // The polygon's floor fill at height z (triangle list).
@@ -57,14 +35,7 @@ void addSides(visualization_msgs::Marker* m, const geom::Polygon& poly, double z
   }
 }
 
-std_msgs::ColorRGBA terrainColour(const std::string& type) {
-  if (type == "grass") return rgba(0.35, 0.65, 0.30, 0.45);
-  if (type == "gravel") return rgba(0.62, 0.58, 0.50, 0.45);
-  if (type == "tile") return rgba(0.80, 0.80, 0.72, 0.45);
-  if (type == "asphalt") return rgba(0.30, 0.30, 0.32, 0.45);
-  if (type == "concrete" || type == "sidewalk") return rgba(0.70, 0.70, 0.70, 0.45);
-  return rgba(0.55, 0.45, 0.60, 0.45);
-}
+std_msgs::ColorRGBA terrainColour(const std::string& type) { return viz::terrainColour(type, 0.45); }
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 //   aura/get_meadow_map, aura/get_meadow_at, aura/get_meadows_along_route   services
 // A map that cannot be loaded or decomposed is refused whole: the node says why and exits 1.
 #include <aura_cartographer/map_file.h>
+#include <aura_cartographer/markers.h>
 #include <aura_cartographer/meadow_builder.h>
 #include <aura_msgs/GetMeadowAt.h>
 #include <aura_msgs/GetMeadowMap.h>
@@ -30,48 +31,18 @@ using ltm::MeadowMapData;
 
 namespace {
 
-geometry_msgs::Point pt(const Vec2& v, double z = 0.0) {
-  geometry_msgs::Point p;
-  p.x = v.x();
-  p.y = v.y();
-  p.z = z;
-  return p;
-}
+geometry_msgs::Point pt(const Vec2& v, double z = 0.0) { return viz::point(v, z); }
 geometry_msgs::Point32 pt32(const Vec2& v) {
   geometry_msgs::Point32 p;
   p.x = static_cast<float>(v.x());
   p.y = static_cast<float>(v.y());
   return p;
 }
-std_msgs::ColorRGBA rgba(double r, double g, double b, double a) {
-  std_msgs::ColorRGBA c;
-  c.r = static_cast<float>(r);
-  c.g = static_cast<float>(g);
-  c.b = static_cast<float>(b);
-  c.a = static_cast<float>(a);
-  return c;
-}
+using viz::rgba;
 std_msgs::ColorRGBA terrainColour(const std::string& t, bool tz) {
-  if (tz) return rgba(1.0, 0.75, 0.1, 0.6);
-  if (t == "grass") return rgba(0.30, 0.70, 0.25, 0.55);
-  if (t == "gravel") return rgba(0.65, 0.55, 0.40, 0.55);
-  if (t == "parking") return rgba(0.35, 0.35, 0.45, 0.55);
-  if (t == "tile") return rgba(0.75, 0.75, 0.60, 0.55);
-  if (t == "concrete") return rgba(0.55, 0.65, 0.80, 0.55);
-  return rgba(0.6, 0.4, 0.7, 0.55);
+  return tz ? rgba(1.0, 0.75, 0.1, 0.6) : viz::terrainColour(t, 0.55);
 }
-visualization_msgs::Marker marker(const std::string& ns, int id, int type) {
-  visualization_msgs::Marker m;
-  m.header.frame_id = "map";
-  m.ns = ns;
-  m.id = id;
-  m.type = type;
-  m.action = visualization_msgs::Marker::ADD;
-  m.pose.orientation.w = 1.0;
-  m.scale.x = m.scale.y = m.scale.z = 1.0;
-  m.color = rgba(1, 1, 1, 1);
-  return m;
-}
+visualization_msgs::Marker marker(const std::string& ns, int id, int type) { return viz::marker("map", ns, id, type); }
 
 }  // namespace
 
