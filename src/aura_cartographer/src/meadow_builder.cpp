@@ -153,10 +153,13 @@ struct Grower {
       return Vec2(e.y(), -e.x()).normalized();
     };
     if (convex) {
+      // The chains' end points (the offset edges' feet, V + d n) lie on the segments joining
+      // neighbouring chains: collinear vertices that would only lengthen every ring scan.
       Polygon ring;
       for (size_t i = 0; i < n; ++i) {
         auto chain = corner(poly[i], normal((i + n - 1) % n), normal(i), ids[i]);
-        ring.insert(ring.end(), chain.begin(), chain.end());
+        if (chain.size() > 2) ring.insert(ring.end(), chain.begin() + 1, chain.end() - 1);
+        else ring.insert(ring.end(), chain.begin(), chain.end());
       }
       pieces->push_back(ring);
       return;
@@ -226,36 +229,82 @@ struct Region {
   std::string terrain;
 };
 
-// All edges laid so far (walls, bridges, diagonals), for clear-segment tests.
+// All edges laid so far (walls, bridges, diagonals), for clear-segment tests: a uniform grid
+// over the map's box, each edge listed in every cell its eps-widened segment meets. A query
+// walks the cells its own segment meets and stops at the first blocking edge. (A Boost R-tree
+// did the same job at several times the cost: its segment-box predicate dominated the build.)
 class EdgeIndex {
  public:
-  explicit EdgeIndex(double eps) : eps_(eps) {}
+  EdgeIndex(double eps, const Vec2& lo, const Vec2& hi, size_t expected_edges) : eps_(eps), lo_(lo) {
+    const Vec2 span = (hi - lo).cwiseMax(Vec2(eps, eps));
+    // About one edge per cell on average.
+    const double cell = std::sqrt(span.x() * span.y() / std::max<double>(1.0, static_cast<double>(expected_edges)));
+    h_ = std::max(cell, 1e3 * eps);
+    nx_ = std::max(1L, std::min(4096L, static_cast<long>(std::ceil(span.x() / h_))));
+    ny_ = std::max(1L, std::min(4096L, static_cast<long>(std::ceil(span.y() / h_))));
+    h_ = std::max(h_, std::max(span.x() / static_cast<double>(nx_), span.y() / static_cast<double>(ny_)));
+    cells_.resize(static_cast<size_t>(nx_ * ny_));
+  }
   void add(const Vec2& a, const Vec2& b) {
     const int id = static_cast<int>(segs_.size());
     segs_.push_back({a, b});
-    BBox box(BPoint(std::min(a.x(), b.x()), std::min(a.y(), b.y())), BPoint(std::max(a.x(), b.x()), std::max(a.y(), b.y())));
-    tree_.insert({box, id});
+    mark_.push_back(0);
+    forCells(a, b, [&](size_t c) {
+      cells_[c].push_back(id);
+      return true;
+    });
   }
   // The open segment a-b crosses no edge and passes through no edge endpoint.
-  bool clear(const Vec2& a, const Vec2& b) const {
+  bool clear(const Vec2& a, const Vec2& b) {
     const Vec2 d = b - a;
     const double len = d.norm();
     if (len < eps_) return false;
-    BBox box(BPoint(std::min(a.x(), b.x()) - eps_, std::min(a.y(), b.y()) - eps_),
-             BPoint(std::max(a.x(), b.x()) + eps_, std::max(a.y(), b.y()) + eps_));
-    // Stop at the first edge in the way. Only edges whose boxes the segment itself meets
-    // (slightly widened) are candidates: a long diagonal's bounding box holds far more.
-    (void)box;
-    const Vec2 ext = d / len * eps_;
-    const bg::model::segment<BPoint> seg(BPoint(a.x() - ext.x(), a.y() - ext.y()), BPoint(b.x() + ext.x(), b.y() + ext.y()));
-    for (auto it = tree_.qbegin(bgi::intersects(seg)); it != tree_.qend(); ++it) {
-      const auto& s = segs_[static_cast<size_t>(it->second)];
-      if (blocks(a, b, d, len, s.first, s.second)) return false;
+    if (++stamp_ == 0) {
+      std::fill(mark_.begin(), mark_.end(), 0u);
+      stamp_ = 1;
     }
-    return true;
+    return forCells(a, b, [&](size_t c) {
+      for (int id : cells_[c]) {
+        unsigned& m = mark_[static_cast<size_t>(id)];
+        if (m == stamp_) continue;
+        m = stamp_;
+        const auto& s = segs_[static_cast<size_t>(id)];
+        if (blocks(a, b, d, len, s.first, s.second)) return false;
+      }
+      return true;
+    });
   }
 
  private:
+  long col(double x) const { return std::clamp(static_cast<long>(std::floor((x - lo_.x()) / h_)), 0L, nx_ - 1); }
+  long row(double y) const { return std::clamp(static_cast<long>(std::floor((y - lo_.y()) / h_)), 0L, ny_ - 1); }
+  // Calls f(cell) for every cell within w of the segment a-b, row by row, until f says stop.
+  template <class F>
+  bool forCells(const Vec2& a, const Vec2& b, F&& f) const {
+    const double w = 2 * eps_;
+    const double ymin = std::min(a.y(), b.y()), ymax = std::max(a.y(), b.y());
+    const double dy = b.y() - a.y(), dx = b.x() - a.x();
+    const long r0 = row(ymin - w), r1 = row(ymax + w);
+    for (long r = r0; r <= r1; ++r) {
+      // The part of the segment whose y lies within w of this row.
+      const double y0 = std::max(ymin, lo_.y() + static_cast<double>(r) * h_ - w);
+      const double y1 = std::min(ymax, lo_.y() + static_cast<double>(r + 1) * h_ + w);
+      double x0, x1;
+      if (r0 == r1 || std::fabs(dy) < 1e-300) {
+        x0 = std::min(a.x(), b.x());
+        x1 = std::max(a.x(), b.x());
+      } else {
+        const double xa = a.x() + (std::clamp(y0, ymin, ymax) - a.y()) * dx / dy;
+        const double xb = a.x() + (std::clamp(y1, ymin, ymax) - a.y()) * dx / dy;
+        x0 = std::min(xa, xb);
+        x1 = std::max(xa, xb);
+      }
+      const long c1 = col(x1 + w);
+      for (long c = col(x0 - w); c <= c1; ++c)
+        if (!f(static_cast<size_t>(r * nx_ + c))) return false;
+    }
+    return true;
+  }
   bool same(const Vec2& x, const Vec2& y) const { return (x - y).squaredNorm() < eps_ * eps_; }
   bool onOpen(const Vec2& a, const Vec2& d, double len, const Vec2& q) const {
     const double dist = cross(d, q - a) / len;
@@ -278,8 +327,13 @@ class EdgeIndex {
   }
 
   double eps_;
+  Vec2 lo_;
+  double h_ = 1.0;
+  long nx_ = 1, ny_ = 1;
+  std::vector<std::vector<int>> cells_;
   std::vector<std::pair<Vec2, Vec2>> segs_;
-  bgi::rtree<BoxValue, bgi::quadratic<16>> tree_;
+  std::vector<unsigned> mark_;
+  unsigned stamp_ = 0;
 };
 
 // Interior angle at occurrence i of a ring (free space on the left), in [0, 2 pi).
@@ -290,13 +344,28 @@ double interiorAngle(const std::vector<RVertex>& v, size_t i) {
   return ccwAngle(out, in);
 }
 
-// Direction dir leaves occurrence i into the free space strictly inside its wedge.
+// Direction dir leaves occurrence i into the free space strictly inside its wedge (by more than
+// eps_angle radians from either side), by orientation tests alone: this runs for every
+// candidate split and link.
 bool inWedge(const std::vector<RVertex>& v, size_t i, const Vec2& dir, double eps_angle) {
   const size_t n = v.size();
-  const Vec2 out = v[(i + 1) % n].p - v[i].p;
-  const double theta = interiorAngle(v, i);
-  const double a = ccwAngle(out, dir);
-  return a > eps_angle && a < theta - eps_angle;
+  const Vec2 out = v[(i + 1) % n].p - v[i].p, in = v[(i + n - 1) % n].p - v[i].p;
+  const double nd = dir.norm();
+  const double tol_o = eps_angle * out.norm() * nd, tol_i = eps_angle * in.norm() * nd;
+  const double s = cross(out, in);
+  if (s > 0) return cross(out, dir) > tol_o && cross(dir, in) > tol_i;         // convex wedge
+  if (s < 0) return !(cross(in, dir) >= -tol_i && cross(dir, out) >= -tol_o);  // reflex: not in the complement
+  if (out.dot(in) < 0) return cross(out, dir) > tol_o;                          // straight: a half-plane
+  return false;                                                                 // a needle: no wedge
+}
+
+// The interior angle at occurrence i as a pseudo-angle in [0, 4) (monotone in the angle;
+// 2 is a straight angle): enough to rank concave vertices without trigonometry.
+double interiorPseudoAngle(const std::vector<RVertex>& v, size_t i) {
+  const size_t n = v.size();
+  const Vec2 out = v[(i + 1) % n].p - v[i].p, in = v[(i + n - 1) % n].p - v[i].p;
+  const double a = pseudoAngle(out.dot(in), cross(out, in));
+  return a < 0 ? a + 4 : a;
 }
 
 struct Decomposer {
@@ -305,6 +374,14 @@ struct Decomposer {
   int& next_link;
   BuildStats& stats;
   double eps_angle = 1e-9;
+  struct Cand {
+    double key;
+    double phi;
+    size_t i;
+    bool wedge;
+  };
+  std::vector<Cand> cand_buffer;
+  std::vector<double> theta;
 
   // Splits until every region is convex; explicit stack (L1504).
   std::vector<Region> run(std::vector<Region> initial) {
@@ -313,18 +390,18 @@ struct Decomposer {
       Region r = std::move(stack.back());
       stack.pop_back();
       const size_t n = r.v.size();
-      // Interior angles, computed only where the turn is to the right (a reflex vertex); a
-      // convex or straight vertex gets pi.
-      std::vector<double> theta(n, kPi);
+      // Interior angles (as pseudo-angles, 2 = straight), computed only where the turn is to
+      // the right (a reflex vertex); a convex or straight vertex gets 2.
+      theta.assign(n, 2.0);
       for (size_t i = 0; i < n; ++i) {
         const Vec2 &x = r.v[(i + n - 1) % n].p, &y = r.v[i].p, &z = r.v[(i + 1) % n].p;
         const double o = orient(x, y, z);
-        if (o < 0 || (o == 0 && (y - x).dot(z - y) < 0)) theta[i] = interiorAngle(r.v, i);
+        if (o < 0 || (o == 0 && (y - x).dot(z - y) < 0)) theta[i] = interiorPseudoAngle(r.v, i);
       }
       // Concave (reflex) vertex by mode (A5).
       long c = -1;
       for (size_t i = 0; i < n; ++i) {
-        if (theta[i] <= kPi + 1e-9) continue;
+        if (theta[i] <= 2.0 + 1e-9) continue;
         if (c < 0) {
           c = static_cast<long>(i);
           if (p.split == SplitMode::kFirst) break;
@@ -338,7 +415,7 @@ struct Decomposer {
         continue;
       }
       const size_t ci = static_cast<size_t>(c);
-      const long vi = victim(r, ci, theta[ci]);
+      const long vi = victim(r, ci, interiorAngle(r.v, ci));
       if (vi < 0) {
         std::ostringstream os;
         os << "no clear split from the concave vertex at (" << r.v[ci].p.x() << ", " << r.v[ci].p.y()
@@ -346,7 +423,7 @@ struct Decomposer {
         if (std::getenv("AURA_DEBUG_SPLIT")) {
           os.precision(12);
           for (size_t i = 0; i < n; ++i)
-            os << "\n  " << i << " (" << r.v[i].p.x() << ", " << r.v[i].p.y() << ") theta " << theta[i] * 180 / kPi
+            os << "\n  " << i << " (" << r.v[i].p.x() << ", " << r.v[i].p.y() << ") theta " << interiorAngle(r.v, i) * 180 / kPi
                << " edge " << kindName(r.e[i].kind);
         }
         throw BuildError(os.str());
@@ -357,7 +434,7 @@ struct Decomposer {
     return out;
   }
 
-  long victim(const Region& r, size_t ci, double theta_c) const {
+  long victim(const Region& r, size_t ci, double theta_c) {
     const size_t n = r.v.size();
     const Vec2& c = r.v[ci].p;
     const Vec2 out = r.v[(ci + 1) % n].p - c;
@@ -366,13 +443,8 @@ struct Decomposer {
     // Bisector of the reflex interior angle, into the region.
     const double a_out = std::atan2(out.y(), out.x());
     const Vec2 u(std::cos(a_out + theta_c / 2), std::sin(a_out + theta_c / 2));
-    struct Cand {
-      double key;
-      double phi;
-      size_t i;
-      bool wedge;
-    };
-    std::vector<Cand> cands;
+    std::vector<Cand>& cands = cand_buffer;
+    cands.clear();
     for (size_t i = 0; i < n; ++i) {
       if (i == ci || i == (ci + 1) % n || i == (ci + n - 1) % n) continue;
       const Vec2 d = r.v[i].p - c;
@@ -391,9 +463,15 @@ struct Decomposer {
       }
       cands.push_back({key, phi, i, wedge});
     }
-    // Best key first, lazily: the first or second candidate is usually clear, so a heap
-    // (linear to build) beats sorting them all.
+    // Best key first, lazily: the best candidate is usually clear, so it is tried on its own
+    // before a heap (linear to build) orders the rest.
     auto worse = [](const Cand& a, const Cand& b) { return a.key != b.key ? a.key > b.key : a.i > b.i; };
+    {
+      const Cand* top = nullptr;
+      for (const Cand& k : cands)
+        if ((!p.resolving_wedge || k.wedge) && (!top || worse(*top, k))) top = &k;
+      if (top && clear(r, ci, top->i)) return static_cast<long>(top->i);
+    }
     for (int pass = p.resolving_wedge ? 0 : 1; pass < 2; ++pass) {
       std::vector<Cand> heap;
       for (const Cand& k : cands)
@@ -420,6 +498,11 @@ struct Decomposer {
     edges.add(r.v[a].p, r.v[b].p);
     const size_t n = r.v.size();
     Region r1, r2;
+    const size_t n1 = (b + n - a) % n + 1;
+    r1.v.reserve(n1);
+    r1.e.reserve(n1);
+    r2.v.reserve(n + 2 - n1);
+    r2.e.reserve(n + 2 - n1);
     r1.component = r2.component = r.component;
     r1.terrain = r2.terrain = r.terrain;
     for (size_t i = a; i != b; i = (i + 1) % n) {
@@ -450,6 +533,8 @@ struct Decomposer {
 // Attaching the obstacles (holes) of a free-space component to its border (L1439, A4): the
 // globally nearest pair (vertex of an unattached obstacle, vertex of the region so far) whose
 // segment is clear, repeatedly, each as two coincident passable links.
+
+constexpr int kBlockedBudget = 12;  // blocked link candidates before a ring counts as hidden
 
 struct Ring {
   std::vector<RVertex> v;
@@ -523,9 +608,13 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
     size_t hole_vertex = 0;
     int occ = -1;  // region occurrence
   };
-  // The shortest clear link from hole h to attached ring g.
-  auto linkTo = [&](size_t h, size_t g) {
+  // The shortest clear link from hole h to attached ring g. Candidate pairs come roughly
+  // nearest first; after `budget` blocked candidates the ring is taken to be hidden behind
+  // others (no link to it), which keeps a ring screened by its neighbours from costing a
+  // clear-segment test for every vertex pair. Only the last resort searches without limit.
+  auto linkTo = [&](size_t h, size_t g, int budget = kBlockedBudget) {
     Link best;
+    int blocked = 0;
     const Ring& hole = *ring[h];
     // Hole vertices nearest the target's box first, so that a short link found early prunes
     // the rest.
@@ -552,7 +641,10 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
           for (int o : occ[g][static_cast<size_t>(it->second)]) {
             const size_t ri = where[static_cast<size_t>(o)];
             if (!inWedge(region.v, ri, q - r, 1e-9)) continue;
-            if (!edges.clear(r, q)) break;
+            if (!edges.clear(r, q)) {
+              if (budget >= 0 && ++blocked > budget) return best;
+              break;
+            }
             best = {dist, k, o};
             done = true;
             break;
@@ -609,7 +701,7 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
       Link b;
       for (size_t g = 0; g <= H; ++g)
         if (attached[g]) {
-          const Link c = linkTo(h, g);
+          const Link c = linkTo(h, g, -1);
           if (c.dist < b.dist) b = c;
         }
       if (!std::isfinite(b.dist)) throw BuildError("an obstacle cannot be tied to the border by a clear link");
@@ -1008,7 +1100,18 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     ring.e.assign(ring.v.size(), REdge{kind, -1});
     return ring;
   };
-  EdgeIndex edge_index(eps);
+  Vec2 box_lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+  Vec2 box_hi = -box_lo;
+  size_t ring_vertices = 0;
+  for (const auto& c : comps) {
+    for (const Vec2& q : c.outer) {
+      box_lo = box_lo.cwiseMin(q);
+      box_hi = box_hi.cwiseMax(q);
+    }
+    ring_vertices += c.outer.size();
+    for (const Polygon& h : c.holes) ring_vertices += h.size();
+  }
+  EdgeIndex edge_index(eps, box_lo, box_hi, ring_vertices);
   int next_link = 0;
   std::vector<Region> regions;
   double free_area = 0.0;
@@ -1050,7 +1153,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   out.stats.ms_bridge = msSince(t0);
 
   t0 = Clock::now();
-  Decomposer dec{params, edge_index, next_link, out.stats};
+  Decomposer dec{params, edge_index, next_link, out.stats, 1e-9, {}, {}};
   std::vector<Region> pieces;
   try {
     pieces = dec.run(std::move(regions));
