@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Draws a meadow map written by `aura meadows --json`: meadows coloured by terrain (transition
-zones orange, forbidden zones red), passable edges green, impassable black, ids at centroids.
-  tools/plot_meadows.py MEADOWS.json OUT.png"""
+zones orange, forbidden zones red), passable edges green, impassable black, ids at centroids;
+with --path, the paths written by `aura plan --json` over it (raw A* dashed, final bold).
+  tools/plot_meadows.py MEADOWS.json OUT.png [--path PLAN.json ...]"""
 import json
 import sys
 
@@ -15,7 +16,13 @@ COLOURS = {'concrete': '#8ca6cc', 'grass': '#5cb34a', 'gravel': '#a68c66', 'park
 
 
 def main():
-    data = json.load(open(sys.argv[1]))
+    args = sys.argv[1:]
+    plans = []
+    while '--path' in args:
+        i = args.index('--path')
+        plans.append(json.load(open(args[i + 1])))
+        del args[i:i + 2]
+    data = json.load(open(args[0]))
     fig, ax = plt.subplots(figsize=(12, 8))
     for m in data['meadows']:
         poly = m['polygon']
@@ -32,6 +39,19 @@ def main():
     for t in data.get('transition_zones', []):
         for f in t.get('forbidden_zones', []):
             ax.fill([p[0] for p in f], [p[1] for p in f], color='red', alpha=0.8, lw=0)
+    for k, plan in enumerate(plans):
+        colour = ['#d62728', '#1f3fbf', '#9467bd', '#111111'][k % 4]
+        raw = plan.get('raw_waypoints', [])
+        if raw:
+            ax.plot([p[0] for p in raw], [p[1] for p in raw], '--', color=colour, lw=0.8, alpha=0.7)
+        w = plan.get('waypoints', [])
+        if w:
+            label = '%s%s: %.1f m, cost %.1f, %d legs' % (
+                plan.get('search', ''), ' funnel' if plan.get('funnel') else (' improved' if plan.get('improved') else ' raw'),
+                plan['length_m'], plan['cost'], plan['legs'])
+            ax.plot([p[0] for p in w], [p[1] for p in w], '-o', color=colour, lw=2.0, ms=3, label=label)
+    if plans:
+        ax.legend(loc='upper left', fontsize=8)
     s = data['stats']
     ax.set_title('%s: %d meadows, %d transition zones (%s corners, %s/%s), built in %.2f ms' % (
         data['map'], s['meadows'], len(data.get('transition_zones', [])), data['modes']['corner'],
@@ -40,7 +60,7 @@ def main():
     ax.set_xlabel('x (m)')
     ax.set_ylabel('y (m)')
     fig.tight_layout()
-    fig.savefig(sys.argv[2], dpi=110)
+    fig.savefig(args[1], dpi=110)
 
 
 if __name__ == '__main__':

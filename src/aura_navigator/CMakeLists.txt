@@ -1,7 +1,43 @@
 cmake_minimum_required(VERSION 3.10)
 project(aura_navigator)
 
-# No code yet: this package is the home of the AuRA block named in package.xml, built by a
-# later issue. It builds and installs nothing but its manifest until then.
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(AURA_WARNINGS -Wall -Wextra -Werror)
+
 find_package(catkin REQUIRED COMPONENTS aura_msgs aura_cartographer)
-catkin_package(CATKIN_DEPENDS aura_msgs aura_cartographer)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES aura_nav
+  CATKIN_DEPENDS aura_msgs aura_cartographer
+)
+
+# ROS-free core: A*-1 / A*-3 over the meadow map, the 1987 path improvement, multi-terrain
+# relaxation, the funnel option and the exact optimum for tests and benchmarks.
+add_library(aura_nav src/navigator.cpp)
+target_include_directories(aura_nav PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(aura_nav ${catkin_LIBRARIES})
+target_compile_options(aura_nav PRIVATE ${AURA_WARNINGS})
+
+add_executable(aura_plan src/tools/aura_plan.cpp)
+target_link_libraries(aura_plan aura_nav)
+target_compile_options(aura_plan PRIVATE ${AURA_WARNINGS})
+
+install(TARGETS aura_nav aura_plan
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  get_filename_component(AURA_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+  catkin_add_gtest(test_navigator test/test_navigator.cpp)
+  target_link_libraries(test_navigator aura_nav gtest_main)
+  target_compile_definitions(test_navigator PRIVATE AURA_ROOT="${AURA_ROOT}")
+  target_compile_options(test_navigator PRIVATE ${AURA_WARNINGS})
+endif()

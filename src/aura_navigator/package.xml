@@ -2,7 +2,7 @@
 <package format="2">
   <name>aura_navigator</name>
   <version>0.1.0</version>
-  <description>AuRA's navigator and mission planner (Arkin 1987, Ch. IV sec. 4-5, 7.1): A* over the meadow map, path improvement, multi-terrain relaxation. Code arrives with its issue.</description>
+  <description>AuRA's navigator and mission planner (Arkin 1987, Ch. IV sec. 4-5, 7.1): A*-1 and A*-3 over the meadow map, the 1987 path improvement, multi-terrain relaxation, a funnel option and the exact optimum for comparison.</description>
   <maintainer email="aura@example.org">AuRA developers</maintainer>
   <license>BSD</license>
 

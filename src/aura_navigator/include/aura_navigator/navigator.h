@@ -1,0 +1,159 @@
+// AuRA's navigator (Arkin 1987, Ch. IV §4-§5, Figs. 23-25, 35), ROS-free: A* over points on
+// the passable edges of the meadow map (A*-1: edge midpoints; A*-3: the midpoint and two points
+// set back from the ends, L1565), cost = distance x traversability (L1573), the admissible
+// straight-line heuristic over the best terrain (L1571); then the 1987 path improvement
+// (tautness, straightness, clean-up; Fig. 24, L1591-1593) and, on multi-terrain maps, the
+// transition-zone procedure of Fig. 35 (per-terrain improvement, tandem slide, hill-climbing
+// relaxation in 3.0 ft steps, L4359, re-straightening). Beyond the text: the exact shortest path
+// inside the chosen channel of meadows (funnel), and the exact Euclidean optimum over the free
+// configuration space (visibility graph), which tests and benchmarks measure paths against.
+//
+// Units: metres. Every choice the text leaves open is a field of PlanOptions, with the digest
+// item (ch4_planning.md §10, A11-A22) it settles.
+#pragma once
+
+#include "aura_cartographer/geometry.h"
+#include "aura_cartographer/map_file.h"
+#include "aura_cartographer/meadow_builder.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace aura {
+namespace nav {
+
+using geom::Polygon;
+using geom::Vec2;
+
+enum class Search { kA1, kA3 };
+enum class Status { kOk, kNoPath, kInvalidStart, kInvalidGoal, kInvalidMap };
+
+std::string toString(Search s);            // "a1" | "a3"
+std::optional<Search> parseSearch(const std::string& s);
+std::string toString(Status s);            // "ok" | "no_path" | "invalid_start" | ...
+
+struct PlanOptions {
+  Search search = Search::kA1;
+  bool improve = true;       // the 1987 improvement (Fig. 24 / Fig. 35)
+  bool funnel = false;       // beyond the text: exact shortest path in the channel instead
+  // Slide margin s: tautness, clean-up and the tandem slide stop s short of a passable edge's
+  // ends (L1634); it limits sliding only, it is not a clearance (L1710). The text ran 1 ft and
+  // 10 ft (Fig. 26, L1705). Separate from the growth margin of the C-space (A18).
+  double slide_margin = 0.3048;
+  double triad_margin = -1.0;    // A*-3 set-back from an edge's ends; negative = slide_margin (A13)
+  bool relax = true;             // hill-climbing relaxation of transition-zone crossings (L1872)
+  double relax_step = 0.9144;    // 3.0 ft, "about the diameter of the robot" (L4359)
+  int max_relax_sweeps = 1000;   // a bound on the hill climb (it terminates anyway: strict descent)
+  std::set<std::string> impassable_terrain;    // mission-planner override (L1066-1070)
+  std::map<std::string, double> traversability;  // per-terrain overrides of the map's factors
+};
+
+// One stage of the improvement and the cost it left (scenario 8's monotone chain).
+struct StageCost {
+  std::string stage;  // raw | terrain_improvement | tz_slide | cleanup | relaxation | final
+  double cost = 0.0;
+};
+
+struct PathResult {
+  Status status = Status::kNoPath;
+  std::string reason;  // words; empty when ok
+  std::vector<Vec2> waypoints;                 // start ... goal
+  std::vector<int> waypoint_portal;            // per waypoint: index into portals(); -1 start, goal, funnel corners
+  std::vector<std::vector<int>> leg_meadows;   // per leg: meadow ids crossed, in order
+  double length = 0.0;                         // m
+  double cost = 0.0;                           // m, length x traversability
+  double raw_length = 0.0, raw_cost = 0.0;     // of the A* path before any improvement
+  std::vector<Vec2> raw_waypoints;
+  std::vector<StageCost> stages;
+  int nodes_expanded = 0;
+  int tz_crossings = 0;
+  double ms_search = 0.0, ms_improve = 0.0;
+};
+
+// Meadows crossed by a straight segment, and its cost, if it stays in passable free space.
+struct SegmentWalk {
+  bool clear = false;
+  std::vector<int> meadows;
+  double cost = 0.0;
+};
+
+class Navigator {
+ public:
+  // The meadow map and the map it was built from (for the reasons of invalid starts and goals).
+  Navigator(std::shared_ptr<const ltm::MeadowMapData> meadows, std::shared_ptr<const ltm::MapFile> map);
+
+  PathResult plan(const Vec2& start, const Vec2& goal, const PlanOptions& options = PlanOptions()) const;
+
+  // Why q cannot be a start or goal ("" when it can): outside the border, inside an obstacle,
+  // within the grown margin, in a forbidden zone, on impassable terrain.
+  std::string invalidReason(const Vec2& q, const PlanOptions& options) const;
+
+  // Walks segment a-b through the meadows (starting in `from`, or wherever a lies when -1);
+  // not clear when it leaves free space, crosses an impassable edge or enters a meadow whose
+  // traversability is infinite under `tau`.
+  SegmentWalk walk(const Vec2& a, const Vec2& b, const std::vector<double>& tau, int from = -1,
+                   const std::vector<char>* allowed = nullptr) const;
+
+  // Meadow containing q (boundary counts), or -1; several on shared edges: the lowest id.
+  int locate(const Vec2& q) const;
+  std::vector<int> locateAll(const Vec2& q) const;
+
+  // Per-meadow traversability under the options (infinite = impassable).
+  std::vector<double> traversability(const PlanOptions& options) const;
+
+  // Units positions and distances are given in inside reasons (the map file's, for people).
+  void setReportUnits(double metres_per_unit, const std::string& name) {
+    report_scale_ = metres_per_unit;
+    report_unit_ = name;
+  }
+
+  const ltm::MeadowMapData& meadows() const { return *meadows_; }
+  const ltm::MapFile& map() const { return *map_; }
+
+  struct Portal {
+    int link = -1;
+    int m1 = -1, e1 = -1;  // meadow and edge index on one side (polygon[e1] -> polygon[e1+1] = a -> b)
+    int m2 = -1, e2 = -1;  // the other side
+    Vec2 a, b;
+    bool tz = false;       // a passable side of a transition zone
+  };
+  const std::vector<Portal>& portals() const { return portals_; }
+
+ private:
+  struct Impl;
+  std::shared_ptr<const ltm::MeadowMapData> meadows_;
+  std::shared_ptr<const ltm::MapFile> map_;
+  std::vector<Portal> portals_;
+  std::vector<std::vector<int>> meadow_portals_;  // per meadow: portal ids on its boundary
+  std::vector<geom::Box> boxes_;
+  // uniform grid of meadow boxes for locate()
+  Vec2 grid_lo_{0, 0};
+  double grid_h_ = 1.0;
+  long grid_nx_ = 1, grid_ny_ = 1;
+  std::vector<std::vector<int>> grid_;
+  std::vector<int> tz_of_meadow_;  // transition-zone index per meadow, or -1
+  double report_scale_ = 1.0;
+  std::string report_unit_ = "m";
+  std::string fmt(const Vec2& q) const;
+};
+
+// The exact Euclidean shortest path from a to b in the closed free configuration space (the
+// polygons with holes the meadows tile), by a visibility graph over its vertices. Empty when
+// there is none. O(V^2 E): for tests and benchmarks, not for planning.
+struct ExactPath {
+  bool found = false;
+  double length = 0.0;
+  std::vector<Vec2> waypoints;
+};
+ExactPath exactShortestPath(const std::vector<std::vector<Polygon>>& free_space, const Vec2& a, const Vec2& b);
+
+// Segment a-b lies in the closed free space (within tol).
+bool segmentInFreeSpace(const std::vector<std::vector<Polygon>>& free_space, const Vec2& a, const Vec2& b,
+                        double tol = 1e-6);
+
+}  // namespace nav
+}  // namespace aura

@@ -1,0 +1,989 @@
+#include "aura_navigator/navigator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace aura {
+namespace nav {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kEps = 1e-7;  // m: points this close to a meadow count as on it
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// q inside the counter-clockwise convex polygon p, or within eps of it.
+bool inConvex(const Polygon& p, const Vec2& q, double eps) {
+  const size_t n = p.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 e = p[(i + 1) % n] - p[i];
+    const double len = e.norm();
+    if (len < 1e-15) continue;
+    if (cross(e, q - p[i]) < -eps * len) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string Navigator::fmt(const Vec2& q) const {
+  std::ostringstream os;
+  os.precision(2);
+  os << std::fixed << "(" << q.x() / report_scale_ << ", " << q.y() / report_scale_ << ") " << report_unit_;
+  return os.str();
+}
+
+std::string toString(Search s) { return s == Search::kA1 ? "a1" : "a3"; }
+std::optional<Search> parseSearch(const std::string& s) {
+  if (s == "a1" || s == "A1" || s == "a*-1") return Search::kA1;
+  if (s == "a3" || s == "A3" || s == "a*-3") return Search::kA3;
+  return std::nullopt;
+}
+std::string toString(Status s) {
+  switch (s) {
+    case Status::kOk: return "ok";
+    case Status::kNoPath: return "no_path";
+    case Status::kInvalidStart: return "invalid_start";
+    case Status::kInvalidGoal: return "invalid_goal";
+    default: return "invalid_map";
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+
+Navigator::Navigator(std::shared_ptr<const ltm::MeadowMapData> meadows, std::shared_ptr<const ltm::MapFile> map)
+    : meadows_(std::move(meadows)), map_(std::move(map)) {
+  if (!meadows_ || !map_) throw std::invalid_argument("Navigator needs a meadow map and its map file");
+  const auto& ms = meadows_->meadows;
+  const size_t n = ms.size();
+  meadow_portals_.assign(n, {});
+  tz_of_meadow_.assign(n, -1);
+  for (size_t z = 0; z < meadows_->transition_zones.size(); ++z) {
+    const int id = meadows_->transition_zones[z].meadow_id;
+    if (id >= 0 && static_cast<size_t>(id) < n) tz_of_meadow_[static_cast<size_t>(id)] = static_cast<int>(z);
+  }
+  // One portal per passable link: the edge copy in the lower-numbered meadow, matched with its
+  // twin in the neighbour (same link id, or the same two end points reversed).
+  for (size_t m = 0; m < n; ++m) {
+    const auto& md = ms[m];
+    const size_t k = md.polygon.size();
+    for (size_t i = 0; i < k; ++i) {
+      const auto& e = md.edges[i];
+      if (!e.passable || e.neighbor < 0 || static_cast<size_t>(e.neighbor) <= m) continue;
+      const auto& nb = ms[static_cast<size_t>(e.neighbor)];
+      const Vec2 a = md.polygon[i], b = md.polygon[(i + 1) % k];
+      int twin = -1;
+      for (size_t j = 0; j < nb.polygon.size(); ++j) {
+        const auto& f = nb.edges[j];
+        if (!f.passable || f.neighbor != static_cast<int>(m)) continue;
+        const Vec2 c = nb.polygon[j], d = nb.polygon[(j + 1) % nb.polygon.size()];
+        const bool same_link = e.link_id >= 0 && f.link_id == e.link_id;
+        const bool same_geom = (c - b).norm() < 1e-6 && (d - a).norm() < 1e-6;
+        if (same_link || same_geom) {
+          twin = static_cast<int>(j);
+          if (same_geom) break;
+        }
+      }
+      if (twin < 0) continue;  // a one-sided passable edge: not a way through
+      Portal p;
+      p.link = e.link_id;
+      p.m1 = static_cast<int>(m);
+      p.e1 = static_cast<int>(i);
+      p.m2 = e.neighbor;
+      p.e2 = twin;
+      p.a = a;
+      p.b = b;
+      p.tz = md.transition_zone || nb.transition_zone;
+      const int id = static_cast<int>(portals_.size());
+      portals_.push_back(p);
+      meadow_portals_[m].push_back(id);
+      meadow_portals_[static_cast<size_t>(e.neighbor)].push_back(id);
+    }
+  }
+  // A uniform grid of meadow boxes for point location.
+  boxes_.reserve(n);
+  Vec2 lo(kInf, kInf), hi(-kInf, -kInf);
+  for (const auto& md : ms) {
+    boxes_.push_back(geom::boundingBox(md.polygon));
+    lo = lo.cwiseMin(boxes_.back().min);
+    hi = hi.cwiseMax(boxes_.back().max);
+  }
+  if (n > 0) {
+    const Vec2 span = (hi - lo).cwiseMax(Vec2(1e-3, 1e-3));
+    grid_lo_ = lo;
+    grid_h_ = std::max(1e-3, std::sqrt(span.x() * span.y() / static_cast<double>(n)));
+    grid_nx_ = std::clamp(static_cast<long>(std::ceil(span.x() / grid_h_)), 1L, 2048L);
+    grid_ny_ = std::clamp(static_cast<long>(std::ceil(span.y() / grid_h_)), 1L, 2048L);
+    grid_h_ = std::max(grid_h_, std::max(span.x() / static_cast<double>(grid_nx_), span.y() / static_cast<double>(grid_ny_)));
+    grid_.assign(static_cast<size_t>(grid_nx_ * grid_ny_), {});
+    for (size_t m = 0; m < n; ++m) {
+      const auto& b = boxes_[m];
+      const long c0 = std::clamp(static_cast<long>(std::floor((b.min.x() - kEps - lo.x()) / grid_h_)), 0L, grid_nx_ - 1);
+      const long c1 = std::clamp(static_cast<long>(std::floor((b.max.x() + kEps - lo.x()) / grid_h_)), 0L, grid_nx_ - 1);
+      const long r0 = std::clamp(static_cast<long>(std::floor((b.min.y() - kEps - lo.y()) / grid_h_)), 0L, grid_ny_ - 1);
+      const long r1 = std::clamp(static_cast<long>(std::floor((b.max.y() + kEps - lo.y()) / grid_h_)), 0L, grid_ny_ - 1);
+      for (long r = r0; r <= r1; ++r)
+        for (long c = c0; c <= c1; ++c) grid_[static_cast<size_t>(r * grid_nx_ + c)].push_back(static_cast<int>(m));
+    }
+  }
+}
+
+std::vector<int> Navigator::locateAll(const Vec2& q) const {
+  std::vector<int> out;
+  if (grid_.empty()) return out;
+  const double fx = (q.x() - grid_lo_.x()) / grid_h_, fy = (q.y() - grid_lo_.y()) / grid_h_;
+  if (fx < -1 || fy < -1 || fx > static_cast<double>(grid_nx_) + 1 || fy > static_cast<double>(grid_ny_) + 1) return out;
+  const long c = std::clamp(static_cast<long>(std::floor(fx)), 0L, grid_nx_ - 1);
+  const long r = std::clamp(static_cast<long>(std::floor(fy)), 0L, grid_ny_ - 1);
+  for (int m : grid_[static_cast<size_t>(r * grid_nx_ + c)]) {
+    const auto& b = boxes_[static_cast<size_t>(m)];
+    if (q.x() < b.min.x() - kEps || q.x() > b.max.x() + kEps || q.y() < b.min.y() - kEps || q.y() > b.max.y() + kEps) continue;
+    if (inConvex(meadows_->meadows[static_cast<size_t>(m)].polygon, q, kEps)) out.push_back(m);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+int Navigator::locate(const Vec2& q) const {
+  const auto all = locateAll(q);
+  return all.empty() ? -1 : all.front();
+}
+
+std::vector<double> Navigator::traversability(const PlanOptions& o) const {
+  const auto& ms = meadows_->meadows;
+  auto base = [&](const std::string& terrain, double fallback) {
+    if (o.impassable_terrain.count(terrain)) return kInf;
+    const auto it = o.traversability.find(terrain);
+    if (it != o.traversability.end()) return it->second < 0 ? kInf : it->second;
+    return fallback;
+  };
+  std::vector<double> tau(ms.size(), 1.0);
+  for (size_t m = 0; m < ms.size(); ++m) {
+    const auto& md = ms[m];
+    const int z = tz_of_meadow_[m];
+    if (md.transition_zone && z >= 0) {
+      // A zone's traversability is the sum of its neighbours' (L1860): closing either closes it.
+      const auto& tz = meadows_->transition_zones[static_cast<size_t>(z)];
+      const bool overridden = o.impassable_terrain.count(tz.terrain_a) || o.impassable_terrain.count(tz.terrain_b) ||
+                              o.traversability.count(tz.terrain_a) || o.traversability.count(tz.terrain_b);
+      if (!overridden) {
+        tau[m] = md.traversability;
+      } else {
+        auto factor = [&](const std::string& t) {
+          const auto jt = map_->traversability.find(t);
+          return base(t, jt != map_->traversability.end() ? jt->second : 1.0);
+        };
+        tau[m] = factor(tz.terrain_a) + factor(tz.terrain_b);
+      }
+    } else {
+      tau[m] = base(md.terrain, md.traversability);
+    }
+    if (!(tau[m] > 0)) tau[m] = kInf;
+  }
+  return tau;
+}
+
+SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<double>& tau, int from,
+                            const std::vector<char>* allowed) const {
+  SegmentWalk w;
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  const auto& ms = meadows_->meadows;
+  auto ok = [&](int m) {
+    return m >= 0 && std::isfinite(tau[static_cast<size_t>(m)]) && (!allowed || (*allowed)[static_cast<size_t>(m)]);
+  };
+  // The meadow the segment leaves a into: among those containing a, the one that also holds a
+  // point a little way along it.
+  int m = from;
+  if (m < 0) {
+    const auto cands = locateAll(a);
+    if (cands.empty()) return w;
+    m = cands.front();
+    if (len > 0) {
+      const Vec2 ahead = a + d * std::min(0.5, 1e-5 / len);
+      for (int c : cands)
+        if (ok(c) && inConvex(ms[static_cast<size_t>(c)].polygon, ahead, 1e-9)) {
+          m = c;
+          break;
+        }
+    }
+  }
+  if (len < 1e-12) {
+    w.clear = ok(m);
+    if (w.clear) w.meadows.push_back(m);
+    return w;
+  }
+  double t = 0.0;
+  const double t_eps = kEps / len;
+  for (size_t step = 0; step < 4 * ms.size() + 8; ++step) {
+    if (!ok(m)) return w;
+    if (w.meadows.empty() || w.meadows.back() != m) w.meadows.push_back(m);
+    const auto& poly = ms[static_cast<size_t>(m)].polygon;
+    const size_t k = poly.size();
+    double t_exit = kInf;
+    int exit_edge = -1;
+    for (size_t i = 0; i < k; ++i) {
+      const Vec2 e = poly[(i + 1) % k] - poly[i];
+      const double cd = cross(e, d);
+      const double elen = e.norm();
+      if (cd >= -1e-15 * elen * len) continue;  // not leaving through this edge's line
+      const double ti = cross(e, a - poly[i]) / -cd;
+      if (ti < t_exit) {
+        t_exit = ti;
+        exit_edge = static_cast<int>(i);
+      }
+    }
+    if (exit_edge < 0) return w;  // degenerate meadow
+    t_exit = std::max(t_exit, t);
+    const double t_end = std::min(t_exit, 1.0);
+    w.cost += (t_end - t) * len * tau[static_cast<size_t>(m)];
+    if (t_exit >= 1.0 - t_eps) {
+      w.clear = true;
+      return w;
+    }
+    const Vec2 x = a + t_exit * d;
+    const size_t ei = static_cast<size_t>(exit_edge);
+    const Vec2 p = poly[ei], q = poly[(ei + 1) % k];
+    const double el = (q - p).norm();
+    const double s = (x - p).dot(q - p) / (el * el);
+    const bool at_vertex = s * el < 10 * kEps || (1 - s) * el < 10 * kEps;
+    int next = -1;
+    const auto& edge = ms[static_cast<size_t>(m)].edges[ei];
+    if (!at_vertex) {
+      if (!edge.passable || edge.neighbor < 0) return w;  // through a wall, obstacle or terrain border
+      next = edge.neighbor;
+    } else {
+      // Through a vertex: grazing it is clear if the segment goes on into some meadow.
+      const Vec2 beyond = x + d * std::max(t_eps * 10, 1e-9);
+      for (int c : locateAll(beyond))
+        if (c != m && inConvex(ms[static_cast<size_t>(c)].polygon, beyond, 1e-9)) {
+          next = c;
+          break;
+        }
+      if (next < 0)
+        for (int c : locateAll(beyond))
+          if (c != m) {
+            next = c;
+            break;
+          }
+      if (next < 0) return w;
+    }
+    t = t_exit;
+    m = next;
+  }
+  return w;
+}
+
+std::string Navigator::invalidReason(const Vec2& q, const PlanOptions& o) const {
+  const auto& map = *map_;
+  if (!std::isfinite(q.x()) || !std::isfinite(q.y())) return "the point " + fmt(q) + " is not a finite position";
+  if (!geom::coveredBy(q, map.border)) return fmt(q) + " is outside the map border";
+  for (const auto& ob : map.obstacles)
+    if (geom::coveredBy(q, ob.polygon)) return fmt(q) + " is inside obstacle " + ob.name;
+  const auto in = locateAll(q);
+  if (in.empty()) {
+    for (const auto& z : meadows_->transition_zones)
+      for (const Polygon& f : z.forbidden_zones)
+        if (geom::coveredBy(q, f))
+          return fmt(q) + " is in a forbidden zone of the transition zone between " + z.terrain_a + " and " + z.terrain_b;
+    const double d = meadows_->robot_radius + meadows_->safety_margin;
+    std::string nearest = "the border";
+    double best = geom::distanceToBoundary(q, map.border);
+    for (const auto& ob : map.obstacles) {
+      const double dist = geom::distanceToBoundary(q, ob.polygon);
+      if (dist < best) {
+        best = dist;
+        nearest = "obstacle " + ob.name;
+      }
+    }
+    std::ostringstream os;
+    os.precision(3);
+    os << fmt(q) << " is within the robot radius plus safety margin (" << d / report_scale_ << " " << report_unit_
+       << ") of " << nearest << " (" << best / report_scale_ << " " << report_unit_ << " away)";
+    return os.str();
+  }
+  const auto tau = traversability(o);
+  for (int m : in)
+    if (std::isfinite(tau[static_cast<size_t>(m)])) return "";
+  const auto& md = meadows_->meadows[static_cast<size_t>(in.front())];
+  return fmt(q) + " lies on " + (md.transition_zone ? "a transition zone" : md.terrain) +
+         ", which is impassable for this mission";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The planner proper.
+
+struct Navigator::Impl {
+  const Navigator& nav;
+  const PlanOptions& o;
+  std::vector<double> tau;
+  double tau_min = 1.0;
+
+  struct Node {
+    Vec2 p;
+    int portal = -1;   // -1: start or goal
+    bool moved = false;
+    bool fixed = false;  // a transition-zone crossing point during the per-terrain steps
+  };
+
+  Impl(const Navigator& n, const PlanOptions& opt) : nav(n), o(opt), tau(n.traversability(opt)) {
+    tau_min = kInf;
+    for (double t : tau)
+      if (std::isfinite(t)) tau_min = std::min(tau_min, t);
+    if (!std::isfinite(tau_min)) tau_min = 1.0;
+  }
+
+  const Portal& portal(int i) const { return nav.portals_[static_cast<size_t>(i)]; }
+  bool isTz(int m) const { return nav.meadows_->meadows[static_cast<size_t>(m)].transition_zone; }
+
+  // --- A* (Fig. 23) ------------------------------------------------------------------------
+  struct Slot {
+    Vec2 p;
+    int portal;
+  };
+  std::vector<Slot> slots;                 // search nodes on portals
+  std::vector<std::vector<int>> slots_of;  // per portal
+
+  void makeSlots() {
+    const double tm = o.triad_margin >= 0 ? o.triad_margin : o.slide_margin;
+    slots_of.assign(nav.portals_.size(), {});
+    for (size_t i = 0; i < nav.portals_.size(); ++i) {
+      const Portal& p = nav.portals_[i];
+      const Vec2 mid = 0.5 * (p.a + p.b);
+      const double len = (p.b - p.a).norm();
+      auto add = [&](const Vec2& q) {
+        slots_of[i].push_back(static_cast<int>(slots.size()));
+        slots.push_back({q, static_cast<int>(i)});
+      };
+      if (o.search == Search::kA3 && len > 2 * tm + 1e-9) {
+        const Vec2 u = (p.b - p.a) / len;
+        add(p.a + tm * u);
+        add(mid);
+        add(p.b - tm * u);
+      } else {
+        add(mid);
+      }
+    }
+  }
+
+  // A*-3 inside a transition zone: a slot on one passable side goes only to the slot straight
+  // across (A20), so that every crossing is perpendicular.
+  bool tzPairOk(int m, int from_portal, const Vec2& x, const Vec2& y) const {
+    if (!isTz(m) || from_portal < 0 || o.search != Search::kA3) return true;
+    const Portal& P = portal(from_portal);
+    const Vec2 u = (P.b - P.a).normalized();
+    const Vec2 d = y - x;
+    return std::fabs(u.dot(d)) <= 1e-6 * d.norm() + 1e-9;
+  }
+
+  bool search(const Vec2& start, const Vec2& goal, const std::vector<int>& start_m, const std::vector<int>& goal_m,
+              std::vector<Node>* out, int* expanded) {
+    makeSlots();
+    const int S = static_cast<int>(slots.size()), kStart = S, kGoal = S + 1;
+    auto pos = [&](int v) { return v == kStart ? start : v == kGoal ? goal : slots[static_cast<size_t>(v)].p; };
+    std::vector<double> g(static_cast<size_t>(S + 2), kInf);
+    std::vector<int> parent(static_cast<size_t>(S + 2), -1);
+    std::vector<char> closed(static_cast<size_t>(S + 2), 0);
+    struct Entry {
+      double f, g;
+      int v;
+    };
+    auto worse = [](const Entry& a, const Entry& b) {
+      if (a.f != b.f) return a.f > b.f;
+      if (a.g != b.g) return a.g < b.g;  // ties: deeper first
+      return a.v > b.v;
+    };
+    std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> open(worse);
+    auto h = [&](const Vec2& x) { return (goal - x).norm() * tau_min; };
+    g[static_cast<size_t>(kStart)] = 0;
+    open.push({h(start), 0, kStart});
+    const std::vector<char> goal_in = [&] {
+      std::vector<char> v(nav.meadows_->meadows.size(), 0);
+      for (int m : goal_m) v[static_cast<size_t>(m)] = 1;
+      return v;
+    }();
+    *expanded = 0;
+    auto relax = [&](int u, int v, double c) {
+      const double ng = g[static_cast<size_t>(u)] + c;
+      if (ng < g[static_cast<size_t>(v)] - 1e-12) {
+        g[static_cast<size_t>(v)] = ng;
+        parent[static_cast<size_t>(v)] = u;
+        open.push({ng + h(pos(v)), ng, v});
+      }
+    };
+    auto expandMeadow = [&](int u, int m, int from_portal) {
+      const double t = tau[static_cast<size_t>(m)];
+      if (!std::isfinite(t)) return;
+      const Vec2 x = pos(u);
+      for (int q : nav.meadow_portals_[static_cast<size_t>(m)]) {
+        if (q == from_portal) continue;
+        for (int v : slots_of[static_cast<size_t>(q)]) {
+          if (closed[static_cast<size_t>(v)]) continue;
+          const Vec2 y = slots[static_cast<size_t>(v)].p;
+          if (!tzPairOk(m, from_portal, x, y)) continue;
+          relax(u, v, (y - x).norm() * t);
+        }
+      }
+      if (goal_in[static_cast<size_t>(m)]) relax(u, kGoal, (goal - x).norm() * t);
+    };
+    while (!open.empty()) {
+      const Entry e = open.top();
+      open.pop();
+      if (closed[static_cast<size_t>(e.v)] || e.g > g[static_cast<size_t>(e.v)]) continue;
+      closed[static_cast<size_t>(e.v)] = 1;
+      ++*expanded;
+      if (e.v == kGoal) break;
+      if (e.v == kStart) {
+        for (int m : start_m) expandMeadow(kStart, m, -1);
+      } else {
+        const Portal& P = portal(slots[static_cast<size_t>(e.v)].portal);
+        expandMeadow(e.v, P.m1, slots[static_cast<size_t>(e.v)].portal);
+        expandMeadow(e.v, P.m2, slots[static_cast<size_t>(e.v)].portal);
+      }
+    }
+    if (!std::isfinite(g[static_cast<size_t>(kGoal)])) return false;
+    std::vector<Node> rev;
+    for (int v = kGoal; v >= 0; v = parent[static_cast<size_t>(v)]) {
+      Node nd;
+      nd.p = pos(v);
+      nd.portal = v < S ? slots[static_cast<size_t>(v)].portal : -1;
+      rev.push_back(nd);
+      if (v == kStart) break;
+    }
+    out->assign(rev.rbegin(), rev.rend());
+    return true;
+  }
+
+  // --- Costs ----------------------------------------------------------------------------------
+  SegmentWalk seg(const Vec2& a, const Vec2& b, const std::vector<char>* mask = nullptr) const {
+    return nav.walk(a, b, tau, -1, mask);
+  }
+  double pathCost(const std::vector<Node>& path) const {
+    double c = 0;
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+      const SegmentWalk w = seg(path[i].p, path[i + 1].p);
+      c += w.clear ? w.cost : kInf;
+    }
+    return c;
+  }
+
+  // Points of a portal `s` short of its ends (none when it is shorter than 2s: the midpoint
+  // is all there is, A13).
+  std::vector<Vec2> slidePositions(int pi) const {
+    const Portal& P = portal(pi);
+    const double len = (P.b - P.a).norm(), s = o.slide_margin;
+    if (len <= 2 * s + 1e-9) return {};
+    const Vec2 u = (P.b - P.a) / len;
+    return {P.a + s * u, P.b - s * u};
+  }
+
+  // --- Tautness (Fig. 24 top; L1591): one forward pass, three positions per node ------------
+  bool tautness(std::vector<Node>& path, size_t lo, size_t hi, bool only_unmoved, const std::vector<char>* mask) {
+    bool changed = false;
+    for (size_t i = lo + 1; i < hi; ++i) {
+      Node& nd = path[i];
+      if (nd.portal < 0 || nd.fixed || (only_unmoved && nd.moved)) continue;
+      const Vec2 prev = path[i - 1].p, next = path[i + 1].p;
+      auto cost = [&](const Vec2& x) {
+        const SegmentWalk a = seg(prev, x, mask), b = seg(x, next, mask);
+        return a.clear && b.clear ? a.cost + b.cost : kInf;
+      };
+      double best = cost(nd.p);
+      Vec2 best_p = nd.p;
+      for (const Vec2& c : slidePositions(nd.portal)) {
+        const double k = cost(c);
+        if (k < best - 1e-12) {
+          best = k;
+          best_p = c;
+        }
+      }
+      if ((best_p - nd.p).norm() > 0) {
+        nd.p = best_p;
+        nd.moved = true;
+        changed = true;
+      }
+    }
+    return changed;
+  }
+
+  // --- Straightness (Fig. 24 middle; L1593): from each node, the farthest node ahead that a
+  // clear segment reaches; the nodes between are dropped. A shortcut must not cost more than
+  // the chain it replaces (equal when the terrain is uniform) nor pass a fixed node.
+  bool straighten(std::vector<Node>& path, size_t lo, size_t& hi, const std::vector<char>* mask) {
+    bool changed = false;
+    for (size_t cur = lo; cur + 1 < hi; ++cur) {
+      size_t limit = hi;
+      for (size_t k = cur + 1; k < hi; ++k)
+        if (path[k].fixed) {
+          limit = k;
+          break;
+        }
+      std::vector<double> chain(limit + 1, 0.0);  // chain[j]: cost cur -> j along the path
+      for (size_t j = cur + 1; j <= limit; ++j) {
+        const SegmentWalk w = seg(path[j - 1].p, path[j].p);
+        chain[j] = chain[j - 1] + (w.clear ? w.cost : kInf);
+      }
+      for (size_t j = limit; j >= cur + 2; --j) {
+        const SegmentWalk w = seg(path[cur].p, path[j].p, mask);
+        if (w.clear && w.cost <= chain[j] + 1e-9) {
+          path.erase(path.begin() + static_cast<long>(cur + 1), path.begin() + static_cast<long>(j));
+          hi -= j - cur - 1;
+          changed = true;
+          break;
+        }
+      }
+    }
+    return changed;
+  }
+
+  // Uni-terrain improvement of path[lo..hi] (Fig. 24): tautness (A*-1 only: A*-3 has done it,
+  // L1591), straightness, the clean-up slide of unmoved nodes if anything was dropped, and a
+  // last straightening if the clean-up moved a node (so that no node can be dropped).
+  void improveRun(std::vector<Node>& path, size_t lo, size_t& hi, const std::vector<char>* mask, bool initial_taut) {
+    if (initial_taut) tautness(path, lo, hi, false, mask);
+    const bool dropped = straighten(path, lo, hi, mask);
+    if (dropped || !initial_taut) {
+      if (tautness(path, lo, hi, true, mask)) straighten(path, lo, hi, mask);
+    }
+  }
+
+  // Transition-zone crossings: consecutive nodes on the two passable sides of one zone.
+  std::vector<size_t> crossings(const std::vector<Node>& path) const {
+    std::vector<size_t> out;
+    for (size_t i = 1; i + 2 < path.size(); ++i) {
+      const int a = path[i].portal, b = path[i + 1].portal;
+      if (a < 0 || b < 0 || a == b || !portal(a).tz || !portal(b).tz) continue;
+      const int za = isTz(portal(a).m1) ? portal(a).m1 : portal(a).m2;
+      const int zb = isTz(portal(b).m1) ? portal(b).m1 : portal(b).m2;
+      if (za == zb) out.push_back(i);
+    }
+    return out;
+  }
+
+  // Runs of the path within one terrain: [lo, hi] node ranges between crossings, with the mask
+  // of the meadows a shortcut may use (that terrain's, no zones).
+  struct Run {
+    size_t lo, hi;
+    std::vector<char> mask;
+  };
+  std::vector<Run> runs(const std::vector<Node>& path) const {
+    std::vector<Run> out;
+    const auto cs = crossings(path);
+    size_t lo = 0;
+    auto add = [&](size_t a, size_t b) {
+      if (b <= a) return;
+      Run r{a, b, {}};
+      const SegmentWalk w = seg(path[a].p, path[a + 1].p);
+      std::string terrain;
+      bool tz = false;
+      for (int m : w.meadows) {
+        if (isTz(m)) {
+          tz = true;
+          continue;
+        }
+        terrain = nav.meadows_->meadows[static_cast<size_t>(m)].terrain;
+        break;
+      }
+      r.mask.assign(nav.meadows_->meadows.size(), 0);
+      for (size_t m = 0; m < r.mask.size(); ++m) {
+        const auto& md = nav.meadows_->meadows[m];
+        r.mask[m] = (!md.transition_zone && md.terrain == terrain) ? 1 : 0;
+      }
+      if (terrain.empty() && tz)  // wholly inside one zone (start and goal in it, A22)
+        for (int m : w.meadows) r.mask[static_cast<size_t>(m)] = 1;
+      out.push_back(std::move(r));
+    };
+    for (size_t c : cs) {
+      add(lo, c);
+      lo = c + 1;
+    }
+    add(lo, path.size() - 1);
+    return out;
+  }
+
+  void forEachRun(std::vector<Node>& path, const std::function<void(size_t, size_t&, const std::vector<char>*)>& f) {
+    const auto cs = crossings(path);
+    for (Node& n : path) n.fixed = false;
+    for (size_t c : cs) path[c].fixed = path[c + 1].fixed = true;
+    auto rs = runs(path);
+    // Back to front, so that dropping nodes in one run leaves the earlier runs' indices valid.
+    for (auto it = rs.rbegin(); it != rs.rend(); ++it) {
+      size_t hi = it->hi;
+      f(it->lo, hi, cs.empty() ? nullptr : &it->mask);
+    }
+    for (Node& n : path) n.fixed = false;
+  }
+
+  // A crossing's second point: straight across the zone from x on side P to side Q.
+  std::optional<Vec2> across(int pq, const Vec2& x) const {
+    const Portal& Q = portal(pq);
+    const Vec2 e = Q.b - Q.a;
+    const double len = e.norm();
+    if (len < 1e-12) return std::nullopt;
+    const Vec2 u = e / len;
+    const double t = (x - Q.a).dot(u);
+    if (t < -1e-9 || t > len + 1e-9) return std::nullopt;
+    return Q.a + std::clamp(t, 0.0, len) * u;
+  }
+
+  // Cost of the three segments around crossing i if its first point were x (the second
+  // straight across), or infinity when a segment is not clear or leaves the zone's sides.
+  double crossingCost(const std::vector<Node>& path, size_t i, const Vec2& x, Vec2* y_out) const {
+    const auto y = across(path[i + 1].portal, x);
+    if (!y) return kInf;
+    const Portal& P = portal(path[i].portal);
+    const Portal& Q = portal(path[i + 1].portal);
+    const double s = o.slide_margin;
+    auto within = [&](const Portal& R, const Vec2& q) {
+      const double len = (R.b - R.a).norm();
+      const double t = (q - R.a).dot(R.b - R.a) / len;
+      if (len <= 2 * s + 1e-9) return std::fabs(t - len / 2) < 1e-6;
+      return t >= s - 1e-9 && t <= len - s + 1e-9;
+    };
+    if (!within(P, x) || !within(Q, *y)) return kInf;
+    const SegmentWalk a = seg(path[i - 1].p, x), b = seg(x, *y), c = seg(*y, path[i + 2].p);
+    if (!a.clear || !b.clear || !c.clear) return kInf;
+    if (y_out) *y_out = *y;
+    return a.cost + b.cost + c.cost;
+  }
+
+  // Fig. 35 step 3: both crossing points slid in tandem to each end (s short) or left.
+  void tandemSlide(std::vector<Node>& path) {
+    for (size_t i : crossings(path)) {
+      Vec2 y;
+      double best = crossingCost(path, i, path[i].p, &y);
+      Vec2 bx = path[i].p, by = path[i + 1].p;
+      for (const Vec2& c : slidePositions(path[i].portal)) {
+        const double k = crossingCost(path, i, c, &y);
+        if (k < best - 1e-12) {
+          best = k;
+          bx = c;
+          by = y;
+        }
+      }
+      if ((bx - path[i].p).norm() > 0) {
+        path[i].p = bx;
+        path[i + 1].p = by;
+        path[i].moved = path[i + 1].moved = true;
+      }
+    }
+  }
+
+  // Fig. 35 step 5 (L1872, L4359): displace each crossing by one step either way along its
+  // zone; keep a strictly cheaper position and go on from it; stop when no displacement of any
+  // crossing lowers the cost.
+  int relax(std::vector<Node>& path) {
+    int moves = 0;
+    for (int sweep = 0; sweep < o.max_relax_sweeps; ++sweep) {
+      bool improved = false;
+      for (size_t i : crossings(path)) {
+        const Portal& P = portal(path[i].portal);
+        const Vec2 u = (P.b - P.a).normalized();
+        double cur = crossingCost(path, i, path[i].p, nullptr);
+        for (int dir : {-1, 1}) {
+          for (;;) {
+            Vec2 y;
+            const Vec2 x = path[i].p + dir * o.relax_step * u;
+            const double k = crossingCost(path, i, x, &y);
+            if (!(k < cur - 1e-9)) break;
+            path[i].p = x;
+            path[i + 1].p = y;
+            path[i].moved = path[i + 1].moved = true;
+            cur = k;
+            improved = true;
+            ++moves;
+          }
+        }
+      }
+      if (!improved) break;
+    }
+    return moves;
+  }
+
+  // --- Funnel (beyond the text): shortest path inside the channel of meadows --------------------
+  std::vector<Vec2> funnel(const std::vector<Node>& raw, const Vec2& start, const Vec2& goal) const {
+    // Portal sequence with (left, right) seen in the direction of travel.
+    std::vector<std::pair<Vec2, Vec2>> gates{{start, start}};
+    for (size_t i = 1; i + 1 < raw.size(); ++i) {
+      const Portal& P = portal(raw[i].portal);
+      // The segment into this node lies in the meadow we leave; m1's interior is left of a->b.
+      const SegmentWalk w = seg(raw[i - 1].p, raw[i].p);
+      const int leaving = w.meadows.empty() ? P.m1 : w.meadows.back();
+      if (leaving == P.m1) gates.push_back({P.b, P.a});
+      else gates.push_back({P.a, P.b});
+    }
+    gates.push_back({goal, goal});
+    auto cr = [](const Vec2& a, const Vec2& b, const Vec2& c) { return cross(b - a, c - a); };
+    std::vector<Vec2> out{start};
+    Vec2 apex = start, L = start, R = start;
+    size_t apex_i = 0, left_i = 0, right_i = 0;
+    for (size_t i = 1; i < gates.size(); ++i) {
+      const Vec2 pl = gates[i].first, pr = gates[i].second;
+      // Right side: pr must not be right of apex->R.
+      if (cr(apex, R, pr) >= 0) {
+        if (apex == R || cr(apex, L, pr) < 0) {
+          R = pr;
+          right_i = i;
+        } else {
+          out.push_back(L);
+          apex = L;
+          apex_i = left_i;
+          R = L = apex;
+          right_i = left_i = apex_i;
+          i = apex_i;
+          continue;
+        }
+      }
+      if (cr(apex, L, pl) <= 0) {
+        if (apex == L || cr(apex, R, pl) > 0) {
+          L = pl;
+          left_i = i;
+        } else {
+          out.push_back(R);
+          apex = R;
+          apex_i = right_i;
+          R = L = apex;
+          right_i = left_i = apex_i;
+          i = apex_i;
+          continue;
+        }
+      }
+    }
+    if ((out.back() - goal).norm() > 0) out.push_back(goal);
+    return out;
+  }
+};
+
+PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOptions& o) const {
+  PathResult r;
+  if (meadows_->meadows.empty()) {
+    r.status = Status::kInvalidMap;
+    r.reason = "the meadow map has no meadows";
+    return r;
+  }
+  if (!(o.slide_margin >= 0) || !(o.relax_step > 0)) {
+    r.status = Status::kInvalidMap;
+    r.reason = "slide_margin must be >= 0 and relax_step > 0";
+    return r;
+  }
+  std::string why = invalidReason(start, o);
+  if (!why.empty()) {
+    r.status = Status::kInvalidStart;
+    r.reason = "start " + why;
+    return r;
+  }
+  why = invalidReason(goal, o);
+  if (!why.empty()) {
+    r.status = Status::kInvalidGoal;
+    r.reason = "goal " + why;
+    return r;
+  }
+  Impl im(*this, o);
+  auto passable = [&](std::vector<int> ms) {
+    ms.erase(std::remove_if(ms.begin(), ms.end(), [&](int m) { return !std::isfinite(im.tau[static_cast<size_t>(m)]); }),
+             ms.end());
+    return ms;
+  };
+  const auto sm = passable(locateAll(start)), gm = passable(locateAll(goal));
+  bool same_component = false;
+  for (int a : sm)
+    for (int b : gm)
+      if (meadows_->meadows[static_cast<size_t>(a)].component == meadows_->meadows[static_cast<size_t>(b)].component)
+        same_component = true;
+  if (!same_component) {
+    r.status = Status::kNoPath;
+    r.reason = "start and goal are in separate parts of the free space";
+    return r;
+  }
+  auto t0 = Clock::now();
+  std::vector<Impl::Node> path;
+  const bool found = im.search(start, goal, sm, gm, &path, &r.nodes_expanded);
+  r.ms_search = msSince(t0);
+  if (!found) {
+    r.status = Status::kNoPath;
+    std::string closed;
+    for (const auto& t : o.impassable_terrain) closed += (closed.empty() ? "" : ", ") + t;
+    r.reason = "no route over passable meadows joins start and goal" +
+               (closed.empty() ? std::string() : " with " + closed + " impassable");
+    return r;
+  }
+  for (const auto& n : path) r.raw_waypoints.push_back(n.p);
+  r.raw_cost = im.pathCost(path);
+  for (size_t i = 0; i + 1 < path.size(); ++i) r.raw_length += (path[i + 1].p - path[i].p).norm();
+  r.stages.push_back({"raw", r.raw_cost});
+
+  t0 = Clock::now();
+  if (o.funnel) {
+    const auto pts = im.funnel(path, start, goal);
+    std::vector<Impl::Node> f;
+    for (const Vec2& p : pts) f.push_back({p, -1, false, false});
+    // Keep the funnel only if its segments are clear (they are, inside the channel).
+    const double c = im.pathCost(f);
+    if (std::isfinite(c)) path = f;
+    r.stages.push_back({"funnel", im.pathCost(path)});
+  } else if (o.improve) {
+    const bool a1 = o.search == Search::kA1;
+    const bool multi = !im.crossings(path).empty();
+    // Fig. 35 step 2 (or the whole of Fig. 24 when no zone is crossed).
+    im.forEachRun(path, [&](size_t lo, size_t& hi, const std::vector<char>* mask) { im.improveRun(path, lo, hi, mask, a1); });
+    r.stages.push_back({"terrain_improvement", im.pathCost(path)});
+    if (multi) {
+      im.tandemSlide(path);  // step 3
+      r.stages.push_back({"tz_slide", im.pathCost(path)});
+      // Step 4: tautness and straightness again on the unmoved vertices.
+      im.forEachRun(path, [&](size_t lo, size_t& hi, const std::vector<char>* mask) {
+        im.tautness(path, lo, hi, true, mask);
+        im.straighten(path, lo, hi, mask);
+      });
+      r.stages.push_back({"cleanup", im.pathCost(path)});
+      if (o.relax) im.relax(path);  // step 5
+      r.stages.push_back({"relaxation", im.pathCost(path)});
+      // Step 6: re-straighten within each terrain.
+      im.forEachRun(path, [&](size_t lo, size_t& hi, const std::vector<char>* mask) { im.straighten(path, lo, hi, mask); });
+    }
+  }
+  r.ms_improve = msSince(t0);
+  r.tz_crossings = static_cast<int>(im.crossings(path).size());
+  for (const auto& n : path) {
+    r.waypoints.push_back(n.p);
+    r.waypoint_portal.push_back(n.portal);
+  }
+  r.cost = 0;
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const SegmentWalk w = im.seg(path[i].p, path[i + 1].p);
+    r.leg_meadows.push_back(w.meadows);
+    r.cost += w.clear ? w.cost : kInf;
+    r.length += (path[i + 1].p - path[i].p).norm();
+  }
+  r.stages.push_back({"final", r.cost});
+  if (!std::isfinite(r.cost)) {
+    r.status = Status::kNoPath;
+    r.reason = "internal error: the improved path left the passable free space";
+    return r;
+  }
+  r.status = Status::kOk;
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The exact optimum over the free configuration space, for tests and benchmarks.
+
+namespace {
+
+double distToSeg(const Vec2& q, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double l2 = d.squaredNorm();
+  const double t = l2 > 0 ? std::clamp((q - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (a + t * d - q).norm();
+}
+
+bool properCross(const Vec2& a, const Vec2& b, const Vec2& p, const Vec2& q, double tol) {
+  const double lab = (b - a).norm(), lpq = (q - p).norm();
+  if (lab < tol || lpq < tol) return false;
+  const double o1 = cross(b - a, p - a) / lab, o2 = cross(b - a, q - a) / lab;
+  const double o3 = cross(q - p, a - p) / lpq, o4 = cross(q - p, b - p) / lpq;
+  return ((o1 > tol && o2 < -tol) || (o1 < -tol && o2 > tol)) && ((o3 > tol && o4 < -tol) || (o3 < -tol && o4 > tol));
+}
+
+bool pointInRegion(const std::vector<Polygon>& comp, const Vec2& q, double tol) {
+  if (comp.empty()) return false;
+  if (!geom::coveredBy(q, comp.front()) && geom::distanceToBoundary(q, comp.front()) > tol) return false;
+  for (size_t h = 1; h < comp.size(); ++h)
+    if (geom::strictlyInside(q, comp[h]) && geom::distanceToBoundary(q, comp[h]) > tol) return false;
+  return true;
+}
+
+bool segmentInComponent(const std::vector<Polygon>& comp, const Vec2& a, const Vec2& b, double tol) {
+  std::vector<double> ts{0.0, 1.0};
+  const Vec2 d = b - a;
+  const double l2 = d.squaredNorm();
+  for (const Polygon& ring : comp) {
+    const size_t n = ring.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 &p = ring[i], &q = ring[(i + 1) % n];
+      if (properCross(a, b, p, q, tol)) return false;
+      if (l2 > 0 && distToSeg(p, a, b) < tol) ts.push_back(std::clamp((p - a).dot(d) / l2, 0.0, 1.0));
+    }
+  }
+  std::sort(ts.begin(), ts.end());
+  for (size_t i = 0; i + 1 < ts.size(); ++i) {
+    if (ts[i + 1] - ts[i] < 1e-12) continue;
+    if (!pointInRegion(comp, a + 0.5 * (ts[i] + ts[i + 1]) * d, tol)) return false;
+  }
+  return pointInRegion(comp, a, tol) && pointInRegion(comp, b, tol);
+}
+
+}  // namespace
+
+bool segmentInFreeSpace(const std::vector<std::vector<Polygon>>& fs, const Vec2& a, const Vec2& b, double tol) {
+  for (const auto& comp : fs)
+    if (segmentInComponent(comp, a, b, tol)) return true;
+  return false;
+}
+
+ExactPath exactShortestPath(const std::vector<std::vector<Polygon>>& fs, const Vec2& a, const Vec2& b) {
+  ExactPath out;
+  const std::vector<Polygon>* comp = nullptr;
+  for (const auto& c : fs)
+    if (pointInRegion(c, a, 1e-6) && pointInRegion(c, b, 1e-6)) {
+      comp = &c;
+      break;
+    }
+  if (!comp) return out;
+  // Nodes: a, b and the free space's reflex vertices (the only ones a shortest path bends at).
+  std::vector<Vec2> v{a, b};
+  for (size_t r = 0; r < comp->size(); ++r) {
+    Polygon ring = (*comp)[r];
+    const bool outer = r == 0;
+    // Free space on the left: outer counter-clockwise, holes clockwise.
+    if (geom::isCounterClockwise(ring) != outer) std::reverse(ring.begin(), ring.end());
+    const size_t n = ring.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 &x = ring[(i + n - 1) % n], &y = ring[i], &z = ring[(i + 1) % n];
+      if (cross(y - x, z - y) < 0) v.push_back(y);  // right turn: reflex in free space
+    }
+  }
+  const size_t N = v.size();
+  std::vector<double> dist(N, kInf);
+  std::vector<int> parent(N, -1);
+  std::vector<char> done(N, 0);
+  using E = std::pair<double, size_t>;
+  std::priority_queue<E, std::vector<E>, std::greater<E>> q;
+  dist[0] = 0;
+  q.push({0, 0});
+  while (!q.empty()) {
+    const auto [d, u] = q.top();
+    q.pop();
+    if (done[u]) continue;
+    done[u] = 1;
+    if (u == 1) break;
+    for (size_t w = 0; w < N; ++w) {
+      if (done[w]) continue;
+      const double nd = d + (v[w] - v[u]).norm();
+      if (nd >= dist[w]) continue;
+      if (!segmentInComponent(*comp, v[u], v[w], 1e-6)) continue;
+      dist[w] = nd;
+      parent[w] = static_cast<int>(u);
+      q.push({nd, w});
+    }
+  }
+  if (!std::isfinite(dist[1])) return out;
+  out.found = true;
+  out.length = dist[1];
+  for (int x = 1; x >= 0; x = parent[static_cast<size_t>(x)]) out.waypoints.push_back(v[static_cast<size_t>(x)]);
+  std::reverse(out.waypoints.begin(), out.waypoints.end());
+  return out;
+}
+
+}  // namespace nav
+}  // namespace aura

@@ -1,0 +1,350 @@
+// The navigator against the MUST lines of scenarios 4-13 (digest ch4_planning.md §9) and, on
+// 1,000 random start/goal pairs over random maps, against the exact Euclidean optimum.
+#include "aura_navigator/navigator.h"
+
+#include "aura_cartographer/random_map.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+using namespace aura;
+using aura::geom::Vec2;
+using aura::nav::Navigator;
+using aura::nav::PlanOptions;
+using aura::nav::Search;
+using aura::nav::Status;
+
+namespace {
+
+constexpr double kFt = ltm::kMetresPerFoot;
+
+struct Fixture {
+  std::shared_ptr<ltm::MapFile> map;
+  std::shared_ptr<ltm::MeadowMapData> meadows;
+  std::unique_ptr<Navigator> nav;
+};
+
+Fixture load(const ltm::MapFile& m, const ltm::BuildParams& bp = ltm::BuildParams()) {
+  Fixture f;
+  f.map = std::make_shared<ltm::MapFile>(m);
+  f.meadows = std::make_shared<ltm::MeadowMapData>(ltm::buildMeadowMap(*f.map, bp));
+  f.nav = std::make_unique<Navigator>(f.meadows, f.map);
+  return f;
+}
+Fixture loadFile(const std::string& name, const ltm::BuildParams& bp = ltm::BuildParams()) {
+  return load(ltm::loadMap(std::string(AURA_ROOT) + "/maps/" + name), bp);
+}
+Vec2 ft(double x, double y) { return Vec2(x * kFt, y * kFt); }
+
+double chainCost(const Navigator& nav, const std::vector<double>& tau, const std::vector<Vec2>& w, size_t i, size_t j) {
+  double c = 0;
+  for (size_t k = i; k < j; ++k) c += nav.walk(w[k], w[k + 1], tau).cost;
+  return c;
+}
+
+// Every point of the path lies in a meadow with finite traversability (sampled every 5 cm).
+void expectInPassableMeadows(const Navigator& nav, const std::vector<double>& tau, const std::vector<Vec2>& w) {
+  for (size_t i = 0; i + 1 < w.size(); ++i) {
+    const double len = (w[i + 1] - w[i]).norm();
+    const int n = std::max(2, static_cast<int>(len / 0.05));
+    for (int k = 0; k <= n; ++k) {
+      const Vec2 q = w[i] + (w[i + 1] - w[i]) * (static_cast<double>(k) / n);
+      bool ok = false;
+      for (int m : nav.locateAll(q))
+        if (std::isfinite(tau[static_cast<size_t>(m)])) ok = true;
+      ASSERT_TRUE(ok) << "path point (" << q.x() << ", " << q.y() << ") of leg " << i << " is in no passable meadow";
+    }
+  }
+}
+
+}  // namespace
+
+// Scenario 4 (Fig. 26 analogue, start lower left, goal upper right): improvement never costs
+// more, interior nodes stay on their passable edges s from the ends, and no node can be dropped.
+TEST(Navigator, Scenario4ImprovementOnTheTable6Map) {
+  for (auto corner : {ltm::CornerMode::kExtend, ltm::CornerMode::kArc}) {
+    ltm::BuildParams bp;
+    bp.corner = corner;
+    Fixture f = loadFile("table6_indoor.yaml", bp);
+    double cost_1ft = 0;
+    for (double margin_ft : {1.0, 10.0}) {
+      PlanOptions o;
+      o.slide_margin = margin_ft * kFt;
+      const auto r = f.nav->plan(ft(20, 20), ft(380, 380), o);
+      ASSERT_EQ(r.status, Status::kOk) << r.reason;
+      EXPECT_LE(r.cost, r.raw_cost + 1e-9);
+      const auto tau = f.nav->traversability(o);
+      for (size_t i = 1; i + 1 < r.waypoints.size(); ++i) {
+        const int p = r.waypoint_portal[i];
+        ASSERT_GE(p, 0);
+        const auto& P = f.nav->portals()[static_cast<size_t>(p)];
+        const double len = (P.b - P.a).norm();
+        const double da = (r.waypoints[i] - P.a).norm(), db = (r.waypoints[i] - P.b).norm();
+        EXPECT_NEAR(da + db, len, 1e-7) << "node " << i << " is off its passable edge";
+        EXPECT_GE(std::min(da, db), std::min(o.slide_margin, len / 2) - 1e-7) << "node " << i;
+      }
+      for (size_t i = 0; i + 2 < r.waypoints.size(); ++i) {
+        const auto w = f.nav->walk(r.waypoints[i], r.waypoints[i + 2], tau);
+        EXPECT_FALSE(w.clear && w.cost <= chainCost(*f.nav, tau, r.waypoints, i, i + 2) + 1e-9)
+            << "node " << i + 1 << " could still be dropped";
+      }
+      expectInPassableMeadows(*f.nav, tau, r.waypoints);
+      if (margin_ft == 1.0) cost_1ft = r.cost;
+      else EXPECT_GE(r.cost, cost_1ft - 1e-9) << "a 10 ft slide margin costs at least the 1 ft one";
+    }
+  }
+}
+
+// Scenario 5: A*-3's node set holds A*-1's, so its raw path is never dearer.
+TEST(Navigator, Scenario5A3RawNeverDearerThanA1Raw) {
+  Fixture f = loadFile("table6_indoor.yaml");
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(5 * kFt, 395 * kFt);
+  int n = 0, cheaper = 0;
+  while (n < 60) {
+    const Vec2 a(u(rng), u(rng)), b(u(rng), u(rng));
+    PlanOptions o;
+    o.improve = false;
+    if (!f.nav->invalidReason(a, o).empty() || !f.nav->invalidReason(b, o).empty()) continue;
+    const auto r1 = f.nav->plan(a, b, o);
+    o.search = Search::kA3;
+    const auto r3 = f.nav->plan(a, b, o);
+    ASSERT_EQ(r1.status, Status::kOk) << r1.reason;
+    ASSERT_EQ(r3.status, Status::kOk) << r3.reason;
+    EXPECT_LE(r3.raw_cost, r1.raw_cost + 1e-9);
+    if (r3.raw_cost < r1.raw_cost - 1e-6) ++cheaper;
+    ++n;
+  }
+  EXPECT_GT(cheaper, 0) << "A*-3 should sometimes find a cheaper raw path";
+}
+
+// Scenario 8 (the GRC analogue, Fig. 36): perpendicular crossings, no point in a forbidden zone
+// or outside the passable meadows, and the cost chain raw >= ... >= final.
+TEST(Navigator, Scenario8MultiTerrainOnTheGrcMap) {
+  Fixture f = loadFile("umass_grc_outdoor.yaml");
+  ASSERT_FALSE(f.meadows->transition_zones.empty());
+  const std::vector<std::pair<Vec2, Vec2>> queries = {
+      {ft(60, 60), ft(160, 60)},   // grass -> gravel -> grass
+      {ft(60, 60), ft(270, 100)},  // grass -> concrete: the EE door
+      {ft(20, 10), ft(270, 100)},  // concrete -> parking -> concrete
+      {ft(160, 60), ft(117, 8)},   // grass -> gravel path south
+      {ft(250, 40), ft(50, 110)},  // parking -> concrete
+  };
+  int crossings = 0;
+  for (Search s : {Search::kA1, Search::kA3}) {
+    for (const auto& [a, b] : queries) {
+      PlanOptions o;
+      o.search = s;
+      const auto r = f.nav->plan(a, b, o);
+      ASSERT_EQ(r.status, Status::kOk) << r.reason;
+      for (size_t i = 1; i < r.stages.size(); ++i)
+        EXPECT_LE(r.stages[i].cost, r.stages[i - 1].cost + 1e-9) << r.stages[i].stage << " after " << r.stages[i - 1].stage;
+      const auto tau = f.nav->traversability(o);
+      expectInPassableMeadows(*f.nav, tau, r.waypoints);
+      for (size_t i = 0; i + 1 < r.waypoints.size(); ++i) {
+        // Sampled points are in no forbidden zone.
+        for (int k = 0; k <= 200; ++k) {
+          const Vec2 q = r.waypoints[i] + (r.waypoints[i + 1] - r.waypoints[i]) * (k / 200.0);
+          for (const auto& z : f.meadows->transition_zones)
+            for (const auto& fz : z.forbidden_zones) ASSERT_FALSE(geom::strictlyInside(q, fz));
+        }
+        // A leg wholly inside a zone, from side to side, is a crossing: perpendicular.
+        const auto& ms = r.leg_meadows[i];
+        if (ms.size() == 1 && f.meadows->meadows[static_cast<size_t>(ms[0])].transition_zone &&
+            r.waypoint_portal[i] >= 0 && r.waypoint_portal[i + 1] >= 0) {
+          for (const auto& z : f.meadows->transition_zones) {
+            if (z.meadow_id != ms[0]) continue;
+            const Vec2 u = (z.shared_end - z.shared_start).normalized();
+            const Vec2 d = (r.waypoints[i + 1] - r.waypoints[i]).normalized();
+            EXPECT_LT(std::fabs(std::asin(std::clamp(u.dot(d), -1.0, 1.0))), 1e-6) << "crossing not perpendicular";
+            ++crossings;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GE(crossings, 6);
+}
+
+// Scenario 11: the relaxation stops, and then no +-3 ft move of a crossing lowers the cost.
+TEST(Navigator, Scenario11RelaxationEndsAtALocalMinimum) {
+  Fixture f = loadFile("umass_grc_outdoor.yaml");
+  PlanOptions o;
+  const auto tau = f.nav->traversability(o);
+  int checked = 0;
+  for (const auto& [a, b] : std::vector<std::pair<Vec2, Vec2>>{{ft(60, 60), ft(160, 60)}, {ft(60, 60), ft(270, 100)}, {ft(20, 10), ft(270, 100)}}) {
+    const auto r = f.nav->plan(a, b, o);
+    ASSERT_EQ(r.status, Status::kOk) << r.reason;
+    for (size_t i = 1; i + 2 < r.waypoints.size(); ++i) {
+      const auto& ms = r.leg_meadows[i];
+      if (ms.size() != 1 || !f.meadows->meadows[static_cast<size_t>(ms[0])].transition_zone) continue;
+      const auto& P = f.nav->portals()[static_cast<size_t>(r.waypoint_portal[i])];
+      const auto& Q = f.nav->portals()[static_cast<size_t>(r.waypoint_portal[i + 1])];
+      const Vec2 u = (P.b - P.a).normalized();
+      for (int dir : {-1, 1}) {
+        const Vec2 x = r.waypoints[i] + dir * o.relax_step * u, y = r.waypoints[i + 1] + dir * o.relax_step * u;
+        auto inside = [&](const Navigator::Portal& R, const Vec2& q) {
+          const double len = (R.b - R.a).norm(), t = (q - R.a).dot(R.b - R.a) / len;
+          return t >= o.slide_margin - 1e-9 && t <= len - o.slide_margin + 1e-9;
+        };
+        if (!inside(P, x) || !inside(Q, y)) continue;
+        const auto w1 = f.nav->walk(r.waypoints[i - 1], x, tau), w2 = f.nav->walk(x, y, tau), w3 = f.nav->walk(y, r.waypoints[i + 2], tau);
+        if (!w1.clear || !w2.clear || !w3.clear) continue;
+        const double moved = w1.cost + w2.cost + w3.cost;
+        EXPECT_GE(moved, chainCost(*f.nav, tau, r.waypoints, i - 1, i + 2) - 1e-9) << "a 3 ft move lowers the cost";
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 0);
+  // With no zone crossed the relaxation changes nothing.
+  Fixture g = loadFile("table6_indoor.yaml");
+  PlanOptions with, without;
+  without.relax = false;
+  const auto r1 = g.nav->plan(ft(20, 20), ft(380, 380), with), r2 = g.nav->plan(ft(20, 20), ft(380, 380), without);
+  ASSERT_EQ(r1.waypoints.size(), r2.waypoints.size());
+  for (size_t i = 0; i < r1.waypoints.size(); ++i) EXPECT_EQ(r1.waypoints[i], r2.waypoints[i]);
+}
+
+// Scenario 12: grass impassable after rain (L1066-1070).
+TEST(Navigator, Scenario12ImpassableGrass) {
+  Fixture f = loadFile("umass_grc_outdoor.yaml");
+  PlanOptions o;
+  o.impassable_terrain = {"grass"};
+  const auto tau = f.nav->traversability(o);
+  for (Search s : {Search::kA1, Search::kA3}) {
+    o.search = s;
+    const auto r = f.nav->plan(ft(20, 10), ft(160, 110), o);
+    ASSERT_EQ(r.status, Status::kOk) << r.reason;
+    for (const auto& leg : r.leg_meadows)
+      for (int m : leg) {
+        const auto& md = f.meadows->meadows[static_cast<size_t>(m)];
+        EXPECT_NE(md.terrain, "grass");
+        EXPECT_TRUE(std::isfinite(tau[static_cast<size_t>(m)]));
+      }
+    expectInPassableMeadows(*f.nav, tau, r.waypoints);
+    // The same trip with grass open is no dearer.
+    PlanOptions open;
+    open.search = s;
+    EXPECT_LE(f.nav->plan(ft(20, 10), ft(160, 110), open).cost, r.cost + 1e-9);
+  }
+  const auto on_grass = f.nav->plan(ft(20, 10), ft(60, 60), o);
+  EXPECT_EQ(on_grass.status, Status::kInvalidGoal);
+  EXPECT_NE(on_grass.reason.find("grass"), std::string::npos) << on_grass.reason;
+
+  // A goal that only a grass band leads to: the navigator fails with a reason.
+  ltm::MapFile m = ltm::parseMap(
+      "name: band\nunits: feet\nborder: [[0, 0], [100, 0], [100, 40], [0, 40]]\n"
+      "terrain:\n  default: concrete\n  regions:\n    - {name: band, type: grass, polygon: [[40, 0], [60, 0], [60, 40], [40, 40]]}\n",
+      "band.yaml");
+  Fixture g = load(m);
+  const auto through = g.nav->plan(ft(10, 20), ft(90, 20), PlanOptions());
+  ASSERT_EQ(through.status, Status::kOk) << through.reason;
+  EXPECT_GE(through.tz_crossings, 2);
+  const auto refused = g.nav->plan(ft(10, 20), ft(90, 20), o);
+  EXPECT_EQ(refused.status, Status::kNoPath);
+  EXPECT_NE(refused.reason.find("grass"), std::string::npos) << refused.reason;
+}
+
+// Scenario 13: invalid starts and goals are refused before search, with their reasons.
+TEST(Navigator, Scenario13InvalidStartsAndGoals) {
+  Fixture f = loadFile("umass_grc_outdoor.yaml");
+  const Vec2 ok = ft(20, 10);
+  struct Case {
+    Vec2 q;
+    std::string words;
+  };
+  std::vector<Case> cases = {
+      {ft(40, 140), "inside obstacle grc_tower"},
+      {ft(400, 50), "outside the map border"},
+      {ft(19.5, 140), "within the robot radius plus safety margin"},
+      {ft(0.5, 50), "within the robot radius plus safety margin"},
+  };
+  // The centre of a forbidden zone, if the map has one.
+  for (const auto& z : f.meadows->transition_zones)
+    for (const auto& fz : z.forbidden_zones) {
+      Vec2 c(0, 0);
+      for (const Vec2& v : fz) c += v;
+      c /= static_cast<double>(fz.size());
+      if (f.nav->locate(c) < 0 && cases.size() < 5) cases.push_back({c, "forbidden zone"});
+    }
+  EXPECT_EQ(cases.size(), 5u) << "the GRC map should have a forbidden zone";
+  for (const auto& c : cases) {
+    const auto g = f.nav->plan(ok, c.q);
+    EXPECT_EQ(g.status, Status::kInvalidGoal);
+    EXPECT_NE(g.reason.find(c.words), std::string::npos) << g.reason;
+    EXPECT_EQ(g.nodes_expanded, 0) << "rejected before search";
+    const auto s = f.nav->plan(c.q, ok);
+    EXPECT_EQ(s.status, Status::kInvalidStart);
+    EXPECT_NE(s.reason.find(c.words), std::string::npos) << s.reason;
+  }
+}
+
+// 1,000 random start/goal pairs over random maps: every path stays in the free configuration
+// space and costs at least the exact Euclidean optimum; the funnel path is within the same
+// bounds and no longer than the raw path.
+TEST(Navigator, ThousandRandomQueriesStayFreeAndNeverBeatTheOptimum) {
+  int queries = 0, maps = 0;
+  double worst_ratio = 0, sum_ratio = 0, sum_funnel = 0;
+  for (uint32_t seed = 1; queries < 1000; ++seed) {
+    ltm::RandomMapSpec spec;
+    spec.obstacles = 1 + static_cast<int>(seed % 8);
+    spec.size = 40.0;
+    spec.max_obstacle_vertices = 7;
+    ltm::BuildParams bp;
+    bp.corner = seed % 2 ? ltm::CornerMode::kExtend : ltm::CornerMode::kArc;
+    Fixture f;
+    try {
+      f = load(ltm::randomMap(seed, spec), bp);
+    } catch (const ltm::BuildError&) {
+      continue;  // no free space left: the builder's own tests cover refusals
+    }
+    ++maps;
+    std::mt19937 rng(seed);
+    const auto box = geom::boundingBox(f.map->border);
+    std::uniform_real_distribution<double> ux(box.min.x(), box.max.x()), uy(box.min.y(), box.max.y());
+    for (int k = 0, tries = 0; k < 10 && tries < 200; ++tries) {
+      const Vec2 a(ux(rng), uy(rng)), b(ux(rng), uy(rng));
+      if (!f.nav->invalidReason(a, PlanOptions()).empty() || !f.nav->invalidReason(b, PlanOptions()).empty()) continue;
+      const auto ex = nav::exactShortestPath(f.meadows->free_space, a, b);
+      for (int variant = 0; variant < 3; ++variant) {
+        PlanOptions o;
+        o.search = variant == 1 ? Search::kA3 : Search::kA1;
+        o.funnel = variant == 2;
+        const auto r = f.nav->plan(a, b, o);
+        if (!ex.found) {
+          EXPECT_NE(r.status, Status::kOk) << "seed " << seed << ": a path where the exact search finds none";
+          continue;
+        }
+        ASSERT_EQ(r.status, Status::kOk) << "seed " << seed << ": " << r.reason;
+        for (size_t i = 0; i + 1 < r.waypoints.size(); ++i)
+          ASSERT_TRUE(nav::segmentInFreeSpace(f.meadows->free_space, r.waypoints[i], r.waypoints[i + 1], 1e-5))
+              << "seed " << seed << " leg " << i << " leaves the free space";
+        EXPECT_GE(r.length, ex.length - 1e-6) << "seed " << seed;
+        if (variant == 2) {
+          EXPECT_LE(r.length, r.raw_length + 1e-9);
+          sum_funnel += r.length / std::max(ex.length, 1e-9);
+        }
+        if (variant == 0) {
+          worst_ratio = std::max(worst_ratio, r.length / std::max(ex.length, 1e-9));
+          sum_ratio += r.length / std::max(ex.length, 1e-9);
+        }
+      }
+      if (ex.found) ++k, ++queries;
+    }
+  }
+  std::cout << queries << " queries on " << maps << " random maps: A*-1 improved / optimum mean " << sum_ratio / queries
+            << ", worst " << worst_ratio << "; funnel / optimum mean " << sum_funnel / queries << "\n";
+}
+
+TEST(Navigator, SegmentWalkStopsAtObstaclesAndCountsTerrain) {
+  Fixture f = loadFile("umass_grc_outdoor.yaml");
+  const auto tau = f.nav->traversability(PlanOptions());
+  EXPECT_FALSE(f.nav->walk(ft(10, 140), ft(70, 140), tau).clear) << "through the GRC tower";
+  const auto w = f.nav->walk(ft(5, 10), ft(5, 110), tau);
+  EXPECT_TRUE(w.clear);
+  EXPECT_NEAR(w.cost, 100 * kFt, 1e-6) << "all concrete";
+}
