@@ -1,6 +1,6 @@
 <!-- The AuRA nodes (everything but the simulator), for any robot (interfaces.md section 4).
-     Today: the cartographer (long-term memory). The planner, pilot, schema manager and
-     perception nodes join as their issues land. -->
+     Today: the cartographer (long-term memory), the navigator and the mission planner. The
+     pilot, schema manager and perception nodes join as their issues land. -->
 <launch>
   <arg name="map" default="$(dirname)/../maps/umass_grc_outdoor.yaml"/>
   <arg name="ns" default=""/>
@@ -8,6 +8,8 @@
   <arg name="split" default="most"/>        <!-- most | least | first (Fig. 20) -->
   <arg name="victim" default="opposite"/>   <!-- opposite | leftmost | rightmost (Fig. 21) -->
   <arg name="edit" default="false"/>        <!-- drag obstacles, landmarks and places in rviz: edits the map file -->
+  <arg name="search" default="a1"/>         <!-- a1 | a3: the navigator's A* variant (L1565) -->
+  <arg name="tf_prefix" default="$(eval (arg('ns') + '/') if arg('ns') else '')"/>
 
   <group ns="$(eval arg('ns') if arg('ns') else '/')">
     <node pkg="aura_cartographer" type="cartographer" name="cartographer" output="screen" required="true">
@@ -16,6 +18,16 @@
       <param name="corner" value="$(arg corner)"/>
       <param name="split" value="$(arg split)"/>
       <param name="victim" value="$(arg victim)"/>
+    </node>
+    <node pkg="aura_navigator" type="navigator" name="navigator" output="screen" respawn="true">
+      <rosparam file="$(find aura_navigator)/config/navigator.yaml" command="load"/>
+      <param name="search" value="$(arg search)"/>
+      <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>
+    </node>
+    <node pkg="aura_navigator" type="mission_planner" name="mission_planner" output="screen" respawn="true">
+      <rosparam file="$(find aura_navigator)/config/mission_planner.yaml" command="load"/>
+      <param name="search" value="$(arg search)"/>
+      <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>
     </node>
     <node if="$(arg edit)" pkg="aura_cartographer" type="map_editor.py" name="map_editor" output="screen">
       <param name="map" value="$(arg map)"/>

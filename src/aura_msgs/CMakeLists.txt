@@ -19,6 +19,7 @@ add_message_files(FILES
   MeadowMap.msg
   MissionParams.msg
   MotorCommand.msg
+  NavigatorStatus.msg
   Panic.msg
   PerceivedObstacle.msg
   PerceivedObstacles.msg

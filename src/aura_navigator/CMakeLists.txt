@@ -8,13 +8,15 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS aura_msgs aura_cartographer)
+find_package(catkin REQUIRED COMPONENTS aura_msgs aura_cartographer roscpp actionlib geometry_msgs move_base_msgs
+  nav_msgs std_srvs tf2 tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES aura_nav
-  CATKIN_DEPENDS aura_msgs aura_cartographer
+  CATKIN_DEPENDS aura_msgs aura_cartographer roscpp actionlib geometry_msgs move_base_msgs nav_msgs std_srvs tf2 tf2_ros
+    visualization_msgs
 )
 
 # ROS-free core: A*-1 / A*-3 over the meadow map, the 1987 path improvement, multi-terrain
@@ -28,16 +30,27 @@ add_executable(aura_plan src/tools/aura_plan.cpp)
 target_link_libraries(aura_plan aura_nav)
 target_compile_options(aura_plan PRIVATE ${AURA_WARNINGS})
 
-install(TARGETS aura_nav aura_plan
+# Thin node wrappers.
+foreach(n navigator mission_planner)
+  add_executable(${n} src/nodes/${n}_node.cpp)
+  target_link_libraries(${n} aura_nav ${catkin_LIBRARIES})
+  add_dependencies(${n} ${catkin_EXPORTED_TARGETS})
+  target_compile_options(${n} PRIVATE ${AURA_WARNINGS})
+endforeach()
+
+install(TARGETS aura_nav aura_plan navigator mission_planner
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   get_filename_component(AURA_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
   catkin_add_gtest(test_navigator test/test_navigator.cpp)
   target_link_libraries(test_navigator aura_nav gtest_main)
   target_compile_definitions(test_navigator PRIVATE AURA_ROOT="${AURA_ROOT}")
+  find_package(rostest REQUIRED)
+  add_rostest(test/navigate.test DEPENDENCIES navigator mission_planner)
   target_compile_options(test_navigator PRIVATE ${AURA_WARNINGS})
 endif()

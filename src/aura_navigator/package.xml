@@ -9,4 +9,14 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>aura_msgs</depend>
   <depend>aura_cartographer</depend>
+  <depend>roscpp</depend>
+  <depend>actionlib</depend>
+  <depend>geometry_msgs</depend>
+  <depend>move_base_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
+  <test_depend>rostest</test_depend>
 </package>

@@ -10,3 +10,6 @@ Landmark[] landmarks                  # every landmark of the map (m, map frame)
 Place[] places                        # named goals of the map (m, map frame)
 geometry_msgs/Polygon border          # m, map frame: the original (ungrown) border
 geometry_msgs/Polygon[] obstacles     # m, map frame: the original (ungrown) modeled obstacles
+string[] obstacle_names               # name of each obstacle, in the order of obstacles
+string[] terrain_types                # every terrain type of the map ...
+float64[] terrain_traversability      # ... and its traversability factor from the map file (L1890)

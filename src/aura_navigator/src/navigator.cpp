@@ -336,6 +336,18 @@ struct Navigator::Impl {
     bool fixed = false;  // a transition-zone crossing point during the per-terrain steps
   };
 
+  std::vector<std::pair<Vec2, double>> blockers;  // grown discs
+
+  bool blocked(const Vec2& a, const Vec2& b) const {
+    for (const auto& [c, r] : blockers) {
+      const Vec2 d = b - a;
+      const double l2 = d.squaredNorm();
+      const double t = l2 > 0 ? std::clamp((c - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+      if ((a + t * d - c).norm() < r - 1e-9) return true;
+    }
+    return false;
+  }
+
   Impl(const Navigator& n, const PlanOptions& opt) : nav(n), o(opt), tau(n.traversability(opt)) {
     tau_min = kInf;
     for (double t : tau)
@@ -430,11 +442,11 @@ struct Navigator::Impl {
         for (int v : slots_of[static_cast<size_t>(q)]) {
           if (closed[static_cast<size_t>(v)]) continue;
           const Vec2 y = slots[static_cast<size_t>(v)].p;
-          if (!tzPairOk(m, from_portal, x, y)) continue;
+          if (!tzPairOk(m, from_portal, x, y) || blocked(x, y)) continue;
           relax(u, v, (y - x).norm() * t);
         }
       }
-      if (goal_in[static_cast<size_t>(m)]) relax(u, kGoal, (goal - x).norm() * t);
+      if (goal_in[static_cast<size_t>(m)] && !blocked(x, goal)) relax(u, kGoal, (goal - x).norm() * t);
     };
     while (!open.empty()) {
       const Entry e = open.top();
@@ -466,7 +478,9 @@ struct Navigator::Impl {
 
   // --- Costs ----------------------------------------------------------------------------------
   SegmentWalk seg(const Vec2& a, const Vec2& b, const std::vector<char>* mask = nullptr) const {
-    return nav.walk(a, b, tau, -1, mask);
+    SegmentWalk w = nav.walk(a, b, tau, -1, mask);
+    if (w.clear && !blockers.empty() && blocked(a, b)) w.clear = false;
+    return w;
   }
   double pathCost(const std::vector<Node>& path) const {
     double c = 0;
@@ -805,6 +819,18 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     r.reason = "start and goal are in separate parts of the free space";
     return r;
   }
+  const double grow = meadows_->robot_radius + meadows_->safety_margin;
+  for (const auto& [c, rad] : o.blockers) {
+    const double r_grown = rad + grow;
+    if (!std::isfinite(c.x()) || !std::isfinite(c.y()) || !(rad >= 0)) continue;
+    if ((start - c).norm() < r_grown) continue;  // the robot stands there: drop it
+    if ((goal - c).norm() < r_grown) {
+      r.status = Status::kNoPath;
+      r.reason = "goal is blocked by an obstacle seen at " + fmt(c);
+      return r;
+    }
+    im.blockers.push_back({c, r_grown});
+  }
   auto t0 = Clock::now();
   std::vector<Impl::Node> path;
   const bool found = im.search(start, goal, sm, gm, &path, &r.nodes_expanded);
@@ -862,6 +888,7 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   for (size_t i = 0; i + 1 < path.size(); ++i) {
     const SegmentWalk w = im.seg(path[i].p, path[i + 1].p);
     r.leg_meadows.push_back(w.meadows);
+    r.leg_cost.push_back(w.clear ? w.cost : kInf);
     r.cost += w.clear ? w.cost : kInf;
     r.length += (path[i + 1].p - path[i].p).norm();
   }

@@ -215,9 +215,21 @@ TEST(Navigator, Scenario12ImpassableGrass) {
   PlanOptions o;
   o.impassable_terrain = {"grass"};
   const auto tau = f.nav->traversability(o);
+  auto crossesGrass = [&](const nav::PathResult& r) {
+    for (const auto& leg : r.leg_meadows)
+      for (int m : leg)
+        if (f.meadows->meadows[static_cast<size_t>(m)].terrain == "grass") return true;
+    return false;
+  };
   for (Search s : {Search::kA1, Search::kA3}) {
     o.search = s;
-    const auto r = f.nav->plan(ft(20, 10), ft(160, 110), o);
+    // From the gravel path to the west sidewalk: straight across grass_west when it is open.
+    PlanOptions open;
+    open.search = s;
+    const auto across = f.nav->plan(ft(117, 60), ft(8, 60), open);
+    ASSERT_EQ(across.status, Status::kOk) << across.reason;
+    EXPECT_TRUE(crossesGrass(across));
+    const auto r = f.nav->plan(ft(117, 60), ft(8, 60), o);
     ASSERT_EQ(r.status, Status::kOk) << r.reason;
     for (const auto& leg : r.leg_meadows)
       for (int m : leg) {
@@ -226,10 +238,8 @@ TEST(Navigator, Scenario12ImpassableGrass) {
         EXPECT_TRUE(std::isfinite(tau[static_cast<size_t>(m)]));
       }
     expectInPassableMeadows(*f.nav, tau, r.waypoints);
-    // The same trip with grass open is no dearer.
-    PlanOptions open;
-    open.search = s;
-    EXPECT_LE(f.nav->plan(ft(20, 10), ft(160, 110), open).cost, r.cost + 1e-9);
+    EXPECT_FALSE(crossesGrass(r));
+    EXPECT_LE(across.cost, r.cost + 1e-9) << "closing grass cannot make the trip cheaper";
   }
   const auto on_grass = f.nav->plan(ft(20, 10), ft(60, 60), o);
   EXPECT_EQ(on_grass.status, Status::kInvalidGoal);
@@ -347,4 +357,33 @@ TEST(Navigator, SegmentWalkStopsAtObstaclesAndCountsTerrain) {
   const auto w = f.nav->walk(ft(5, 10), ft(5, 110), tau);
   EXPECT_TRUE(w.clear);
   EXPECT_NEAR(w.cost, 100 * kFt, 1e-6) << "all concrete";
+}
+
+// Obstacles reported from short-term memory are planned around (the replan of L2043).
+TEST(Navigator, ReplansAroundReportedObstacles) {
+  Fixture f = loadFile("umass_grc_outdoor.yaml");
+  PlanOptions o;
+  const auto first = f.nav->plan(ft(20, 10), ft(270, 100), o);
+  ASSERT_EQ(first.status, Status::kOk) << first.reason;
+  // Block the middle of the longest leg.
+  size_t longest = 0;
+  for (size_t i = 0; i + 1 < first.waypoints.size(); ++i)
+    if ((first.waypoints[i + 1] - first.waypoints[i]).norm() > (first.waypoints[longest + 1] - first.waypoints[longest]).norm())
+      longest = i;
+  const Vec2 c = 0.5 * (first.waypoints[longest] + first.waypoints[longest + 1]);
+  o.blockers = {{c, 1.0}};
+  const auto second = f.nav->plan(ft(20, 10), ft(270, 100), o);
+  ASSERT_EQ(second.status, Status::kOk) << second.reason;
+  // (Not necessarily dearer: A*-1 over edge midpoints is not optimal, and the detour may find a
+  // better channel.)
+  const double grown = 1.0 + f.meadows->robot_radius + f.meadows->safety_margin;
+  for (size_t i = 0; i + 1 < second.waypoints.size(); ++i) {
+    const Vec2 a = second.waypoints[i], d = second.waypoints[i + 1] - a;
+    const double t = std::clamp((c - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    EXPECT_GE((a + t * d - c).norm(), grown - 1e-6) << "leg " << i << " passes the reported obstacle";
+  }
+  o.blockers = {{ft(270, 100), 0.5}};
+  const auto at_goal = f.nav->plan(ft(20, 10), ft(270, 100), o);
+  EXPECT_EQ(at_goal.status, Status::kNoPath);
+  EXPECT_NE(at_goal.reason.find("blocked"), std::string::npos) << at_goal.reason;
 }

@@ -167,6 +167,11 @@ class Cartographer {
       geometry_msgs::Polygon poly;
       for (const Vec2& v : o.polygon) poly.points.push_back(pt32(v));
       msg_.obstacles.push_back(poly);
+      msg_.obstacle_names.push_back(o.name);
+    }
+    for (const auto& [type, tau] : map_.traversability) {
+      msg_.terrain_types.push_back(type);
+      msg_.terrain_traversability.push_back(tau);
     }
   }
 

@@ -49,6 +49,10 @@ struct PlanOptions {
   double relax_step = 0.9144;    // 3.0 ft, "about the diameter of the robot" (L4359)
   int max_relax_sweeps = 1000;   // a bound on the hill climb (it terminates anyway: strict descent)
   std::set<std::string> impassable_terrain;    // mission-planner override (L1066-1070)
+  // Obstacles reported from short-term memory (discs: centre, radius, m), grown by r + m like the
+  // map's: no arc or improved segment may come closer. One that holds the start is dropped (the
+  // robot stands there); one that holds the goal makes the goal unreachable.
+  std::vector<std::pair<Vec2, double>> blockers;
   std::map<std::string, double> traversability;  // per-terrain overrides of the map's factors
 };
 
@@ -64,6 +68,7 @@ struct PathResult {
   std::vector<Vec2> waypoints;                 // start ... goal
   std::vector<int> waypoint_portal;            // per waypoint: index into portals(); -1 start, goal, funnel corners
   std::vector<std::vector<int>> leg_meadows;   // per leg: meadow ids crossed, in order
+  std::vector<double> leg_cost;                // per leg: length x traversability, m
   double length = 0.0;                         // m
   double cost = 0.0;                           // m, length x traversability
   double raw_length = 0.0, raw_cost = 0.0;     // of the A* path before any improvement

@@ -1,0 +1,413 @@
+// navigator: AuRA's navigator (Ch. IV §4-5, Fig. 23), a thin wrapper round aura_nav.
+//   subscribes aura/meadow_map   aura_msgs/MeadowMap (latched, from the cartographer: F6)
+//              aura/leg_status   aura_msgs/LegStatus (from the pilot: F9)
+//   publishes  aura/route        aura_msgs/Route (latched; its publication is the route-deposited flag, L1994: F7/F8)
+//              aura/global_path  nav_msgs/Path (latched, for rviz)
+//              aura/route_markers visualization_msgs/MarkerArray (latched: raw path, legs, crossings, cost)
+//              aura/navigator_status aura_msgs/NavigatorStatus (to the mission planner: F5)
+//   services   aura/plan_path    aura_msgs/PlanPath
+//              aura/clear_route  std_srvs/Trigger (withdraws the current route)
+// When the pilot reports a failed leg the navigator replans on its own, from the robot's pose
+// (tf map -> ~robot_frame) with the obstacles that blocked the leg added ("Upon pilot failure,
+// the navigator may initiate replanning without reinvoking the mission planner", L1028; L2043).
+#include "aura_navigator/navigator.h"
+#include "meadow_map_msg.h"
+
+#include "aura_cartographer/markers.h"
+
+#include <aura_msgs/LegStatus.h>
+#include <aura_msgs/MeadowMap.h>
+#include <aura_msgs/NavigatorStatus.h>
+#include <aura_msgs/PlanPath.h>
+#include <aura_msgs/Route.h>
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/LinearMath/Transform.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+using namespace aura;
+using geom::Vec2;
+
+namespace {
+
+class NavigatorNode {
+ public:
+  NavigatorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_) {
+    std::string search = "a1";
+    pnh.param("search", search, search);
+    if (auto s = nav::parseSearch(search)) defaults_.search = *s;
+    else ROS_ERROR("navigator: ~search '%s' is neither a1 nor a3; using a1", search.c_str());
+    pnh.param("improve", defaults_.improve, defaults_.improve);
+    pnh.param("funnel", defaults_.funnel, defaults_.funnel);
+    pnh.param("slide_margin", defaults_.slide_margin, defaults_.slide_margin);
+    pnh.param("triad_margin", defaults_.triad_margin, defaults_.triad_margin);
+    pnh.param("relax", defaults_.relax, defaults_.relax);
+    pnh.param("relax_step", defaults_.relax_step, defaults_.relax_step);
+    pnh.param("max_replans", max_replans_, max_replans_);
+    pnh.param("robot_frame", robot_frame_, robot_frame_);
+    pnh.param("tf_timeout", tf_timeout_, tf_timeout_);
+    route_pub_ = nh.advertise<aura_msgs::Route>("aura/route", 1, true);
+    path_pub_ = nh.advertise<nav_msgs::Path>("aura/global_path", 1, true);
+    marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("aura/route_markers", 1, true);
+    status_pub_ = nh.advertise<aura_msgs::NavigatorStatus>("aura/navigator_status", 10, true);
+    map_sub_ = nh.subscribe("aura/meadow_map", 1, &NavigatorNode::onMap, this);
+    leg_sub_ = nh.subscribe("aura/leg_status", 20, &NavigatorNode::onLegStatus, this);
+    plan_srv_ = nh.advertiseService("aura/plan_path", &NavigatorNode::onPlan, this);
+    clear_srv_ = nh.advertiseService("aura/clear_route", &NavigatorNode::onClear, this);
+    publishStatus(aura_msgs::NavigatorStatus::IDLE, "waiting for a mission");
+  }
+
+ private:
+  void onMap(const aura_msgs::MeadowMap::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mu_);
+    try {
+      auto [data, map] = nav::fromMsg(*msg);
+      auto n = std::make_unique<nav::Navigator>(data, map);
+      // The cartographer's map is in metres; reasons say so.
+      nav_ = std::move(n);
+      map_msg_ = msg;
+      frame_ = map->frame_id;
+      ROS_INFO("navigator: meadow map '%s' (%zu meadows, %zu passable links, %zu transition zones)", msg->name.c_str(),
+               data->meadows.size(), nav_->portals().size(), data->transition_zones.size());
+    } catch (const std::exception& e) {
+      ROS_ERROR("navigator: refused the meadow map '%s': %s", msg->name.c_str(), e.what());
+    }
+  }
+
+  bool toMap(const std::string& frame, const ros::Time& stamp, const Vec2& p, Vec2* out, std::string* why) {
+    if (frame.empty() || frame == frame_) {
+      *out = p;
+      return true;
+    }
+    try {
+      const auto t = tf_.lookupTransform(frame_, frame, stamp, ros::Duration(tf_timeout_));
+      tf2::Transform tr;
+      tr.setOrigin({t.transform.translation.x, t.transform.translation.y, t.transform.translation.z});
+      tr.setRotation({t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w});
+      const tf2::Vector3 q = tr * tf2::Vector3(p.x(), p.y(), 0);
+      *out = Vec2(q.x(), q.y());
+      return true;
+    } catch (const tf2::TransformException& e) {
+      *why = "cannot express frame '" + frame + "' in '" + frame_ + "': " + e.what();
+      return false;
+    }
+  }
+
+  bool robotPosition(Vec2* out) {
+    try {
+      const auto t = tf_.lookupTransform(frame_, robot_frame_, ros::Time(0), ros::Duration(tf_timeout_));
+      *out = Vec2(t.transform.translation.x, t.transform.translation.y);
+      return true;
+    } catch (const tf2::TransformException& e) {
+      ROS_WARN_THROTTLE(5, "navigator: no robot pose (%s -> %s): %s", frame_.c_str(), robot_frame_.c_str(), e.what());
+      return false;
+    }
+  }
+
+  bool onPlan(aura_msgs::PlanPath::Request& req, aura_msgs::PlanPath::Response& res) {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (!nav_) {
+      res.status = aura_msgs::PlanPath::Response::INVALID_MAP;
+      res.reason = "no meadow map yet (is the cartographer running?)";
+      return true;
+    }
+    nav::PlanOptions o = defaults_;
+    if (!req.search.empty()) {
+      const auto s = nav::parseSearch(req.search);
+      if (!s) {
+        res.status = aura_msgs::PlanPath::Response::INVALID_MAP;
+        res.reason = "search '" + req.search + "' is neither a1 nor a3";
+        return true;
+      }
+      o.search = *s;
+    }
+    if (req.no_improve) o.improve = false;
+    if (req.funnel) o.funnel = true;
+    if (req.safety_margin > 0) o.slide_margin = req.safety_margin;
+    for (const auto& t : req.impassable_terrain) o.impassable_terrain.insert(t);
+    std::string why;
+    Vec2 start, goal;
+    if (!toMap(req.start.header.frame_id, req.start.header.stamp, {req.start.pose.position.x, req.start.pose.position.y}, &start, &why)) {
+      res.status = aura_msgs::PlanPath::Response::INVALID_START;
+      res.reason = why;
+      return true;
+    }
+    if (!toMap(req.goal.header.frame_id, req.goal.header.stamp, {req.goal.pose.position.x, req.goal.pose.position.y}, &goal, &why)) {
+      res.status = aura_msgs::PlanPath::Response::INVALID_GOAL;
+      res.reason = why;
+      return true;
+    }
+    for (const auto& b : req.blocking_obstacles) {
+      Vec2 c;
+      if (toMap(b.header.frame_id, b.header.stamp, {b.position.x, b.position.y}, &c, &why)) o.blockers.push_back({c, b.radius});
+      else ROS_WARN("navigator: dropped a blocking obstacle: %s", why.c_str());
+    }
+    const nav::PathResult r = nav_->plan(start, goal, o);
+    res.status = statusCode(r.status);
+    res.reason = r.reason;
+    if (r.status != nav::Status::kOk) {
+      ROS_WARN("navigator: no path: %s", r.reason.c_str());
+      return true;
+    }
+    res.route = routeMsg(r, o, req.deposit ? next_route_id_ : 0);
+    res.path = pathMsg(r);
+    ROS_INFO("navigator: %s path, %zu legs, %.2f m, cost %.2f (raw %.2f), %d transition-zone crossings, search %.3f ms, improvement %.3f ms",
+             nav::toString(o.search).c_str(), res.route.legs.size(), r.length, r.cost, r.raw_cost, r.tz_crossings, r.ms_search,
+             r.ms_improve);
+    if (req.deposit) {
+      mission_ = Mission();
+      mission_.active = true;
+      mission_.goal = goal;
+      mission_.options = o;
+      ++next_route_id_;
+      deposit(res.route, res.path, r);
+      publishStatus(aura_msgs::NavigatorStatus::ROUTE_DEPOSITED, "");
+    }
+    return true;
+  }
+
+  void onLegStatus(const aura_msgs::LegStatus::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (!mission_.active || msg->route_id != mission_.route.id) return;  // stale or foreign
+    if (msg->status == aura_msgs::LegStatus::COMPLETE) {
+      ++mission_.legs_completed;
+      if (msg->leg_index + 1 >= mission_.route.legs.size()) {
+        mission_.active = false;
+        publishStatus(aura_msgs::NavigatorStatus::COMPLETE, "the last leg is complete");
+      }
+      return;
+    }
+    if (msg->status != aura_msgs::LegStatus::FAILED) return;
+    // Global replanning in light of the newly discovered blockage (L2043).
+    ++mission_.replans;
+    if (mission_.replans > static_cast<uint32_t>(max_replans_)) {
+      mission_.active = false;
+      std::ostringstream os;
+      os << "gave up after " << max_replans_ << " global replans; last failure: " << msg->reason;
+      publishStatus(aura_msgs::NavigatorStatus::FAILED, os.str());
+      return;
+    }
+    for (const auto& b : msg->blocking_obstacles) {
+      Vec2 c;
+      std::string why;
+      if (toMap(b.header.frame_id, b.header.stamp, {b.position.x, b.position.y}, &c, &why))
+        mission_.options.blockers.push_back({c, b.radius});
+    }
+    Vec2 start;
+    if (!robotPosition(&start)) {
+      // Without a pose, the failed leg's start (the pilot fell back to it) is the best guess.
+      const auto& leg = mission_.route.legs.at(std::min<size_t>(msg->leg_index, mission_.route.legs.size() - 1));
+      start = Vec2(leg.start.x, leg.start.y);
+    }
+    const nav::PathResult r = nav_->plan(start, mission_.goal, mission_.options);
+    if (r.status != nav::Status::kOk) {
+      mission_.active = false;
+      publishStatus(aura_msgs::NavigatorStatus::FAILED, "no new route after the failure of leg " +
+                                                            std::to_string(msg->leg_index) + " (" + msg->reason + "): " + r.reason);
+      return;
+    }
+    const auto route = routeMsg(r, mission_.options, next_route_id_++);
+    deposit(route, pathMsg(r), r);
+    ROS_INFO("navigator: replanned (%u) after leg %u failed: %zu legs, %.2f m", mission_.replans, msg->leg_index,
+             route.legs.size(), r.length);
+    publishStatus(aura_msgs::NavigatorStatus::REPLANNED, "leg " + std::to_string(msg->leg_index) + " failed: " + msg->reason);
+  }
+
+  bool onClear(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mu_);
+    aura_msgs::Route empty;
+    empty.header.frame_id = frame_;
+    empty.header.stamp = ros::Time::now();
+    empty.id = next_route_id_++;
+    nav_msgs::Path path;
+    path.header = empty.header;
+    route_pub_.publish(empty);
+    path_pub_.publish(path);
+    visualization_msgs::MarkerArray ma;
+    visualization_msgs::Marker del;
+    del.action = visualization_msgs::Marker::DELETEALL;
+    ma.markers.push_back(del);
+    marker_pub_.publish(ma);
+    const bool was = mission_.active;
+    mission_.active = false;
+    mission_.route = empty;
+    publishStatus(aura_msgs::NavigatorStatus::CANCELLED, "the route was withdrawn");
+    res.success = true;
+    res.message = was ? "route withdrawn" : "no route was active";
+    return true;
+  }
+
+  static uint8_t statusCode(nav::Status s) {
+    switch (s) {
+      case nav::Status::kOk: return aura_msgs::PlanPath::Response::OK;
+      case nav::Status::kNoPath: return aura_msgs::PlanPath::Response::NO_PATH;
+      case nav::Status::kInvalidStart: return aura_msgs::PlanPath::Response::INVALID_START;
+      case nav::Status::kInvalidGoal: return aura_msgs::PlanPath::Response::INVALID_GOAL;
+      default: return aura_msgs::PlanPath::Response::INVALID_MAP;
+    }
+  }
+
+  aura_msgs::Route routeMsg(const nav::PathResult& r, const nav::PlanOptions& o, uint32_t id) const {
+    aura_msgs::Route route;
+    route.header.frame_id = frame_;
+    route.header.stamp = ros::Time::now();
+    route.id = id;
+    route.search = nav::toString(o.search);
+    route.improved = o.improve || o.funnel;
+    route.length = r.length;
+    route.cost = r.cost;
+    const auto& ms = nav_->meadows().meadows;
+    for (size_t i = 0; i + 1 < r.waypoints.size(); ++i) {
+      aura_msgs::Leg leg;
+      leg.index = static_cast<uint32_t>(i);
+      leg.start = viz::point(r.waypoints[i]);
+      leg.end = viz::point(r.waypoints[i + 1]);
+      const Vec2 d = r.waypoints[i + 1] - r.waypoints[i];
+      leg.length = d.norm();
+      leg.cost = i < r.leg_cost.size() ? r.leg_cost[i] : leg.length;
+      const Vec2 nrm = leg.length > 0 ? Vec2(-d.y(), d.x()) / leg.length : Vec2(0, 1);
+      leg.width = std::numeric_limits<double>::infinity();
+      for (int m : r.leg_meadows[i]) {
+        leg.meadows.push_back(m);
+        const auto& md = ms[static_cast<size_t>(m)];
+        if (md.transition_zone) leg.crosses_transition_zone = true;
+        double lo = 1e300, hi = -1e300;
+        for (const Vec2& v : md.polygon) {
+          lo = std::min(lo, v.dot(nrm));
+          hi = std::max(hi, v.dot(nrm));
+        }
+        leg.width = std::min(leg.width, hi - lo);
+      }
+      if (!std::isfinite(leg.width)) leg.width = 0;
+      if (!r.leg_meadows[i].empty()) leg.terrain = ms[static_cast<size_t>(r.leg_meadows[i].front())].terrain;
+      for (int m : r.leg_meadows[i])
+        if (ms[static_cast<size_t>(m)].transition_zone) leg.terrain = ms[static_cast<size_t>(m)].terrain;
+      route.legs.push_back(leg);
+    }
+    return route;
+  }
+
+  nav_msgs::Path pathMsg(const nav::PathResult& r) const {
+    nav_msgs::Path path;
+    path.header.frame_id = frame_;
+    path.header.stamp = ros::Time::now();
+    for (size_t i = 0; i < r.waypoints.size(); ++i) {
+      geometry_msgs::PoseStamped p;
+      p.header = path.header;
+      p.pose.position = viz::point(r.waypoints[i]);
+      const size_t j = std::min(i, r.waypoints.size() >= 2 ? r.waypoints.size() - 2 : 0);
+      const Vec2 d = r.waypoints.size() >= 2 ? Vec2(r.waypoints[j + 1] - r.waypoints[j]) : Vec2(1, 0);
+      tf2::Quaternion q;
+      q.setRPY(0, 0, std::atan2(d.y(), d.x()));
+      p.pose.orientation.x = q.x();
+      p.pose.orientation.y = q.y();
+      p.pose.orientation.z = q.z();
+      p.pose.orientation.w = q.w();
+      path.poses.push_back(p);
+    }
+    return path;
+  }
+
+  void deposit(const aura_msgs::Route& route, const nav_msgs::Path& path, const nav::PathResult& r) {
+    mission_.route = route;
+    route_pub_.publish(route);
+    path_pub_.publish(path);
+    // Markers: the raw A* path (thin grey), the legs (blue; orange across a transition zone),
+    // the waypoints, and the route's length and cost at the goal.
+    visualization_msgs::MarkerArray ma;
+    visualization_msgs::Marker del;
+    del.action = visualization_msgs::Marker::DELETEALL;
+    ma.markers.push_back(del);
+    auto raw = viz::marker(frame_, "raw_path", 0, visualization_msgs::Marker::LINE_STRIP);
+    raw.scale.x = 0.08;
+    raw.color = viz::rgba(0.35, 0.35, 0.35, 0.8);
+    for (const Vec2& p : r.raw_waypoints) raw.points.push_back(viz::point(p, 0.04));
+    ma.markers.push_back(raw);
+    auto legs = viz::marker(frame_, "legs", 0, visualization_msgs::Marker::LINE_LIST);
+    legs.scale.x = 0.25;
+    for (const auto& leg : route.legs) {
+      const auto c = leg.crosses_transition_zone ? viz::rgba(1.0, 0.5, 0.0, 1.0) : viz::rgba(0.1, 0.2, 0.9, 1.0);
+      legs.points.push_back(leg.start);
+      legs.points.push_back(leg.end);
+      legs.points.back().z = legs.points[legs.points.size() - 2].z = 0.08;
+      legs.colors.push_back(c);
+      legs.colors.push_back(c);
+    }
+    ma.markers.push_back(legs);
+    auto wp = viz::marker(frame_, "waypoints", 0, visualization_msgs::Marker::SPHERE_LIST);
+    wp.scale.x = wp.scale.y = wp.scale.z = 0.45;
+    wp.color = viz::rgba(0.1, 0.2, 0.9, 1.0);
+    for (const Vec2& p : r.waypoints) wp.points.push_back(viz::point(p, 0.1));
+    ma.markers.push_back(wp);
+    if (!r.waypoints.empty()) {
+      auto text = viz::marker(frame_, "route_label", 0, visualization_msgs::Marker::TEXT_VIEW_FACING);
+      text.pose.position = viz::point(r.waypoints.back(), 1.5);
+      text.scale.z = 1.2;
+      text.color = viz::rgba(0.05, 0.05, 0.3, 1.0);
+      std::ostringstream os;
+      os.precision(1);
+      os << std::fixed << "route " << route.id << ": " << route.legs.size() << " legs, " << r.length << " m, cost " << r.cost
+         << ", " << r.tz_crossings << " zone crossings";
+      text.text = os.str();
+      ma.markers.push_back(text);
+    }
+    marker_pub_.publish(ma);
+  }
+
+  void publishStatus(uint8_t state, const std::string& reason) {
+    aura_msgs::NavigatorStatus s;
+    s.header.stamp = ros::Time::now();
+    s.header.frame_id = frame_;
+    s.route_id = mission_.route.id;
+    s.state = state;
+    s.reason = reason;
+    s.replans = mission_.replans;
+    s.legs_completed = mission_.legs_completed;
+    status_pub_.publish(s);
+  }
+
+  struct Mission {
+    bool active = false;
+    Vec2 goal{0, 0};
+    nav::PlanOptions options;
+    aura_msgs::Route route;
+    uint32_t replans = 0;
+    uint32_t legs_completed = 0;
+  };
+
+  std::mutex mu_;
+  tf2_ros::Buffer tf_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Publisher route_pub_, path_pub_, marker_pub_, status_pub_;
+  ros::Subscriber map_sub_, leg_sub_;
+  ros::ServiceServer plan_srv_, clear_srv_;
+  std::unique_ptr<nav::Navigator> nav_;
+  aura_msgs::MeadowMap::ConstPtr map_msg_;
+  std::string frame_ = "map";
+  std::string robot_frame_ = "base_footprint";
+  double tf_timeout_ = 0.2;
+  int max_replans_ = 5;
+  nav::PlanOptions defaults_;
+  Mission mission_;
+  uint32_t next_route_id_ = 1;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "navigator");
+  ros::NodeHandle nh, pnh("~");
+  NavigatorNode node(nh, pnh);
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  ros::waitForShutdown();
+  return 0;
+}
