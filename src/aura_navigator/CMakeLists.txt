@@ -11,6 +11,7 @@ set(AURA_WARNINGS -Wall -Wextra -Werror)
 find_package(catkin REQUIRED COMPONENTS aura_msgs aura_cartographer roscpp actionlib geometry_msgs move_base_msgs
   nav_msgs std_srvs tf2 tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
+find_package(ompl REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -21,9 +22,10 @@ catkin_package(
 
 # ROS-free core: A*-1 / A*-3 over the meadow map, the 1987 path improvement, multi-terrain
 # relaxation, the funnel option and the exact optimum for tests and benchmarks.
-add_library(aura_nav src/navigator.cpp)
+add_library(aura_nav src/navigator.cpp src/ompl_planner.cpp)
 target_include_directories(aura_nav PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(aura_nav ${catkin_LIBRARIES})
+target_include_directories(aura_nav SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(aura_nav ${catkin_LIBRARIES} ${OMPL_LIBRARIES})
 target_compile_options(aura_nav PRIVATE ${AURA_WARNINGS})
 
 add_executable(aura_plan src/tools/aura_plan.cpp)

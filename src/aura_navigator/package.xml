@@ -10,6 +10,7 @@
   <depend>aura_msgs</depend>
   <depend>aura_cartographer</depend>
   <depend>roscpp</depend>
+  <depend>ompl</depend>
   <depend>actionlib</depend>
   <depend>geometry_msgs</depend>
   <depend>move_base_msgs</depend>

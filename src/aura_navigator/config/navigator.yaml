@@ -6,6 +6,8 @@ slide_margin: 0.3048  # m = 1 ft: tautness stops this short of a passable edge's
 triad_margin: -1.0    # m: A*-3 set-back from the ends; negative = slide_margin (digest A13)
 relax: true           # hill-climbing relaxation of transition-zone crossings (L1872)
 relax_step: 0.9144    # m = 3.0 ft, "about the diameter of the robot" (L4359)
+planner: aura        # aura (the 1987 navigator) | rrtstar | prmstar (OMPL, same collision checking; beyond the text)
+ompl_time: 0.5        # s: the OMPL planners' fixed budget
 max_replans: 5        # global replans after failed legs before the mission fails (not in the text)
 robot_frame: base_footprint   # the robot's pose for replanning: tf map -> this frame
 tf_timeout: 0.2       # s

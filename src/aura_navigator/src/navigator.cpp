@@ -802,6 +802,14 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     r.reason = "goal " + why;
     return r;
   }
+  if (o.planner != "aura") {
+    if (o.planner != "rrtstar" && o.planner != "prmstar") {
+      r.status = Status::kInvalidMap;
+      r.reason = "planner '" + o.planner + "' is none of aura, rrtstar, prmstar";
+      return r;
+    }
+    return planOmpl(start, goal, o, traversability(o));
+  }
   Impl im(*this, o);
   auto passable = [&](std::vector<int> ms) {
     ms.erase(std::remove_if(ms.begin(), ms.end(), [&](int m) { return !std::isfinite(im.tau[static_cast<size_t>(m)]); }),

@@ -387,3 +387,27 @@ TEST(Navigator, ReplansAroundReportedObstacles) {
   EXPECT_EQ(at_goal.status, Status::kNoPath);
   EXPECT_NE(at_goal.reason.find("blocked"), std::string::npos) << at_goal.reason;
 }
+
+// The OMPL baseline plans the same configuration space with the same collision checking.
+TEST(Navigator, OmplBaselineStaysInTheSameFreeSpace) {
+  ltm::BuildParams bp;
+  bp.corner = ltm::CornerMode::kExtend;
+  Fixture f = loadFile("table6_indoor.yaml", bp);
+  const Vec2 a = ft(20, 20), b = ft(380, 380);
+  const auto ex = nav::exactShortestPath(f.meadows->free_space, a, b);
+  ASSERT_TRUE(ex.found);
+  for (const char* planner : {"rrtstar", "prmstar"}) {
+    PlanOptions o;
+    o.planner = planner;
+    o.ompl_time = 0.2;
+    const auto r = f.nav->plan(a, b, o);
+    ASSERT_EQ(r.status, Status::kOk) << planner << ": " << r.reason;
+    for (size_t i = 0; i + 1 < r.waypoints.size(); ++i)
+      ASSERT_TRUE(nav::segmentInFreeSpace(f.meadows->free_space, r.waypoints[i], r.waypoints[i + 1], 1e-5)) << planner;
+    EXPECT_GE(r.length, ex.length - 1e-6) << planner;
+    std::cout << planner << " (0.2 s): " << r.length / ex.length << " x the optimum\n";
+  }
+  PlanOptions bad;
+  bad.planner = "dijkstra";
+  EXPECT_EQ(f.nav->plan(a, b, bad).status, Status::kInvalidMap);
+}

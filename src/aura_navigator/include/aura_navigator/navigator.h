@@ -48,6 +48,12 @@ struct PlanOptions {
   bool relax = true;             // hill-climbing relaxation of transition-zone crossings (L1872)
   double relax_step = 0.9144;    // 3.0 ft, "about the diameter of the robot" (L4359)
   int max_relax_sweeps = 1000;   // a bound on the hill climb (it terminates anyway: strict descent)
+  // The modern baseline (beyond the text): plan the same configuration space with OMPL instead,
+  // with the same collision checking (a state is free when it lies in a passable meadow; a
+  // motion when its segment walks through passable meadows). "aura" | "rrtstar" | "prmstar".
+  std::string planner = "aura";
+  double ompl_time = 0.5;        // s of planning (a fixed budget: the optimizers use all of it)
+  unsigned ompl_seed = 1;        // OMPL's random seed (taken once per process)
   std::set<std::string> impassable_terrain;    // mission-planner override (L1066-1070)
   // Obstacles reported from short-term memory (discs: centre, radius, m), grown by r + m like the
   // map's: no arc or improved segment may come closer. One that holds the start is dropped (the
@@ -144,6 +150,7 @@ class Navigator {
   double report_scale_ = 1.0;
   std::string report_unit_ = "m";
   std::string fmt(const Vec2& q) const;
+  PathResult planOmpl(const Vec2& start, const Vec2& goal, const PlanOptions& o, const std::vector<double>& tau) const;
 };
 
 // The exact Euclidean shortest path from a to b in the closed free configuration space (the

@@ -51,6 +51,8 @@ class NavigatorNode {
     pnh.param("triad_margin", defaults_.triad_margin, defaults_.triad_margin);
     pnh.param("relax", defaults_.relax, defaults_.relax);
     pnh.param("relax_step", defaults_.relax_step, defaults_.relax_step);
+    pnh.param("planner", defaults_.planner, defaults_.planner);
+    pnh.param("ompl_time", defaults_.ompl_time, defaults_.ompl_time);
     pnh.param("max_replans", max_replans_, max_replans_);
     pnh.param("robot_frame", robot_frame_, robot_frame_);
     pnh.param("tf_timeout", tf_timeout_, tf_timeout_);

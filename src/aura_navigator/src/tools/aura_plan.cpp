@@ -1,7 +1,7 @@
 // aura_plan: plans a global path on a map file (`./aura plan`, interfaces.md §3).
 //   aura_plan MAP --start X Y --goal X Y [--search a1|a3] [--no-improve] [--funnel]
 //             [--impassable TYPE ...] [--slide-margin D] [--no-relax] [--corner arc|extend|chop]
-//             [--json OUT] [--repeat N]
+//             [--planner aura|rrtstar|prmstar] [--ompl-time S] [--json OUT] [--repeat N]
 // Coordinates and --slide-margin in the map file's units; the JSON is in metres.
 // Exit status: 0 ok; 1 no path / invalid start, goal or map (the reason on stderr); 2 bad usage.
 #include "aura_navigator/navigator.h"
@@ -21,7 +21,7 @@ int usage(const std::string& why) {
   std::cerr << "aura plan: " << why << "\n"
             << "usage: aura plan MAP --start X Y --goal X Y [--search a1|a3] [--no-improve] [--funnel]\n"
             << "         [--impassable TYPE ...] [--slide-margin D] [--no-relax] [--corner arc|extend|chop]\n"
-            << "         [--json OUT] [--repeat N]\n"
+            << "         [--planner aura|rrtstar|prmstar] [--ompl-time S] [--json OUT] [--repeat N]\n"
             << "  coordinates and D in the map file's units\n";
   return 2;
 }
@@ -87,6 +87,14 @@ int main(int argc, char** argv) {
       const auto c = ltm::parseCornerMode(argv[++i]);
       if (!c) return usage(std::string("unknown corner mode '") + argv[i] + "'");
       bp.corner = *c;
+    } else if (a == "--planner") {
+      if (!need(1)) return usage("--planner needs aura, rrtstar or prmstar");
+      opt.planner = argv[++i];
+      if (opt.planner != "aura" && opt.planner != "rrtstar" && opt.planner != "prmstar")
+        return usage("unknown planner '" + opt.planner + "' (aura, rrtstar, prmstar)");
+    } else if (a == "--ompl-time") {
+      if (!need(1) || !number(argv[i + 1], &opt.ompl_time) || opt.ompl_time <= 0) return usage("--ompl-time needs seconds > 0");
+      ++i;
     } else if (a == "--json") {
       if (!need(1)) return usage("--json needs a file");
       json_out = argv[++i];
@@ -141,7 +149,7 @@ int main(int argc, char** argv) {
     }
     o << std::setprecision(10) << "{\"units\": \"meters\", \"status\": \"" << nav::toString(r.status) << "\", \"reason\": ";
     jstr(o, r.reason);
-    o << ", \"search\": \"" << nav::toString(opt.search) << "\", \"improved\": "
+    o << ", \"planner\": \"" << opt.planner << "\", \"search\": \"" << nav::toString(opt.search) << "\", \"improved\": "
       << (opt.improve && !opt.funnel ? "true" : "false") << ", \"funnel\": " << (opt.funnel ? "true" : "false");
     o << ",\n \"waypoints\": [";
     for (size_t i = 0; i < r.waypoints.size(); ++i) {
