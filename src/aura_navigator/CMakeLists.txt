@@ -22,15 +22,17 @@ catkin_package(
 
 # ROS-free core: A*-1 / A*-3 over the meadow map, the 1987 path improvement, multi-terrain
 # relaxation, the funnel option and the exact optimum for tests and benchmarks.
-add_library(aura_nav src/navigator.cpp src/ompl_planner.cpp)
+add_library(aura_nav src/navigator.cpp src/any_angle.cpp src/ompl_planner.cpp)
 target_include_directories(aura_nav PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 target_include_directories(aura_nav SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(aura_nav ${catkin_LIBRARIES} ${OMPL_LIBRARIES})
 target_compile_options(aura_nav PRIVATE ${AURA_WARNINGS})
 
-add_executable(aura_plan src/tools/aura_plan.cpp)
-target_link_libraries(aura_plan aura_nav)
-target_compile_options(aura_plan PRIVATE ${AURA_WARNINGS})
+foreach(t aura_plan aura_plan_bench)
+  add_executable(${t} src/tools/${t}.cpp)
+  target_link_libraries(${t} aura_nav)
+  target_compile_options(${t} PRIVATE ${AURA_WARNINGS})
+endforeach()
 
 # Thin node wrappers.
 foreach(n navigator mission_planner)
@@ -40,7 +42,7 @@ foreach(n navigator mission_planner)
   target_compile_options(${n} PRIVATE ${AURA_WARNINGS})
 endforeach()
 
-install(TARGETS aura_nav aura_plan navigator mission_planner
+install(TARGETS aura_nav aura_plan aura_plan_bench navigator mission_planner
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -110,6 +110,7 @@ Navigator::Navigator(std::shared_ptr<const ltm::MeadowMapData> meadows, std::sha
       meadow_portals_[static_cast<size_t>(e.neighbor)].push_back(id);
     }
   }
+  buildMesh();
   // A uniform grid of meadow boxes for point location.
   boxes_.reserve(n);
   Vec2 lo(kInf, kInf), hi(-kInf, -kInf);
@@ -284,14 +285,23 @@ SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<doub
   return w;
 }
 
-std::string Navigator::invalidReason(const Vec2& q, const PlanOptions& o) const {
+std::string Navigator::invalidReason(const Vec2& q, const PlanOptions& o) const { return invalidReason(q, traversability(o)); }
+
+std::string Navigator::invalidReason(const Vec2& q, const std::vector<double>& tau) const {
   const auto& map = *map_;
   if (!std::isfinite(q.x()) || !std::isfinite(q.y())) return "the point " + fmt(q) + " is not a finite position";
+  const auto in = locateAll(q);
+  if (!in.empty()) {  // in free space: only the terrain can forbid it
+    for (int m : in)
+      if (std::isfinite(tau[static_cast<size_t>(m)])) return "";
+    const auto& md = meadows_->meadows[static_cast<size_t>(in.front())];
+    return fmt(q) + " lies on " + (md.transition_zone ? "a transition zone" : md.terrain) +
+           ", which is impassable for this mission";
+  }
   if (!geom::coveredBy(q, map.border)) return fmt(q) + " is outside the map border";
   for (const auto& ob : map.obstacles)
     if (geom::coveredBy(q, ob.polygon)) return fmt(q) + " is inside obstacle " + ob.name;
-  const auto in = locateAll(q);
-  if (in.empty()) {
+  {
     for (const auto& z : meadows_->transition_zones)
       for (const Polygon& f : z.forbidden_zones)
         if (geom::coveredBy(q, f))
@@ -312,12 +322,6 @@ std::string Navigator::invalidReason(const Vec2& q, const PlanOptions& o) const 
        << ") of " << nearest << " (" << best / report_scale_ << " " << report_unit_ << " away)";
     return os.str();
   }
-  const auto tau = traversability(o);
-  for (int m : in)
-    if (std::isfinite(tau[static_cast<size_t>(m)])) return "";
-  const auto& md = meadows_->meadows[static_cast<size_t>(in.front())];
-  return fmt(q) + " lies on " + (md.transition_zone ? "a transition zone" : md.terrain) +
-         ", which is impassable for this mission";
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -348,7 +352,7 @@ struct Navigator::Impl {
     return false;
   }
 
-  Impl(const Navigator& n, const PlanOptions& opt) : nav(n), o(opt), tau(n.traversability(opt)) {
+  Impl(const Navigator& n, const PlanOptions& opt, std::vector<double> t) : nav(n), o(opt), tau(std::move(t)) {
     tau_min = kInf;
     for (double t : tau)
       if (std::isfinite(t)) tau_min = std::min(tau_min, t);
@@ -535,6 +539,12 @@ struct Navigator::Impl {
   // the chain it replaces (equal when the terrain is uniform) nor pass a fixed node.
   bool straighten(std::vector<Node>& path, size_t lo, size_t& hi, const std::vector<char>* mask) {
     bool changed = false;
+    // segc[k]: cost of path[k] -> path[k+1], kept up to date as nodes are dropped.
+    std::vector<double> segc(path.size(), 0.0);
+    for (size_t k = lo; k < hi; ++k) {
+      const SegmentWalk w = seg(path[k].p, path[k + 1].p);
+      segc[k] = w.clear ? w.cost : kInf;
+    }
     for (size_t cur = lo; cur + 1 < hi; ++cur) {
       size_t limit = hi;
       for (size_t k = cur + 1; k < hi; ++k)
@@ -543,14 +553,13 @@ struct Navigator::Impl {
           break;
         }
       std::vector<double> chain(limit + 1, 0.0);  // chain[j]: cost cur -> j along the path
-      for (size_t j = cur + 1; j <= limit; ++j) {
-        const SegmentWalk w = seg(path[j - 1].p, path[j].p);
-        chain[j] = chain[j - 1] + (w.clear ? w.cost : kInf);
-      }
+      for (size_t j = cur + 1; j <= limit; ++j) chain[j] = chain[j - 1] + segc[j - 1];
       for (size_t j = limit; j >= cur + 2; --j) {
         const SegmentWalk w = seg(path[cur].p, path[j].p, mask);
         if (w.clear && w.cost <= chain[j] + 1e-9) {
           path.erase(path.begin() + static_cast<long>(cur + 1), path.begin() + static_cast<long>(j));
+          segc.erase(segc.begin() + static_cast<long>(cur + 1), segc.begin() + static_cast<long>(j));
+          segc[cur] = w.cost;
           hi -= j - cur - 1;
           changed = true;
           break;
@@ -790,13 +799,14 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     r.reason = "slide_margin must be >= 0 and relax_step > 0";
     return r;
   }
-  std::string why = invalidReason(start, o);
+  std::vector<double> tau = traversability(o);
+  std::string why = invalidReason(start, tau);
   if (!why.empty()) {
     r.status = Status::kInvalidStart;
     r.reason = "start " + why;
     return r;
   }
-  why = invalidReason(goal, o);
+  why = invalidReason(goal, tau);
   if (!why.empty()) {
     r.status = Status::kInvalidGoal;
     r.reason = "goal " + why;
@@ -808,9 +818,9 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
       r.reason = "planner '" + o.planner + "' is none of aura, rrtstar, prmstar";
       return r;
     }
-    return planOmpl(start, goal, o, traversability(o));
+    return planOmpl(start, goal, o, tau);
   }
-  Impl im(*this, o);
+  Impl im(*this, o, std::move(tau));
   auto passable = [&](std::vector<int> ms) {
     ms.erase(std::remove_if(ms.begin(), ms.end(), [&](int m) { return !std::isfinite(im.tau[static_cast<size_t>(m)]); }),
              ms.end());
@@ -838,6 +848,51 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
       return r;
     }
     im.blockers.push_back({c, r_grown});
+  }
+  if (o.funnel && o.channel == "exact") {
+    // Uniform traversability over the open meadows: the exact interval search gives the
+    // optimum directly (its string-pulled channel).
+    double lo = kInf, hi = -kInf;
+    for (double t : im.tau)
+      if (std::isfinite(t)) {
+        lo = std::min(lo, t);
+        hi = std::max(hi, t);
+      }
+    if (hi - lo <= 1e-12 && im.blockers.empty()) {
+      const auto t0 = Clock::now();
+      const auto pts = anyAngle(start, goal, im.tau, &r.nodes_expanded);
+      r.ms_search = msSince(t0);
+      if (!pts) {
+        r.status = Status::kNoPath;
+        r.reason = "no route over passable meadows joins start and goal";
+        return r;
+      }
+      std::vector<Impl::Node> path;
+      for (const Vec2& p : *pts) path.push_back({p, -1, false, false});
+      r.raw_waypoints = *pts;
+      r.raw_cost = im.pathCost(path);
+      for (size_t i = 0; i + 1 < path.size(); ++i) r.raw_length += (path[i + 1].p - path[i].p).norm();
+      r.stages.push_back({"exact", r.raw_cost});
+      for (const auto& n : path) {
+        r.waypoints.push_back(n.p);
+        r.waypoint_portal.push_back(-1);
+      }
+      for (size_t i = 0; i + 1 < path.size(); ++i) {
+        const SegmentWalk w = im.seg(path[i].p, path[i + 1].p);
+        r.leg_meadows.push_back(w.meadows);
+        r.leg_cost.push_back(w.clear ? w.cost : kInf);
+        r.cost += r.leg_cost.back();
+        r.length += (path[i + 1].p - path[i].p).norm();
+      }
+      r.stages.push_back({"final", r.cost});
+      if (!std::isfinite(r.cost)) {
+        r.status = Status::kNoPath;
+        r.reason = "internal error: the exact path left the passable free space";
+        return r;
+      }
+      r.status = Status::kOk;
+      return r;
+    }
   }
   auto t0 = Clock::now();
   std::vector<Impl::Node> path;
@@ -1016,6 +1071,97 @@ ExactPath exactShortestPath(const std::vector<std::vector<Polygon>>& fs, const V
   out.found = true;
   out.length = dist[1];
   for (int x = 1; x >= 0; x = parent[static_cast<size_t>(x)]) out.waypoints.push_back(v[static_cast<size_t>(x)]);
+  std::reverse(out.waypoints.begin(), out.waypoints.end());
+  return out;
+}
+
+VisibilityGraph::VisibilityGraph(const Navigator& nav) : nav_(nav), tau_(nav.traversability(PlanOptions())) {
+  for (size_t i = 0; i < tau_.size(); ++i) tau_[i] = 1.0;  // Euclidean: every meadow counts 1
+  for (const auto& comp : nav.meadows().free_space) {
+    for (size_t r = 0; r < comp.size(); ++r) {
+      Polygon ring = comp[r];
+      if (geom::isCounterClockwise(ring) != (r == 0)) std::reverse(ring.begin(), ring.end());
+      const size_t n = ring.size();
+      for (size_t i = 0; i < n; ++i) {
+        const Vec2 &x = ring[(i + n - 1) % n], &y = ring[i], &z = ring[(i + 1) % n];
+        if (cross(y - x, z - y) < 0) {
+          v_.push_back(y);
+          prev_.push_back(x);
+          next_.push_back(z);
+        }
+      }
+    }
+  }
+  adj_.assign(v_.size(), {});
+  for (size_t i = 0; i < v_.size(); ++i)
+    for (size_t j = i + 1; j < v_.size(); ++j) {
+      if (!tangent(i, v_[j]) || !tangent(j, v_[i])) continue;
+      if (!nav_.walk(v_[i], v_[j], tau_).clear) continue;
+      const double d = (v_[j] - v_[i]).norm();
+      adj_[i].push_back({static_cast<int>(j), d});
+      adj_[j].push_back({static_cast<int>(i), d});
+    }
+}
+
+size_t VisibilityGraph::edges() const {
+  size_t e = 0;
+  for (const auto& a : adj_) e += a.size();
+  return e / 2;
+}
+
+// A shortest path may bend at vertex i towards `other` only if both ring neighbours of i lie on
+// one side of the line through i and other.
+bool VisibilityGraph::tangent(size_t i, const Vec2& other) const {
+  const Vec2 d = other - v_[i];
+  const double a = cross(d, prev_[i] - v_[i]), b = cross(d, next_[i] - v_[i]);
+  const double tol = 1e-12 * d.norm();
+  return !((a > tol && b < -tol) || (a < -tol && b > tol));
+}
+
+ExactPath VisibilityGraph::shortest(const Vec2& a, const Vec2& b) const {
+  ExactPath out;
+  const size_t N = v_.size(), S = N, G = N + 1;
+  std::vector<double> dist(N + 2, kInf);
+  std::vector<int> parent(N + 2, -1);
+  using E = std::pair<double, size_t>;
+  std::priority_queue<E, std::vector<E>, std::greater<E>> q;
+  dist[S] = 0;
+  q.push({0, S});
+  const bool direct = nav_.walk(a, b, tau_).clear;
+  std::vector<char> to_goal_known(N, 0), to_goal(N, 0);
+  while (!q.empty()) {
+    const auto [d, u] = q.top();
+    q.pop();
+    if (d > dist[u]) continue;
+    if (u == G) break;
+    auto relax = [&](size_t w, double c) {
+      if (d + c < dist[w]) {
+        dist[w] = d + c;
+        parent[w] = static_cast<int>(u);
+        q.push({dist[w], w});
+      }
+    };
+    if (u == S) {
+      if (direct) relax(G, (b - a).norm());
+      for (size_t j = 0; j < N; ++j)
+        if (tangent(j, a) && nav_.walk(a, v_[j], tau_).clear) relax(j, (v_[j] - a).norm());
+      continue;
+    }
+    for (const auto& [w, c] : adj_[u]) relax(static_cast<size_t>(w), c);
+    if (!to_goal_known[u]) {
+      to_goal_known[u] = 1;
+      to_goal[u] = tangent(u, b) && nav_.walk(v_[u], b, tau_).clear;
+    }
+    if (to_goal[u]) relax(G, (b - v_[u]).norm());
+  }
+  if (!std::isfinite(dist[G])) return out;
+  out.found = true;
+  out.length = dist[G];
+  for (int x = static_cast<int>(G); x >= 0; x = parent[static_cast<size_t>(x)]) {
+    const size_t ux = static_cast<size_t>(x);
+    out.waypoints.push_back(ux == S ? a : ux == G ? b : v_[ux]);
+    if (ux == S) break;
+  }
   std::reverse(out.waypoints.begin(), out.waypoints.end());
   return out;
 }

@@ -335,7 +335,8 @@ TEST(Navigator, ThousandRandomQueriesStayFreeAndNeverBeatTheOptimum) {
               << "seed " << seed << " leg " << i << " leaves the free space";
         EXPECT_GE(r.length, ex.length - 1e-6) << "seed " << seed;
         if (variant == 2) {
-          EXPECT_LE(r.length, r.raw_length + 1e-9);
+          // The funnel in the exact channel is the optimum itself.
+          EXPECT_NEAR(r.length, ex.length, 1e-6 * std::max(1.0, ex.length)) << "seed " << seed << " query " << k;
           sum_funnel += r.length / std::max(ex.length, 1e-9);
         }
         if (variant == 0) {
@@ -410,4 +411,39 @@ TEST(Navigator, OmplBaselineStaysInTheSameFreeSpace) {
   PlanOptions bad;
   bad.planner = "dijkstra";
   EXPECT_EQ(f.nav->plan(a, b, bad).status, Status::kInvalidMap);
+}
+
+// The benchmark's fast optimum (reduced visibility graph through the meadows) agrees with the
+// independent one (full visibility graph over the free-space polygons).
+TEST(Navigator, ReducedVisibilityGraphMatchesTheExactOptimum) {
+  int compared = 0;
+  for (uint32_t seed = 300; seed < 330; ++seed) {
+    ltm::RandomMapSpec spec;
+    spec.obstacles = 2 + static_cast<int>(seed % 6);
+    spec.size = 40.0;
+    ltm::BuildParams bp;
+    bp.corner = seed % 2 ? ltm::CornerMode::kExtend : ltm::CornerMode::kArc;
+    Fixture f;
+    try {
+      f = load(ltm::randomMap(seed, spec), bp);
+    } catch (const ltm::BuildError&) {
+      continue;
+    }
+    const nav::VisibilityGraph vg(*f.nav);
+    std::mt19937 rng(seed);
+    const auto box = geom::boundingBox(f.map->border);
+    std::uniform_real_distribution<double> ux(box.min.x(), box.max.x()), uy(box.min.y(), box.max.y());
+    for (int k = 0; k < 20; ++k) {
+      const Vec2 a(ux(rng), uy(rng)), b(ux(rng), uy(rng));
+      if (f.nav->locate(a) < 0 || f.nav->locate(b) < 0) continue;
+      const auto e1 = nav::exactShortestPath(f.meadows->free_space, a, b);
+      const auto e2 = vg.shortest(a, b);
+      ASSERT_EQ(e1.found, e2.found) << "seed " << seed;
+      if (e1.found) {
+        EXPECT_NEAR(e1.length, e2.length, 1e-6 * std::max(1.0, e1.length)) << "seed " << seed;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 200);
 }

@@ -40,6 +40,10 @@ struct PlanOptions {
   Search search = Search::kA1;
   bool improve = true;       // the 1987 improvement (Fig. 24 / Fig. 35)
   bool funnel = false;       // beyond the text: exact shortest path in the channel instead
+  // Which channel the funnel pulls the string through: "exact" (found by an exact interval
+  // search over the meadows, so the result is the Euclidean optimum; used when every open
+  // meadow has the same traversability) or "astar" (the raw A* path's channel).
+  std::string channel = "exact";
   // Slide margin s: tautness, clean-up and the tandem slide stop s short of a passable edge's
   // ends (L1634); it limits sliding only, it is not a clearance (L1710). The text ran 1 ft and
   // 10 ft (Fig. 26, L1705). Separate from the growth margin of the C-space (A18).
@@ -150,6 +154,14 @@ class Navigator {
   double report_scale_ = 1.0;
   std::string report_unit_ = "m";
   std::string fmt(const Vec2& q) const;
+  std::string invalidReason(const Vec2& q, const std::vector<double>& tau) const;
+  void buildMesh();
+  std::optional<std::vector<Vec2>> anyAngle(const Vec2& start, const Vec2& goal, const std::vector<double>& tau,
+                                            int* expanded) const;
+  std::vector<std::vector<int>> mesh_vertex_;    // per meadow, per polygon vertex: mesh vertex id
+  std::vector<Vec2> mesh_points_;
+  std::vector<std::vector<int>> vertex_meadows_;  // per mesh vertex: meadows having it
+  std::vector<char> static_corner_;               // per mesh vertex: an end of an impassable edge
   PathResult planOmpl(const Vec2& start, const Vec2& goal, const PlanOptions& o, const std::vector<double>& tau) const;
 };
 
@@ -162,6 +174,24 @@ struct ExactPath {
   std::vector<Vec2> waypoints;
 };
 ExactPath exactShortestPath(const std::vector<std::vector<Polygon>>& free_space, const Vec2& a, const Vec2& b);
+
+// The same optimum, fast enough for benchmarks on large maps: the reduced visibility graph
+// (segments between free-space reflex vertices that are tangent at both ends, kept when they
+// walk clear through the meadows), built once per map; queries join start and goal to it.
+class VisibilityGraph {
+ public:
+  explicit VisibilityGraph(const Navigator& nav);
+  ExactPath shortest(const Vec2& a, const Vec2& b) const;
+  size_t vertices() const { return v_.size(); }
+  size_t edges() const;
+
+ private:
+  const Navigator& nav_;
+  std::vector<double> tau_;
+  std::vector<Vec2> v_, prev_, next_;
+  std::vector<std::vector<std::pair<int, double>>> adj_;
+  bool tangent(size_t i, const Vec2& other) const;
+};
 
 // Segment a-b lies in the closed free space (within tol).
 bool segmentInFreeSpace(const std::vector<std::vector<Polygon>>& free_space, const Vec2& a, const Vec2& b,

@@ -1,0 +1,256 @@
+// The exact Euclidean shortest path over the meadows (beyond the text), for the funnel option:
+// an interval search over the convex meadow mesh in the manner of Polyanya (Cui, Harabor and
+// Grastien, IJCAI 2017), written from the paper's description. A search node is a root (the
+// start or a corner the path bends at) and an interval of a passable edge seen from it; a
+// node expands into the meadow beyond its interval, projecting the interval across it (the
+// root stays) and, where an interval ends at a corner, starting again from that corner. With
+// the admissible "through the interval" heuristic the first goal node taken is optimal, and
+// the path it gives is the string-pulled path of its own channel of meadows.
+#include "aura_navigator/navigator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+namespace aura {
+namespace nav {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// The point of segment p-q where the line from o through d (beyond d) meets it, as a parameter
+// along p-q, or NaN when it does not.
+double rayHit(const Vec2& o, const Vec2& d, const Vec2& p, const Vec2& q) {
+  const Vec2 r = d - o, s = q - p;
+  const double den = cross(r, s);
+  if (std::fabs(den) < 1e-18) return NAN;
+  const double u = cross(p - o, r) / den;  // along p-q
+  const double t = cross(p - o, s) / den;  // along the ray
+  if (t <= 1.0 + 1e-9) return NAN;         // not beyond d
+  return u;
+}
+
+}  // namespace
+
+void Navigator::buildMesh() {
+  // Vertex identities by position (meadows share vertices exactly: they come from one ring).
+  struct Key {
+    long long x, y;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y; }
+  };
+  struct Hash {
+    size_t operator()(const Key& k) const { return std::hash<long long>()(k.x * 1000003LL) ^ std::hash<long long>()(k.y); }
+  };
+  std::unordered_map<Key, int, Hash> ids;
+  const auto& ms = meadows_->meadows;
+  mesh_vertex_.assign(ms.size(), {});
+  for (size_t m = 0; m < ms.size(); ++m) {
+    for (const Vec2& v : ms[m].polygon) {
+      const Key k{std::llround(v.x() * 1e6), std::llround(v.y() * 1e6)};
+      auto it = ids.find(k);
+      int id;
+      if (it == ids.end()) {
+        id = static_cast<int>(mesh_points_.size());
+        ids.emplace(k, id);
+        mesh_points_.push_back(v);
+        vertex_meadows_.emplace_back();
+        static_corner_.push_back(0);
+      } else {
+        id = it->second;
+      }
+      mesh_vertex_[m].push_back(id);
+      vertex_meadows_[static_cast<size_t>(id)].push_back(static_cast<int>(m));
+    }
+    const size_t n = ms[m].polygon.size();
+    for (size_t i = 0; i < n; ++i) {
+      const auto& e = ms[m].edges[i];
+      if (!e.passable || e.neighbor < 0) {
+        static_corner_[static_cast<size_t>(mesh_vertex_[m][i])] = 1;
+        static_corner_[static_cast<size_t>(mesh_vertex_[m][(i + 1) % n])] = 1;
+      }
+    }
+  }
+}
+
+std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Vec2& goal, const std::vector<double>& tau,
+                                                      int* expanded) const {
+  const auto& ms = meadows_->meadows;
+  auto open_meadow = [&](int m) { return m >= 0 && std::isfinite(tau[static_cast<size_t>(m)]); };
+  // Corners: ends of impassable edges, and of edges into meadows closed for this mission.
+  std::vector<char> corner = static_corner_;
+  for (size_t m = 0; m < ms.size(); ++m) {
+    const size_t n = ms[m].polygon.size();
+    for (size_t i = 0; i < n; ++i) {
+      const auto& e = ms[m].edges[i];
+      if (e.passable && e.neighbor >= 0 && open_meadow(static_cast<int>(m)) != open_meadow(e.neighbor)) {
+        corner[static_cast<size_t>(mesh_vertex_[m][i])] = 1;
+        corner[static_cast<size_t>(mesh_vertex_[m][(i + 1) % n])] = 1;
+      }
+    }
+  }
+  const std::vector<int> goal_in = [&] {
+    std::vector<int> g;
+    for (int m : locateAll(goal))
+      if (open_meadow(m)) g.push_back(m);
+    return g;
+  }();
+  auto holdsGoal = [&](int m) { return std::find(goal_in.begin(), goal_in.end(), m) != goal_in.end(); };
+
+  struct Node {
+    Vec2 root;
+    int root_vertex;  // -1: the start
+    Vec2 right, left;  // the interval, seen from the root (right clockwise of left)
+    int meadow;        // the meadow beyond the interval; -2: the goal
+    int edge;          // edge index of the interval in `meadow`
+    double g, f;
+    int parent;        // node whose root precedes this root (-1: none)
+  };
+  std::vector<Node> nodes;
+  struct Entry {
+    double f;
+    int id;
+    bool operator>(const Entry& o) const { return f != o.f ? f > o.f : id > o.id; }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  std::vector<double> best_root(mesh_points_.size(), kInf);
+
+  // h: the shortest way from the root through the interval to the goal (goal reflected when
+  // it lies on the root's side of the interval's line).
+  auto heuristic = [&](const Vec2& r, const Vec2& R, const Vec2& L) {
+    Vec2 g = goal;
+    const Vec2 d = L - R;
+    const double len2 = d.squaredNorm();
+    if (len2 > 0) {
+      const double sr = cross(d, r - R), sg = cross(d, g - R);
+      if ((sr > 0 && sg > 0) || (sr < 0 && sg < 0)) g = g - 2 * (cross(d, g - R) / len2) * Vec2(-d.y(), d.x());
+    }
+    // Does the segment r -> g pass through the interval?
+    const double a = cross(R - r, g - r), b = cross(g - r, L - r);
+    if (a >= 0 && b >= 0) return (g - r).norm();
+    return a < 0 ? (R - r).norm() + (g - R).norm() : (L - r).norm() + (g - L).norm();
+  };
+  auto push = [&](Node n) {
+    if (n.meadow == -2) {
+      n.f = n.g;
+    } else {
+      n.f = n.g + heuristic(n.root, n.right, n.left);
+    }
+    nodes.push_back(n);
+    open.push({n.f, static_cast<int>(nodes.size() - 1)});
+  };
+  // Nodes for every edge of meadow m seen whole from a root inside it or at its vertex rv.
+  auto fromRoot = [&](const Vec2& r, int rv, int m, double g, int parent) {
+    const auto& poly = ms[static_cast<size_t>(m)].polygon;
+    const size_t n = poly.size();
+    if (holdsGoal(m)) push({r, rv, goal, goal, -2, -1, g + (goal - r).norm(), 0, parent});
+    for (size_t i = 0; i < n; ++i) {
+      const auto& e = ms[static_cast<size_t>(m)].edges[i];
+      if (!e.passable || !open_meadow(e.neighbor)) continue;
+      const Vec2 &p = poly[i], &q = poly[(i + 1) % n];
+      if (std::fabs(cross(q - p, r - p)) <= 1e-12 * (q - p).norm() + 1e-15) continue;  // the root is on this edge
+      // Seen from inside m, p -> q (counter-clockwise) runs right to left.
+      const auto& nb = ms[static_cast<size_t>(e.neighbor)];
+      int back = -1;
+      for (size_t j = 0; j < nb.edges.size(); ++j)
+        if (nb.edges[j].neighbor == m && (nb.polygon[j] - q).norm() < 1e-6) back = static_cast<int>(j);
+      if (back < 0) continue;
+      push({r, rv, p, q, e.neighbor, back, g, 0, parent});
+    }
+  };
+  // A corner becomes a root: every meadow round it, seen from it.
+  auto fromCorner = [&](int v, double g, int parent) {
+    if (g >= best_root[static_cast<size_t>(v)] - 1e-12) return;
+    best_root[static_cast<size_t>(v)] = g;
+    for (int m : vertex_meadows_[static_cast<size_t>(v)])
+      if (open_meadow(m)) fromRoot(mesh_points_[static_cast<size_t>(v)], v, m, g, parent);
+  };
+
+  // Start: in every open meadow that holds it.
+  const auto start_in = locateAll(start);
+  for (int m : start_in)
+    if (open_meadow(m)) {
+      if (holdsGoal(m)) return std::vector<Vec2>{start, goal};
+      fromRoot(start, -1, m, 0.0, -1);
+    }
+  if (expanded) *expanded = 0;
+  while (!open.empty()) {
+    const Entry top = open.top();
+    open.pop();
+    const Node nd = nodes[static_cast<size_t>(top.id)];
+    // A better way to this node's root was found since it was made (goal nodes carry the whole
+    // length in g, interval nodes the root's).
+    if (nd.meadow != -2 && nd.root_vertex >= 0 && nd.g > best_root[static_cast<size_t>(nd.root_vertex)] + 1e-9) continue;
+    if (expanded) ++*expanded;
+    if (nd.meadow == -2) {
+      std::vector<Vec2> path{goal};
+      for (int k = top.id; k >= 0; k = nodes[static_cast<size_t>(k)].parent) {
+        const Node& x = nodes[static_cast<size_t>(k)];
+        if ((path.back() - x.root).norm() > 1e-12) path.push_back(x.root);
+      }
+      if ((path.back() - start).norm() > 1e-12) path.push_back(start);
+      std::reverse(path.begin(), path.end());
+      return path;
+    }
+    const int m = nd.meadow;
+    const auto& poly = ms[static_cast<size_t>(m)].polygon;
+    const auto& vid = mesh_vertex_[static_cast<size_t>(m)];
+    const size_t n = poly.size();
+    const size_t ei = static_cast<size_t>(nd.edge);
+    // In meadow m the interval's edge runs poly[ei] -> poly[ei+1]; the root is outside, so seen
+    // from it poly[ei+1] is on the right and poly[ei] on the left.
+    const Vec2& r = nd.root;
+    // Corners at the interval's ends: the path may bend there into what the root cannot see.
+    const size_t v_right = (ei + 1) % n, v_left = ei;
+    const int self = top.id;
+    if ((nd.right - poly[v_right]).norm() < 1e-9 && corner[static_cast<size_t>(vid[v_right])])
+      fromCorner(vid[v_right], nd.g + (poly[v_right] - r).norm(), self);
+    if ((nd.left - poly[v_left]).norm() < 1e-9 && corner[static_cast<size_t>(vid[v_left])])
+      fromCorner(vid[v_left], nd.g + (poly[v_left] - r).norm(), self);
+    // The goal, if it lies in m and the root sees it through the interval.
+    if (holdsGoal(m)) {
+      const double a = cross(nd.right - r, goal - r), b = cross(goal - r, nd.left - r);
+      const double tol = 1e-12 * (goal - r).norm();
+      if (a >= -tol && b >= -tol) push({r, nd.root_vertex, goal, goal, -2, -1, nd.g + (goal - r).norm(), 0, nd.parent});
+    }
+    // Project the interval across m: the far boundary, edges ei+1 ... ei-1 (counter-clockwise,
+    // right to left as the root sees it), between the rays through the interval's ends.
+    double sr = NAN, sl = NAN;  // positions (edge index + parameter) where the rays leave m
+    for (size_t k = 1; k < n; ++k) {
+      const size_t e = (ei + k) % n;
+      const Vec2 &p = poly[e], &q = poly[(e + 1) % n];
+      if (std::isnan(sr)) {
+        const double u = rayHit(r, nd.right, p, q);
+        if (!std::isnan(u) && u >= -1e-9 && u <= 1 + 1e-9) sr = static_cast<double>(k) + std::clamp(u, 0.0, 1.0);
+      }
+      const double u = rayHit(r, nd.left, p, q);
+      if (!std::isnan(u) && u >= -1e-9 && u <= 1 + 1e-9) sl = static_cast<double>(k) + std::clamp(u, 0.0, 1.0);
+    }
+    if (std::isnan(sr)) sr = 1.0;                            // the ray runs along the next edge
+    if (std::isnan(sl)) sl = static_cast<double>(n);         // ... or the previous one
+    if (sl < sr) std::swap(sl, sr);
+    for (size_t k = 1; k < n; ++k) {
+      const double lo = std::max(sr, static_cast<double>(k)), hi = std::min(sl, static_cast<double>(k + 1));
+      if (hi - lo < 1e-12) continue;
+      const size_t e = (ei + k) % n;
+      const auto& edge = ms[static_cast<size_t>(m)].edges[e];
+      if (!edge.passable || !open_meadow(edge.neighbor)) continue;
+      const Vec2 &p = poly[e], &q = poly[(e + 1) % n];
+      const Vec2 R = p + (lo - static_cast<double>(k)) * (q - p), L = p + (hi - static_cast<double>(k)) * (q - p);
+      if ((L - R).norm() < 1e-12) continue;
+      const auto& nb = ms[static_cast<size_t>(edge.neighbor)];
+      int back = -1;
+      for (size_t j = 0; j < nb.edges.size(); ++j)
+        if (nb.edges[j].neighbor == m && (nb.polygon[j] - q).norm() < 1e-6) back = static_cast<int>(j);
+      if (back < 0) continue;
+      push({r, nd.root_vertex, R, L, edge.neighbor, back, nd.g, 0, nd.parent});
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace nav
+}  // namespace aura
