@@ -66,8 +66,15 @@ void Navigator::buildMesh() {
       vertex_meadows_[static_cast<size_t>(id)].push_back(static_cast<int>(m));
     }
     const size_t n = ms[m].polygon.size();
+    twin_edge_.emplace_back(n, -1);
     for (size_t i = 0; i < n; ++i) {
       const auto& e = ms[m].edges[i];
+      if (e.passable && e.neighbor >= 0) {
+        const auto& nb = ms[static_cast<size_t>(e.neighbor)];
+        const Vec2& q = ms[m].polygon[(i + 1) % n];
+        for (size_t j = 0; j < nb.edges.size(); ++j)
+          if (nb.edges[j].neighbor == static_cast<int>(m) && (nb.polygon[j] - q).norm() < 1e-6) twin_edge_.back()[i] = static_cast<int>(j);
+      }
       if (!e.passable || e.neighbor < 0) {
         static_corner_[static_cast<size_t>(mesh_vertex_[m][i])] = 1;
         static_corner_[static_cast<size_t>(mesh_vertex_[m][(i + 1) % n])] = 1;
@@ -81,14 +88,19 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   const auto& ms = meadows_->meadows;
   auto open_meadow = [&](int m) { return m >= 0 && std::isfinite(tau[static_cast<size_t>(m)]); };
   // Corners: ends of impassable edges, and of edges into meadows closed for this mission.
-  std::vector<char> corner = static_corner_;
-  for (size_t m = 0; m < ms.size(); ++m) {
+  bool all_open = true;
+  for (double t : tau)
+    if (!std::isfinite(t)) all_open = false;
+  std::vector<char> closed_corner;
+  if (!all_open) closed_corner = static_corner_;
+  const std::vector<char>& corner = all_open ? static_corner_ : closed_corner;
+  for (size_t m = 0; !all_open && m < ms.size(); ++m) {
     const size_t n = ms[m].polygon.size();
     for (size_t i = 0; i < n; ++i) {
       const auto& e = ms[m].edges[i];
       if (e.passable && e.neighbor >= 0 && open_meadow(static_cast<int>(m)) != open_meadow(e.neighbor)) {
-        corner[static_cast<size_t>(mesh_vertex_[m][i])] = 1;
-        corner[static_cast<size_t>(mesh_vertex_[m][(i + 1) % n])] = 1;
+        closed_corner[static_cast<size_t>(mesh_vertex_[m][i])] = 1;
+        closed_corner[static_cast<size_t>(mesh_vertex_[m][(i + 1) % n])] = 1;
       }
     }
   }
@@ -108,6 +120,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     int edge;          // edge index of the interval in `meadow`
     double g, f;
     int parent;        // node whose root precedes this root (-1: none)
+    int side = 0;      // which way the path bends round its root corner (0 none, 1 right, 2 left)
   };
   std::vector<Node> nodes;
   struct Entry {
@@ -116,7 +129,8 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     bool operator>(const Entry& o) const { return f != o.f ? f > o.f : id > o.id; }
   };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  std::vector<double> best_root(mesh_points_.size(), kInf);
+  // Root-level pruning, per corner and per side the path bends round it.
+  std::vector<double> best_root(3 * mesh_points_.size(), kInf);
 
   // h: the shortest way from the root through the interval to the goal (goal reflected when
   // it lies on the root's side of the interval's line).
@@ -143,30 +157,40 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     open.push({n.f, static_cast<int>(nodes.size() - 1)});
   };
   // Nodes for every edge of meadow m seen whole from a root inside it or at its vertex rv.
-  auto fromRoot = [&](const Vec2& r, int rv, int m, double g, int parent) {
+  // turn: 0, or for a corner reached from `from`, the side (-1 right, +1 left) the path must
+  // bend to round it; a taut path bends only that way, so intervals wholly on the other side
+  // of the line from `from` through the corner are left out.
+  auto fromRoot = [&](const Vec2& r, int rv, int m, double g, int parent, const Vec2& from, int turn) {
     const auto& poly = ms[static_cast<size_t>(m)].polygon;
     const size_t n = poly.size();
-    if (holdsGoal(m)) push({r, rv, goal, goal, -2, -1, g + (goal - r).norm(), 0, parent});
+    const int side = turn < 0 ? 1 : turn > 0 ? 2 : 0;
+    if (holdsGoal(m)) push({r, rv, goal, goal, -2, -1, g + (goal - r).norm(), 0, parent, side});
     for (size_t i = 0; i < n; ++i) {
       const auto& e = ms[static_cast<size_t>(m)].edges[i];
       if (!e.passable || !open_meadow(e.neighbor)) continue;
       const Vec2 &p = poly[i], &q = poly[(i + 1) % n];
       if (std::fabs(cross(q - p, r - p)) <= 1e-12 * (q - p).norm() + 1e-15) continue;  // the root is on this edge
+      if (turn != 0) {
+        const Vec2 d = r - from;
+        const double tol = 1e-9 * d.norm();
+        const double cp = cross(d, p - r) * turn, cq = cross(d, q - r) * turn;
+        if (cp <= tol && cq <= tol) continue;  // nothing of it round the corner
+      }
       // Seen from inside m, p -> q (counter-clockwise) runs right to left.
-      const auto& nb = ms[static_cast<size_t>(e.neighbor)];
-      int back = -1;
-      for (size_t j = 0; j < nb.edges.size(); ++j)
-        if (nb.edges[j].neighbor == m && (nb.polygon[j] - q).norm() < 1e-6) back = static_cast<int>(j);
+      const int back = twin_edge_[static_cast<size_t>(m)][i];
       if (back < 0) continue;
-      push({r, rv, p, q, e.neighbor, back, g, 0, parent});
+      push({r, rv, p, q, e.neighbor, back, g, 0, parent, side});
     }
   };
   // A corner becomes a root: every meadow round it, seen from it.
-  auto fromCorner = [&](int v, double g, int parent) {
-    if (g >= best_root[static_cast<size_t>(v)] - 1e-12) return;
-    best_root[static_cast<size_t>(v)] = g;
+  auto fromCorner = [&](int v, double g, int parent, const Vec2& from, int turn) {
+    const Vec2& pv = mesh_points_[static_cast<size_t>(v)];
+    if ((pv - from).norm() < 1e-12) turn = 0;
+    const size_t slot = 3 * static_cast<size_t>(v) + (turn < 0 ? 1 : turn > 0 ? 2 : 0);
+    if (g >= best_root[slot] - 1e-12) return;
+    best_root[slot] = g;
     for (int m : vertex_meadows_[static_cast<size_t>(v)])
-      if (open_meadow(m)) fromRoot(mesh_points_[static_cast<size_t>(v)], v, m, g, parent);
+      if (open_meadow(m)) fromRoot(pv, v, m, g, parent, from, turn);
   };
 
   // Start: in every open meadow that holds it.
@@ -174,7 +198,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   for (int m : start_in)
     if (open_meadow(m)) {
       if (holdsGoal(m)) return std::vector<Vec2>{start, goal};
-      fromRoot(start, -1, m, 0.0, -1);
+      fromRoot(start, -1, m, 0.0, -1, start, 0);
     }
   if (expanded) *expanded = 0;
   while (!open.empty()) {
@@ -183,7 +207,9 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     const Node nd = nodes[static_cast<size_t>(top.id)];
     // A better way to this node's root was found since it was made (goal nodes carry the whole
     // length in g, interval nodes the root's).
-    if (nd.meadow != -2 && nd.root_vertex >= 0 && nd.g > best_root[static_cast<size_t>(nd.root_vertex)] + 1e-9) continue;
+    if (nd.meadow != -2 && nd.root_vertex >= 0 &&
+        nd.g > best_root[3 * static_cast<size_t>(nd.root_vertex) + static_cast<size_t>(nd.side)] + 1e-9)
+      continue;
     if (expanded) ++*expanded;
     if (nd.meadow == -2) {
       std::vector<Vec2> path{goal};
@@ -207,14 +233,14 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     const size_t v_right = (ei + 1) % n, v_left = ei;
     const int self = top.id;
     if ((nd.right - poly[v_right]).norm() < 1e-9 && corner[static_cast<size_t>(vid[v_right])])
-      fromCorner(vid[v_right], nd.g + (poly[v_right] - r).norm(), self);
+      fromCorner(vid[v_right], nd.g + (poly[v_right] - r).norm(), self, r, -1);
     if ((nd.left - poly[v_left]).norm() < 1e-9 && corner[static_cast<size_t>(vid[v_left])])
-      fromCorner(vid[v_left], nd.g + (poly[v_left] - r).norm(), self);
+      fromCorner(vid[v_left], nd.g + (poly[v_left] - r).norm(), self, r, +1);
     // The goal, if it lies in m and the root sees it through the interval.
     if (holdsGoal(m)) {
       const double a = cross(nd.right - r, goal - r), b = cross(goal - r, nd.left - r);
       const double tol = 1e-12 * (goal - r).norm();
-      if (a >= -tol && b >= -tol) push({r, nd.root_vertex, goal, goal, -2, -1, nd.g + (goal - r).norm(), 0, nd.parent});
+      if (a >= -tol && b >= -tol) push({r, nd.root_vertex, goal, goal, -2, -1, nd.g + (goal - r).norm(), 0, nd.parent, nd.side});
     }
     // Project the interval across m: the far boundary, edges ei+1 ... ei-1 (counter-clockwise,
     // right to left as the root sees it), between the rays through the interval's ends.
@@ -241,12 +267,9 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       const Vec2 &p = poly[e], &q = poly[(e + 1) % n];
       const Vec2 R = p + (lo - static_cast<double>(k)) * (q - p), L = p + (hi - static_cast<double>(k)) * (q - p);
       if ((L - R).norm() < 1e-12) continue;
-      const auto& nb = ms[static_cast<size_t>(edge.neighbor)];
-      int back = -1;
-      for (size_t j = 0; j < nb.edges.size(); ++j)
-        if (nb.edges[j].neighbor == m && (nb.polygon[j] - q).norm() < 1e-6) back = static_cast<int>(j);
+      const int back = twin_edge_[static_cast<size_t>(m)][e];
       if (back < 0) continue;
-      push({r, nd.root_vertex, R, L, edge.neighbor, back, nd.g, 0, nd.parent});
+      push({r, nd.root_vertex, R, L, edge.neighbor, back, nd.g, 0, nd.parent, nd.side});
     }
   }
   return std::nullopt;

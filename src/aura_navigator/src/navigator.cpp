@@ -111,6 +111,7 @@ Navigator::Navigator(std::shared_ptr<const ltm::MeadowMapData> meadows, std::sha
     }
   }
   buildMesh();
+  default_tau_ = traversability(PlanOptions());
   // A uniform grid of meadow boxes for point location.
   boxes_.reserve(n);
   Vec2 lo(kInf, kInf), hi(-kInf, -kInf);
@@ -139,6 +140,36 @@ Navigator::Navigator(std::shared_ptr<const ltm::MeadowMapData> meadows, std::sha
   }
 }
 
+std::shared_ptr<const Navigator::SlotSet> Navigator::slotSet(Search search, double tm) const {
+  std::lock_guard<std::mutex> lock(slot_mu_);
+  const std::pair<int, double> key{search == Search::kA3 ? 3 : 1, search == Search::kA3 ? tm : 0.0};
+  for (const auto& [k, v] : slot_cache_)
+    if (k == key) return v;
+  auto set = std::make_shared<SlotSet>();
+  for (size_t i = 0; i < portals_.size(); ++i) {
+    set->first.push_back(static_cast<int>(set->p.size()));
+    const Portal& p = portals_[i];
+    const Vec2 mid = 0.5 * (p.a + p.b);
+    const double len = (p.b - p.a).norm();
+    auto add = [&](const Vec2& q) {
+      set->p.push_back(q);
+      set->portal.push_back(static_cast<int>(i));
+    };
+    if (search == Search::kA3 && len > 2 * tm + 1e-9) {
+      const Vec2 u = (p.b - p.a) / len;
+      add(p.a + tm * u);
+      add(mid);
+      add(p.b - tm * u);
+    } else {
+      add(mid);
+    }
+  }
+  set->first.push_back(static_cast<int>(set->p.size()));
+  if (slot_cache_.size() > 8) slot_cache_.erase(slot_cache_.begin());
+  slot_cache_.push_back({key, set});
+  return set;
+}
+
 std::vector<int> Navigator::locateAll(const Vec2& q) const {
   std::vector<int> out;
   if (grid_.empty()) return out;
@@ -161,6 +192,7 @@ int Navigator::locate(const Vec2& q) const {
 }
 
 std::vector<double> Navigator::traversability(const PlanOptions& o) const {
+  if (o.impassable_terrain.empty() && o.traversability.empty() && !default_tau_.empty()) return default_tau_;
   const auto& ms = meadows_->meadows;
   auto base = [&](const std::string& terrain, double fallback) {
     if (o.impassable_terrain.count(terrain)) return kInf;
@@ -363,34 +395,7 @@ struct Navigator::Impl {
   bool isTz(int m) const { return nav.meadows_->meadows[static_cast<size_t>(m)].transition_zone; }
 
   // --- A* (Fig. 23) ------------------------------------------------------------------------
-  struct Slot {
-    Vec2 p;
-    int portal;
-  };
-  std::vector<Slot> slots;                 // search nodes on portals
-  std::vector<std::vector<int>> slots_of;  // per portal
-
-  void makeSlots() {
-    const double tm = o.triad_margin >= 0 ? o.triad_margin : o.slide_margin;
-    slots_of.assign(nav.portals_.size(), {});
-    for (size_t i = 0; i < nav.portals_.size(); ++i) {
-      const Portal& p = nav.portals_[i];
-      const Vec2 mid = 0.5 * (p.a + p.b);
-      const double len = (p.b - p.a).norm();
-      auto add = [&](const Vec2& q) {
-        slots_of[i].push_back(static_cast<int>(slots.size()));
-        slots.push_back({q, static_cast<int>(i)});
-      };
-      if (o.search == Search::kA3 && len > 2 * tm + 1e-9) {
-        const Vec2 u = (p.b - p.a) / len;
-        add(p.a + tm * u);
-        add(mid);
-        add(p.b - tm * u);
-      } else {
-        add(mid);
-      }
-    }
-  }
+  std::shared_ptr<const SlotSet> slots;  // search nodes on portals
 
   // A*-3 inside a transition zone: a slot on one passable side goes only to the slot straight
   // across (A20), so that every crossing is perpendicular.
@@ -404,9 +409,10 @@ struct Navigator::Impl {
 
   bool search(const Vec2& start, const Vec2& goal, const std::vector<int>& start_m, const std::vector<int>& goal_m,
               std::vector<Node>* out, int* expanded) {
-    makeSlots();
-    const int S = static_cast<int>(slots.size()), kStart = S, kGoal = S + 1;
-    auto pos = [&](int v) { return v == kStart ? start : v == kGoal ? goal : slots[static_cast<size_t>(v)].p; };
+    slots = nav.slotSet(o.search, o.triad_margin >= 0 ? o.triad_margin : o.slide_margin);
+    const SlotSet& sl = *slots;
+    const int S = static_cast<int>(sl.p.size()), kStart = S, kGoal = S + 1;
+    auto pos = [&](int v) { return v == kStart ? start : v == kGoal ? goal : sl.p[static_cast<size_t>(v)]; };
     std::vector<double> g(static_cast<size_t>(S + 2), kInf);
     std::vector<int> parent(static_cast<size_t>(S + 2), -1);
     std::vector<char> closed(static_cast<size_t>(S + 2), 0);
@@ -443,9 +449,9 @@ struct Navigator::Impl {
       const Vec2 x = pos(u);
       for (int q : nav.meadow_portals_[static_cast<size_t>(m)]) {
         if (q == from_portal) continue;
-        for (int v : slots_of[static_cast<size_t>(q)]) {
+        for (int v = sl.first[static_cast<size_t>(q)]; v < sl.first[static_cast<size_t>(q) + 1]; ++v) {
           if (closed[static_cast<size_t>(v)]) continue;
-          const Vec2 y = slots[static_cast<size_t>(v)].p;
+          const Vec2 y = sl.p[static_cast<size_t>(v)];
           if (!tzPairOk(m, from_portal, x, y) || blocked(x, y)) continue;
           relax(u, v, (y - x).norm() * t);
         }
@@ -462,9 +468,10 @@ struct Navigator::Impl {
       if (e.v == kStart) {
         for (int m : start_m) expandMeadow(kStart, m, -1);
       } else {
-        const Portal& P = portal(slots[static_cast<size_t>(e.v)].portal);
-        expandMeadow(e.v, P.m1, slots[static_cast<size_t>(e.v)].portal);
-        expandMeadow(e.v, P.m2, slots[static_cast<size_t>(e.v)].portal);
+        const int pv = sl.portal[static_cast<size_t>(e.v)];
+        const Portal& P = portal(pv);
+        expandMeadow(e.v, P.m1, pv);
+        expandMeadow(e.v, P.m2, pv);
       }
     }
     if (!std::isfinite(g[static_cast<size_t>(kGoal)])) return false;
@@ -472,7 +479,7 @@ struct Navigator::Impl {
     for (int v = kGoal; v >= 0; v = parent[static_cast<size_t>(v)]) {
       Node nd;
       nd.p = pos(v);
-      nd.portal = v < S ? slots[static_cast<size_t>(v)].portal : -1;
+      nd.portal = v < S ? sl.portal[static_cast<size_t>(v)] : -1;
       rev.push_back(nd);
       if (v == kStart) break;
     }
@@ -481,15 +488,41 @@ struct Navigator::Impl {
   }
 
   // --- Costs ----------------------------------------------------------------------------------
-  SegmentWalk seg(const Vec2& a, const Vec2& b, const std::vector<char>* mask = nullptr) const {
-    SegmentWalk w = nav.walk(a, b, tau, -1, mask);
+  // The meadow both nodes' portals border, when the segment between them lies in one (as every
+  // raw A* segment does): the walk can start there instead of locating the point.
+  int via(const Node& x, const Node& y) const {
+    if (x.portal < 0 || y.portal < 0) return -1;
+    const Portal &P = portal(x.portal), &Q = portal(y.portal);
+    for (int m : {P.m1, P.m2})
+      if (m == Q.m1 || m == Q.m2) return m;
+    return -1;
+  }
+  SegmentWalk segNodes(const Node& x, const Node& y, const std::vector<char>* mask = nullptr) const {
+    const int v = via(x, y);
+    return seg(x.p, y.p, mask, v >= 0 ? v : side(x.portal, y.p - x.p));
+  }
+  // The meadow a segment leaving a point of portal pi in direction d enters (-1: along it, or no
+  // portal). m1's interior lies left of the portal's a -> b.
+  int side(int pi, const Vec2& d) const {
+    if (pi < 0) return -1;
+    const Portal& P = portal(pi);
+    const Vec2 e = P.b - P.a;
+    const double c = cross(e, d), tol = 1e-9 * e.norm() * d.norm();
+    return c > tol ? P.m1 : c < -tol ? P.m2 : -1;
+  }
+  // From a point on portal pi (or anywhere, pi = -1) to b.
+  SegmentWalk segFrom(int pi, const Vec2& a, const Vec2& b, const std::vector<char>* mask = nullptr) const {
+    return seg(a, b, mask, side(pi, b - a));
+  }
+  SegmentWalk seg(const Vec2& a, const Vec2& b, const std::vector<char>* mask = nullptr, int from = -1) const {
+    SegmentWalk w = nav.walk(a, b, tau, from, mask);
     if (w.clear && !blockers.empty() && blocked(a, b)) w.clear = false;
     return w;
   }
   double pathCost(const std::vector<Node>& path) const {
     double c = 0;
     for (size_t i = 0; i + 1 < path.size(); ++i) {
-      const SegmentWalk w = seg(path[i].p, path[i + 1].p);
+      const SegmentWalk w = segNodes(path[i], path[i + 1]);
       c += w.clear ? w.cost : kInf;
     }
     return c;
@@ -512,8 +545,9 @@ struct Navigator::Impl {
       Node& nd = path[i];
       if (nd.portal < 0 || nd.fixed || (only_unmoved && nd.moved)) continue;
       const Vec2 prev = path[i - 1].p, next = path[i + 1].p;
+      const int prev_portal = path[i - 1].portal;
       auto cost = [&](const Vec2& x) {
-        const SegmentWalk a = seg(prev, x, mask), b = seg(x, next, mask);
+        const SegmentWalk a = segFrom(prev_portal, prev, x, mask), b = segFrom(nd.portal, x, next, mask);
         return a.clear && b.clear ? a.cost + b.cost : kInf;
       };
       double best = cost(nd.p);
@@ -542,7 +576,7 @@ struct Navigator::Impl {
     // segc[k]: cost of path[k] -> path[k+1], kept up to date as nodes are dropped.
     std::vector<double> segc(path.size(), 0.0);
     for (size_t k = lo; k < hi; ++k) {
-      const SegmentWalk w = seg(path[k].p, path[k + 1].p);
+      const SegmentWalk w = segNodes(path[k], path[k + 1]);
       segc[k] = w.clear ? w.cost : kInf;
     }
     for (size_t cur = lo; cur + 1 < hi; ++cur) {
@@ -555,7 +589,7 @@ struct Navigator::Impl {
       std::vector<double> chain(limit + 1, 0.0);  // chain[j]: cost cur -> j along the path
       for (size_t j = cur + 1; j <= limit; ++j) chain[j] = chain[j - 1] + segc[j - 1];
       for (size_t j = limit; j >= cur + 2; --j) {
-        const SegmentWalk w = seg(path[cur].p, path[j].p, mask);
+        const SegmentWalk w = segFrom(path[cur].portal, path[cur].p, path[j].p, mask);
         if (w.clear && w.cost <= chain[j] + 1e-9) {
           path.erase(path.begin() + static_cast<long>(cur + 1), path.begin() + static_cast<long>(j));
           segc.erase(segc.begin() + static_cast<long>(cur + 1), segc.begin() + static_cast<long>(j));
@@ -674,7 +708,8 @@ struct Navigator::Impl {
       return t >= s - 1e-9 && t <= len - s + 1e-9;
     };
     if (!within(P, x) || !within(Q, *y)) return kInf;
-    const SegmentWalk a = seg(path[i - 1].p, x), b = seg(x, *y), c = seg(*y, path[i + 2].p);
+    const SegmentWalk a = segFrom(path[i - 1].portal, path[i - 1].p, x), b = segFrom(path[i].portal, x, *y),
+                      c = segFrom(path[i + 1].portal, *y, path[i + 2].p);
     if (!a.clear || !b.clear || !c.clear) return kInf;
     if (y_out) *y_out = *y;
     return a.cost + b.cost + c.cost;
@@ -949,7 +984,7 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   }
   r.cost = 0;
   for (size_t i = 0; i + 1 < path.size(); ++i) {
-    const SegmentWalk w = im.seg(path[i].p, path[i + 1].p);
+    const SegmentWalk w = im.segNodes(path[i], path[i + 1]);
     r.leg_meadows.push_back(w.meadows);
     r.leg_cost.push_back(w.clear ? w.cost : kInf);
     r.cost += w.clear ? w.cost : kInf;

@@ -18,6 +18,7 @@
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -162,6 +163,17 @@ class Navigator {
   std::vector<Vec2> mesh_points_;
   std::vector<std::vector<int>> vertex_meadows_;  // per mesh vertex: meadows having it
   std::vector<char> static_corner_;               // per mesh vertex: an end of an impassable edge
+  std::vector<std::vector<int>> twin_edge_;       // per meadow edge: the same edge's index in the neighbour, or -1
+  // A* search nodes on the portals, per (variant, set-back), made once and kept.
+  struct SlotSet {
+    std::vector<Vec2> p;
+    std::vector<int> portal;
+    std::vector<int> first;  // per portal, and one past the end: its slots are first[i] .. first[i+1]-1
+  };
+  std::shared_ptr<const SlotSet> slotSet(Search search, double set_back) const;
+  mutable std::mutex slot_mu_;
+  mutable std::vector<std::pair<std::pair<int, double>, std::shared_ptr<const SlotSet>>> slot_cache_;
+  std::vector<double> default_tau_;  // traversability without mission overrides
   PathResult planOmpl(const Vec2& start, const Vec2& goal, const PlanOptions& o, const std::vector<double>& tau) const;
 };
 
