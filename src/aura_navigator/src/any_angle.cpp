@@ -130,7 +130,13 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   // Root-level pruning, per corner and per side the path bends round it.
-  std::vector<double> best_root(3 * mesh_points_.size(), kInf);
+  // (sparse: a query touches few of the map's corners)
+  std::unordered_map<size_t, double> best_root_map;
+  best_root_map.reserve(1024);
+  auto best_root = [&](size_t k) {
+    const auto it = best_root_map.find(k);
+    return it == best_root_map.end() ? kInf : it->second;
+  };
 
   // h: the shortest way from the root through the interval to the goal (goal reflected when
   // it lies on the root's side of the interval's line).
@@ -187,8 +193,8 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     const Vec2& pv = mesh_points_[static_cast<size_t>(v)];
     if ((pv - from).norm() < 1e-12) turn = 0;
     const size_t slot = 3 * static_cast<size_t>(v) + (turn < 0 ? 1 : turn > 0 ? 2 : 0);
-    if (g >= best_root[slot] - 1e-12) return;
-    best_root[slot] = g;
+    if (g >= best_root(slot) - 1e-12) return;
+    best_root_map[slot] = g;
     for (int m : vertex_meadows_[static_cast<size_t>(v)])
       if (open_meadow(m)) fromRoot(pv, v, m, g, parent, from, turn);
   };
@@ -208,7 +214,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     // A better way to this node's root was found since it was made (goal nodes carry the whole
     // length in g, interval nodes the root's).
     if (nd.meadow != -2 && nd.root_vertex >= 0 &&
-        nd.g > best_root[3 * static_cast<size_t>(nd.root_vertex) + static_cast<size_t>(nd.side)] + 1e-9)
+        nd.g > best_root(3 * static_cast<size_t>(nd.root_vertex) + static_cast<size_t>(nd.side)) + 1e-9)
       continue;
     if (expanded) ++*expanded;
     if (nd.meadow == -2) {
