@@ -6,6 +6,7 @@ import threading
 import unittest
 
 import actionlib
+import rosnode
 import rospy
 import rostest
 import tf2_ros
@@ -206,6 +207,28 @@ class NavigateTest(unittest.TestCase):
         sub.unregister()
         self.assertTrue(any(s.state == NavigatorStatus.CANCELLED for s in status))
         self.pilot.hold = False
+
+    def test_7_mission_survives_a_navigator_restart(self):
+        self.pilot.hold = True
+        n0 = len(self.pilot.routes)
+        self.nav.send_goal(NavigateGoal(place='ee_door'))
+        deadline = rospy.Time.now() + rospy.Duration(30)
+        while len(self.pilot.routes) == n0 and rospy.Time.now() < deadline:
+            rospy.sleep(0.05)
+        self.assertGreater(len(self.pilot.routes), n0, 'no route')
+        first = self.pilot.routes[-1]
+        rosnode.kill_nodes(['navigator'])  # roslaunch respawns it
+        deadline = rospy.Time.now() + rospy.Duration(60)
+        while not (self.pilot.routes[-1].id > first.id and self.pilot.routes[-1].legs) and rospy.Time.now() < deadline:
+            rospy.sleep(0.1)
+        second = self.pilot.routes[-1]
+        self.assertGreater(second.id, first.id, 'no new route after the navigator restarted')
+        self.pilot.hold = False
+        threading.Thread(target=self.pilot.drive, args=(second,), daemon=True).start()
+        self.assertTrue(self.nav.wait_for_result(rospy.Duration(60)))
+        res = self.nav.get_result()
+        self.assertEqual(self.nav.get_state(), actionlib.GoalStatus.SUCCEEDED, res.reason)
+        self.assertGreaterEqual(res.replans, 1)
 
 
 if __name__ == '__main__':

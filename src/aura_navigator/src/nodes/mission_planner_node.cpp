@@ -211,10 +211,39 @@ class MissionPlanner {
       out.reason = "planned (not driven): " + std::to_string(out.route.legs.size()) + " legs";
       return out;
     }
-    const uint32_t first_route = srv.response.route.id;
+    uint32_t first_route = srv.response.route.id;
     ROS_INFO("mission_planner: route %u deposited, %zu legs, %.1f m", first_route, out.route.legs.size(), out.route.length);
     ros::WallRate rate(20.0);
     while (ros::ok()) {
+      // A navigator that restarted (it announces itself IDLE) has lost the route: have it plan
+      // again from where the robot is now, so that the mission survives its neighbour's death.
+      bool restarted = false;
+      {
+        std::lock_guard<std::mutex> l(mu_);
+        restarted = nav_status_seq_ > seq_before && nav_status_.state == aura_msgs::NavigatorStatus::IDLE;
+        if (restarted) seq_before = nav_status_seq_;
+      }
+      if (restarted) {
+        ROS_WARN("mission_planner: the navigator restarted; asking it for the route again");
+        const auto here = robotPose(pose_timeout_, &why);
+        if (!here) {
+          out.reason = "the navigator restarted and " + why;
+          return out;
+        }
+        srv.request.start = *here;
+        if (!plan_client_.waitForExistence(ros::Duration(service_timeout_)) || !plan_client_.call(srv)) {
+          out.reason = "the navigator restarted and does not answer aura/plan_path";
+          return out;
+        }
+        if (srv.response.status != aura_msgs::PlanPath::Response::OK) {
+          out.reason = "the navigator restarted and found no route: " + srv.response.reason;
+          return out;
+        }
+        out.route = srv.response.route;
+        first_route = srv.response.route.id;
+        ++out.replans;
+        continue;
+      }
       if (preempted() || generation_ != generation) {
         std_srvs::Trigger t;
         if (generation_ == generation) clear_client_.call(t);  // a newer mission deposits its own route
@@ -227,7 +256,7 @@ class MissionPlanner {
         std::lock_guard<std::mutex> l(mu_);
         const bool fresh = nav_status_seq_ > seq_before && nav_status_.route_id >= first_route;
         if (fresh) {
-          out.replans = nav_status_.replans;
+          out.replans = std::max(out.replans, nav_status_.replans);
           if (route_.id >= first_route) out.route = route_;
           if (nav_status_.state == aura_msgs::NavigatorStatus::COMPLETE) {
             out.kind = Outcome::kSucceeded;

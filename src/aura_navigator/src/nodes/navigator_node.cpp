@@ -64,6 +64,9 @@ class NavigatorNode {
     leg_sub_ = nh.subscribe("aura/leg_status", 20, &NavigatorNode::onLegStatus, this);
     plan_srv_ = nh.advertiseService("aura/plan_path", &NavigatorNode::onPlan, this);
     clear_srv_ = nh.advertiseService("aura/clear_route", &NavigatorNode::onClear, this);
+    // Route ids keep increasing across restarts of this node (100 per second of wall time since
+    // 2023), so that a pilot never takes a new route for an old one.
+    next_route_id_ = static_cast<uint32_t>(std::max(1.0, (ros::WallTime::now().toSec() - 1.7e9) * 100.0));
     publishStatus(aura_msgs::NavigatorStatus::IDLE, "waiting for a mission");
   }
 
