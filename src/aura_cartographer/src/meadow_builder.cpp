@@ -207,7 +207,8 @@ struct Grower {
 struct RVertex {
   Vec2 p;
   int orig = -1;
-  long seq = 0;  // position in the bridged ring: FIRST mode scans from the lowest
+  long seq = 0;      // position in the bridged ring: FIRST mode scans from the lowest
+  double th = -1.0;  // interior pseudo-angle in the current region (2 = straight or convex); -1 unknown
 };
 enum class EdgeKind : uint8_t { kWall, kObstacle, kSplit, kBridge };
 const char* kindName(EdgeKind k) {
@@ -392,11 +393,16 @@ struct Decomposer {
       const size_t n = r.v.size();
       // Interior angles (as pseudo-angles, 2 = straight), computed only where the turn is to
       // the right (a reflex vertex); a convex or straight vertex gets 2.
-      theta.assign(n, 2.0);
+      // Kept with the vertices: a split changes the angles at its two ends only.
+      theta.resize(n);
       for (size_t i = 0; i < n; ++i) {
-        const Vec2 &x = r.v[(i + n - 1) % n].p, &y = r.v[i].p, &z = r.v[(i + 1) % n].p;
-        const double o = orient(x, y, z);
-        if (o < 0 || (o == 0 && (y - x).dot(z - y) < 0)) theta[i] = interiorPseudoAngle(r.v, i);
+        double& th = r.v[i].th;
+        if (th < 0) {
+          const Vec2 &x = r.v[(i + n - 1) % n].p, &y = r.v[i].p, &z = r.v[(i + 1) % n].p;
+          const double o = orient(x, y, z);
+          th = (o < 0 || (o == 0 && (y - x).dot(z - y) < 0)) ? interiorPseudoAngle(r.v, i) : 2.0;
+        }
+        theta[i] = th;
       }
       // Concave (reflex) vertex by mode (A5).
       long c = -1;
@@ -517,6 +523,7 @@ struct Decomposer {
     }
     r2.v.push_back(r.v[a]);
     r2.e.push_back({EdgeKind::kSplit, link});
+    r1.v.front().th = r1.v.back().th = r2.v.front().th = r2.v.back().th = -1.0;  // new neighbours
     for (Region* child : {&r1, &r2}) {
       // Children keep the parent's order, starting from the lowest surviving index (A5).
       size_t lo = 0;
