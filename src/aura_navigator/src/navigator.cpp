@@ -447,13 +447,18 @@ struct Navigator::Impl {
       const double t = tau[static_cast<size_t>(m)];
       if (!std::isfinite(t)) return;
       const Vec2 x = pos(u);
+      const bool pair_check = o.search == Search::kA3 && from_portal >= 0 && isTz(m);
+      const bool any_blockers = !blockers.empty();
+      const double gu = g[static_cast<size_t>(u)];
       for (int q : nav.meadow_portals_[static_cast<size_t>(m)]) {
         if (q == from_portal) continue;
         for (int v = sl.first[static_cast<size_t>(q)]; v < sl.first[static_cast<size_t>(q) + 1]; ++v) {
           if (closed[static_cast<size_t>(v)]) continue;
-          const Vec2 y = sl.p[static_cast<size_t>(v)];
-          if (!tzPairOk(m, from_portal, x, y) || blocked(x, y)) continue;
-          relax(u, v, (y - x).norm() * t);
+          const Vec2& y = sl.p[static_cast<size_t>(v)];
+          const double c = (y - x).norm() * t;
+          if (gu + c >= g[static_cast<size_t>(v)] - 1e-12) continue;  // no better: skip the checks
+          if ((pair_check && !tzPairOk(m, from_portal, x, y)) || (any_blockers && blocked(x, y))) continue;
+          relax(u, v, c);
         }
       }
       if (goal_in[static_cast<size_t>(m)] && !blocked(x, goal)) relax(u, kGoal, (goal - x).norm() * t);
