@@ -22,18 +22,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// The point of segment p-q where the line from o through d (beyond d) meets it, as a parameter
-// along p-q, or NaN when it does not.
-double rayHit(const Vec2& o, const Vec2& d, const Vec2& p, const Vec2& q) {
-  const Vec2 r = d - o, s = q - p;
-  const double den = cross(r, s);
-  if (std::fabs(den) < 1e-18) return NAN;
-  const double u = cross(p - o, r) / den;  // along p-q
-  const double t = cross(p - o, s) / den;  // along the ray
-  if (t <= 1.0 + 1e-9) return NAN;         // not beyond d
-  return u;
-}
-
 }  // namespace
 
 void Navigator::buildMesh() {
@@ -123,6 +111,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     int side = 0;      // which way the path bends round its root corner (0 none, 1 right, 2 left)
   };
   std::vector<Node> nodes;
+  std::vector<Node> succ_buffer;
   struct Entry {
     double f;
     int id;
@@ -227,6 +216,13 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       std::reverse(path.begin(), path.end());
       return path;
     }
+    // Expand; while a meadow lets the interval out through one edge only (and holds no goal),
+    // go straight on into the next without queueing (Polyanya's intermediate pruning).
+    const int self = top.id;
+    std::vector<Node>& succ = succ_buffer;
+    for (Node cur = nd;;) {
+    const Node& nd = cur;
+    succ.clear();
     const int m = nd.meadow;
     const auto& poly = ms[static_cast<size_t>(m)].polygon;
     const auto& vid = mesh_vertex_[static_cast<size_t>(m)];
@@ -237,7 +233,6 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     const Vec2& r = nd.root;
     // Corners at the interval's ends: the path may bend there into what the root cannot see.
     const size_t v_right = (ei + 1) % n, v_left = ei;
-    const int self = top.id;
     if ((nd.right - poly[v_right]).norm() < 1e-9 && corner[static_cast<size_t>(vid[v_right])])
       fromCorner(vid[v_right], nd.g + (poly[v_right] - r).norm(), self, r, -1);
     if ((nd.left - poly[v_left]).norm() < 1e-9 && corner[static_cast<size_t>(vid[v_left])])
@@ -248,34 +243,42 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       const double tol = 1e-12 * (goal - r).norm();
       if (a >= -tol && b >= -tol) push({r, nd.root_vertex, goal, goal, -2, -1, nd.g + (goal - r).norm(), 0, nd.parent, nd.side});
     }
-    // Project the interval across m: the far boundary, edges ei+1 ... ei-1 (counter-clockwise,
-    // right to left as the root sees it), between the rays through the interval's ends.
-    double sr = NAN, sl = NAN;  // positions (edge index + parameter) where the rays leave m
+    // Project the interval across m: on each edge of the far boundary, the part inside the
+    // cone from the root through the interval (by orientation tests, clipped conservatively:
+    // a point only just outside the cone is reached by bending at the corner instead).
+    const Vec2 dR = nd.right - r, dL = nd.left - r;
     for (size_t k = 1; k < n; ++k) {
-      const size_t e = (ei + k) % n;
-      const Vec2 &p = poly[e], &q = poly[(e + 1) % n];
-      if (std::isnan(sr)) {
-        const double u = rayHit(r, nd.right, p, q);
-        if (!std::isnan(u) && u >= -1e-9 && u <= 1 + 1e-9) sr = static_cast<double>(k) + std::clamp(u, 0.0, 1.0);
-      }
-      const double u = rayHit(r, nd.left, p, q);
-      if (!std::isnan(u) && u >= -1e-9 && u <= 1 + 1e-9) sl = static_cast<double>(k) + std::clamp(u, 0.0, 1.0);
-    }
-    if (std::isnan(sr)) sr = 1.0;                            // the ray runs along the next edge
-    if (std::isnan(sl)) sl = static_cast<double>(n);         // ... or the previous one
-    if (sl < sr) std::swap(sl, sr);
-    for (size_t k = 1; k < n; ++k) {
-      const double lo = std::max(sr, static_cast<double>(k)), hi = std::min(sl, static_cast<double>(k + 1));
-      if (hi - lo < 1e-12) continue;
       const size_t e = (ei + k) % n;
       const auto& edge = ms[static_cast<size_t>(m)].edges[e];
       if (!edge.passable || !open_meadow(edge.neighbor)) continue;
       const Vec2 &p = poly[e], &q = poly[(e + 1) % n];
-      const Vec2 R = p + (lo - static_cast<double>(k)) * (q - p), L = p + (hi - static_cast<double>(k)) * (q - p);
+      const Vec2 pq = q - p;
+      double lo = 0.0, hi = 1.0;
+      // cross(dR, x - r) >= 0 and cross(x - r, dL) >= 0 for x = p + u (q - p).
+      auto clip = [&](double c0, double c1) {  // c0 + u c1 >= 0
+        if (std::fabs(c1) < 1e-300) {
+          if (c0 < 0) hi = -1.0;
+        } else if (c1 > 0) {
+          lo = std::max(lo, -c0 / c1);
+        } else {
+          hi = std::min(hi, -c0 / c1);
+        }
+      };
+      clip(cross(dR, p - r), cross(dR, pq));
+      clip(cross(p - r, dL), cross(pq, dL));
+      if (hi - lo < 1e-12) continue;
+      const Vec2 R = p + lo * pq, L = p + hi * pq;
       if ((L - R).norm() < 1e-12) continue;
       const int back = twin_edge_[static_cast<size_t>(m)][e];
       if (back < 0) continue;
-      push({r, nd.root_vertex, R, L, edge.neighbor, back, nd.g, 0, nd.parent, nd.side});
+      succ.push_back({r, nd.root_vertex, R, L, edge.neighbor, back, nd.g, 0, nd.parent, nd.side});
+    }
+    if (succ.size() == 1 && !holdsGoal(succ.front().meadow)) {
+      cur = succ.front();
+      continue;
+    }
+    for (const Node& x : succ) push(x);
+    break;
     }
   }
   return std::nullopt;

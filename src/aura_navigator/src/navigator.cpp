@@ -34,6 +34,19 @@ bool inConvex(const Polygon& p, const Vec2& q, double eps) {
   return true;
 }
 
+// How far q lies outside the counter-clockwise convex polygon p (<= 0 inside).
+double outside(const Polygon& p, const Vec2& q) {
+  const size_t n = p.size();
+  double worst = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 e = p[(i + 1) % n] - p[i];
+    const double len = e.norm();
+    if (len < 1e-15) continue;
+    worst = std::max(worst, -cross(e, q - p[i]) / len);
+  }
+  return worst;
+}
+
 }  // namespace
 
 std::string Navigator::fmt(const Vec2& q) const {
@@ -242,13 +255,19 @@ SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<doub
     const auto cands = locateAll(a);
     if (cands.empty()) return w;
     m = cands.front();
-    if (len > 0) {
+    if (len > 0 && cands.size() > 1) {
+      // The one the point a little way along lies deepest in (a segment may run along a wall,
+      // its points then on the meadow's boundary up to rounding).
       const Vec2 ahead = a + d * std::min(0.5, 1e-5 / len);
-      for (int c : cands)
-        if (ok(c) && inConvex(ms[static_cast<size_t>(c)].polygon, ahead, 1e-9)) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int c : cands) {
+        if (!ok(c)) continue;
+        const double v = outside(ms[static_cast<size_t>(c)].polygon, ahead);
+        if (v < best) {
+          best = v;
           m = c;
-          break;
         }
+      }
     }
   }
   if (len < 1e-12) {
