@@ -348,9 +348,8 @@ double interiorAngle(const std::vector<RVertex>& v, size_t i) {
 // Direction dir leaves occurrence i into the free space strictly inside its wedge (by more than
 // eps_angle radians from either side), by orientation tests alone: this runs for every
 // candidate split and link.
-bool inWedge(const std::vector<RVertex>& v, size_t i, const Vec2& dir, double eps_angle) {
-  const size_t n = v.size();
-  const Vec2 out = v[(i + 1) % n].p - v[i].p, in = v[(i + n - 1) % n].p - v[i].p;
+bool inWedgeAt(const Vec2& prev, const Vec2& cur, const Vec2& next, const Vec2& dir, double eps_angle) {
+  const Vec2 out = next - cur, in = prev - cur;
   const double nd = dir.norm();
   const double tol_o = eps_angle * out.norm() * nd, tol_i = eps_angle * in.norm() * nd;
   const double s = cross(out, in);
@@ -358,6 +357,10 @@ bool inWedge(const std::vector<RVertex>& v, size_t i, const Vec2& dir, double ep
   if (s < 0) return !(cross(in, dir) >= -tol_i && cross(dir, out) >= -tol_o);  // reflex: not in the complement
   if (out.dot(in) < 0) return cross(out, dir) > tol_o;                          // straight: a half-plane
   return false;                                                                 // a needle: no wedge
+}
+bool inWedge(const std::vector<RVertex>& v, size_t i, const Vec2& dir, double eps_angle) {
+  const size_t n = v.size();
+  return inWedgeAt(v[(i + n - 1) % n].p, v[i].p, v[(i + 1) % n].p, dir, eps_angle);
 }
 
 // The interior angle at occurrence i as a pseudo-angle in [0, 4) (monotone in the angle;
@@ -562,17 +565,21 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   std::vector<const Ring*> ring(H + 1);
   ring[0] = &outer;
   for (size_t h = 0; h < H; ++h) ring[h + 1] = &holes[h];
-  std::vector<bgi::rtree<PointValue, bgi::quadratic<16>>> vtree(H + 1);
+  std::vector<bgi::rtree<PointValue, bgi::quadratic<16>>> vtree;
+  vtree.reserve(H + 1);
   std::vector<BBox> rbox(H + 1);
   for (size_t g = 0; g <= H; ++g) {
-    for (size_t k = 0; k < ring[g]->v.size(); ++k)
-      vtree[g].insert({BPoint(ring[g]->v[k].p.x(), ring[g]->v[k].p.y()), static_cast<int>(k)});
+    std::vector<PointValue> pts;
+    pts.reserve(ring[g]->v.size());
+    for (size_t k = 0; k < ring[g]->v.size(); ++k) pts.push_back({BPoint(ring[g]->v[k].p.x(), ring[g]->v[k].p.y()), static_cast<int>(k)});
+    vtree.emplace_back(pts.begin(), pts.end());  // packed
     const auto bb = vtree[g].bounds();
     rbox[g] = BBox(BPoint(bg::get<bg::min_corner, 0>(bb), bg::get<bg::min_corner, 1>(bb)),
                    BPoint(bg::get<bg::max_corner, 0>(bb), bg::get<bg::max_corner, 1>(bb)));
   }
-  bgi::rtree<BoxValue, bgi::quadratic<16>> hole_boxes;
-  for (size_t h = 1; h <= H; ++h) hole_boxes.insert({rbox[h], static_cast<int>(h)});
+  std::vector<BoxValue> box_values;
+  for (size_t h = 1; h <= H; ++h) box_values.push_back({rbox[h], static_cast<int>(h)});
+  const bgi::rtree<BoxValue, bgi::quadratic<16>> hole_boxes(box_values.begin(), box_values.end());
   constexpr unsigned kNeighbours = 8;
   std::vector<std::vector<size_t>> near(H + 1);  // symmetric candidate graph
   for (size_t h = 1; h <= H; ++h) {
@@ -590,23 +597,26 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
     v.erase(std::unique(v.begin(), v.end()), v.end());
   }
 
-  // Where each attached ring vertex sits in region.v (all its occurrences: a link endpoint
-  // occurs twice). Occurrence ids are stable; `where` maps them to positions.
+  // The region as a linked ring of occurrences (a link endpoint occurs twice): splicing a hole
+  // in costs its own length, not the region's. occ[g][k]: the occurrences of ring g's vertex k.
+  std::vector<RVertex> node_v(region.v);
+  std::vector<REdge> node_e(region.e);
+  std::vector<int> nxt(region.v.size()), prv(region.v.size());
+  for (size_t i = 0; i < region.v.size(); ++i) {
+    nxt[i] = static_cast<int>((i + 1) % region.v.size());
+    prv[i] = static_cast<int>((i + region.v.size() - 1) % region.v.size());
+  }
   std::vector<std::vector<std::vector<int>>> occ(H + 1);
-  std::vector<size_t> where;
-  std::vector<int> occ_of;
   occ[0].resize(outer.v.size());
-  std::vector<std::pair<size_t, size_t>> owner;  // occurrence id -> (ring, vertex)
+  std::vector<std::pair<size_t, size_t>> owner;  // occurrence -> (ring, vertex)
   for (size_t i = 0; i < region.v.size(); ++i) {
     occ[0][i].push_back(static_cast<int>(i));
     owner.push_back({0, i});
-    occ_of.push_back(static_cast<int>(i));
   }
-  auto reindex = [&]() {
-    where.assign(occ_of.size(), 0);
-    for (size_t i = 0; i < occ_of.size(); ++i) where[static_cast<size_t>(occ_of[i])] = i;
+  auto wedgeAt = [&](int o, const Vec2& dir) {
+    const size_t u = static_cast<size_t>(o);
+    return inWedgeAt(node_v[static_cast<size_t>(prv[u])].p, node_v[u].p, node_v[static_cast<size_t>(nxt[u])].p, dir, 1e-9);
   };
-  reindex();
   std::vector<bool> attached(H + 1, false);
   attached[0] = true;
 
@@ -646,8 +656,7 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
           }
           if (dist < eps || !inWedge(hole.v, k, r - q, 1e-9)) continue;
           for (int o : occ[g][static_cast<size_t>(it->second)]) {
-            const size_t ri = where[static_cast<size_t>(o)];
-            if (!inWedge(region.v, ri, q - r, 1e-9)) continue;
+            if (!wedgeAt(o, q - r)) continue;
             if (!edges.clear(r, q)) {
               if (budget >= 0 && ++blocked > budget) return best;
               break;
@@ -681,12 +690,11 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   // holes attach to nearer holes first.
   std::vector<bool> measured(H + 1, false);
   for (size_t h = 1; h <= H; ++h) {
+    // (From the hole's box: one query per hole, and still a lower bound.)
     double lb = std::numeric_limits<double>::infinity();
-    for (const RVertex& x : ring[h]->v) {
-      std::vector<PointValue> nn;
-      vtree[0].query(bgi::nearest(BPoint(x.p.x(), x.p.y()), 1), std::back_inserter(nn));
-      if (!nn.empty()) lb = std::min(lb, bg::distance(nn.front().first, BPoint(x.p.x(), x.p.y())));
-    }
+    std::vector<PointValue> nn;
+    vtree[0].query(bgi::nearest(rbox[h], 1), std::back_inserter(nn));
+    if (!nn.empty()) lb = bg::distance(nn.front().first, rbox[h]);
     best[h].dist = lb;
     queue.push({lb, h});
   }
@@ -717,56 +725,44 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
       continue;
     }
     const Ring& hole = *ring[h];
-    const size_t ri = where[static_cast<size_t>(best[h].occ)];
+    const int ro = best[h].occ;
     const size_t k = best[h].hole_vertex;
-    const Vec2 r = region.v[ri].p, q = hole.v[k].p;
+    const Vec2 r = node_v[static_cast<size_t>(ro)].p, q = hole.v[k].p;
     // An earlier link may have come between since this one was measured.
-    if (!edges.clear(r, q) || !inWedge(region.v, ri, q - r, 1e-9)) {
+    if (!edges.clear(r, q) || !wedgeAt(ro, q - r)) {
       refresh(h);
       continue;
     }
     const int link = next_link++;
     edges.add(r, q);
     // Splice: ... r -> [q, hole..., q] -> r' -> (what followed r) ...
-    std::vector<RVertex> nv;
-    std::vector<REdge> ne;
-    std::vector<int> nocc;
-    int fresh = static_cast<int>(occ_of.size());
-    for (size_t i = 0; i <= ri; ++i) {
-      nv.push_back(region.v[i]);
-      ne.push_back(region.e[i]);
-      nocc.push_back(occ_of[i]);
-    }
-    ne.back() = {EdgeKind::kBridge, link};
+    const int after = nxt[static_cast<size_t>(ro)];
+    const REdge r_edge = node_e[static_cast<size_t>(ro)];
+    node_e[static_cast<size_t>(ro)] = {EdgeKind::kBridge, link};
     const size_t m = hole.v.size();
     occ[h].assign(m, {});
+    int last = ro;
+    auto append = [&](const RVertex& v, const REdge& e, size_t g, size_t vi) {
+      const int id = static_cast<int>(node_v.size());
+      node_v.push_back(v);
+      node_e.push_back(e);
+      nxt.push_back(-1);
+      prv.push_back(last);
+      nxt[static_cast<size_t>(last)] = id;
+      owner.push_back({g, vi});
+      occ[g][vi].push_back(id);
+      last = id;
+    };
     for (size_t j = 0; j <= m; ++j) {
       const size_t hi = (k + j) % m;
-      nv.push_back(hole.v[hi]);
-      ne.push_back(j == m ? REdge{EdgeKind::kBridge, link} : hole.e[hi]);
-      nocc.push_back(fresh);
-      owner.push_back({h, hi});
-      occ[h][hi].push_back(fresh++);
+      append(hole.v[hi], j == m ? REdge{EdgeKind::kBridge, link} : hole.e[hi], h, hi);
     }
-    nv.push_back(region.v[ri]);  // r again
-    ne.push_back(region.e[ri]);
-    nocc.push_back(fresh);
-    // The ring vertex at r gains its second occurrence.
     {
-      const auto [og, ov] = owner[static_cast<size_t>(best[h].occ)];
-      occ[og][ov].push_back(fresh);
-      owner.push_back({og, ov});
+      const auto [og, ov] = owner[static_cast<size_t>(ro)];  // r again: its second occurrence
+      append(node_v[static_cast<size_t>(ro)], r_edge, og, ov);
     }
-    ++fresh;
-    for (size_t i = ri + 1; i < region.v.size(); ++i) {
-      nv.push_back(region.v[i]);
-      ne.push_back(region.e[i]);
-      nocc.push_back(occ_of[i]);
-    }
-    region.v.swap(nv);
-    region.e.swap(ne);
-    occ_of.swap(nocc);
-    reindex();
+    nxt[static_cast<size_t>(last)] = after;
+    prv[static_cast<size_t>(after)] = last;
     attached[h] = true;
     --left;
     ++stats.bridges;
@@ -785,7 +781,15 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
       }
     }
   }
-  // The ring order of the bridged region, for FIRST mode.
+  // Flatten the ring; its order is kept for FIRST mode.
+  region.v.clear();
+  region.e.clear();
+  int o = 0;
+  do {
+    region.v.push_back(node_v[static_cast<size_t>(o)]);
+    region.e.push_back(node_e[static_cast<size_t>(o)]);
+    o = nxt[static_cast<size_t>(o)];
+  } while (o != 0 && region.v.size() <= node_v.size());
   for (size_t i = 0; i < region.v.size(); ++i) region.v[i].seq = static_cast<long>(i);
   return region;
 }
@@ -907,9 +911,10 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     for (const Vec2& v : t.polygon) out.originals.push_back({v, "region:" + t.name});
   }
   out.stats.originals = static_cast<int>(out.originals.size());
-  bgi::rtree<PointValue, bgi::quadratic<16>> original_points;
+  std::vector<PointValue> original_values;
   for (size_t i = 0; i < out.originals.size(); ++i)
-    original_points.insert({BPoint(out.originals[i].position.x(), out.originals[i].position.y()), static_cast<int>(i)});
+    original_values.push_back({BPoint(out.originals[i].position.x(), out.originals[i].position.y()), static_cast<int>(i)});
+  const bgi::rtree<PointValue, bgi::quadratic<16>> original_points(original_values.begin(), original_values.end());  // packed
 
   // Scale-relative tolerance for predicates.
   const geom::Box bb = geom::boundingBox(map.border);
@@ -993,9 +998,46 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     Polygon outer;               // ccw
     std::vector<Polygon> holes;  // cw
   };
+  // A convex obstacle whose grown ring meets nothing else (no other obstacle's grown shape, no
+  // wall zone, no other terrain) needs no Boolean operation: it is a hole of the free space as it
+  // stands. Only the rest go through Clipper; most obstacles of a scattered map are such.
+  std::vector<char> isolated(map.obstacles.size(), 0);
+  std::vector<geom::Box> ring_box(map.obstacles.size());
+  {
+    for (size_t i = 0; i < grown.size(); ++i) {
+      if (grown[i].size() != 1) continue;
+      ring_box[i] = geom::boundingBox(grown[i].front());
+      isolated[i] = 1;
+    }
+    // Pairwise overlaps of grown boxes through a uniform grid.
+    const double cell = std::max(4 * d, std::sqrt((bb.max.x() - bb.min.x()) * (bb.max.y() - bb.min.y()) /
+                                                  std::max<double>(1.0, static_cast<double>(grown.size()))));
+    std::unordered_map<long long, std::vector<size_t>> grid;
+    auto key = [&](long cx, long cy) { return (static_cast<long long>(cx) << 32) ^ static_cast<long long>(cy & 0xffffffff); };
+    std::vector<geom::Box> any_box(grown.size());
+    for (size_t i = 0; i < grown.size(); ++i) {
+      geom::Box b{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
+      for (const Polygon& pc : grown[i]) {
+        const geom::Box pb = geom::boundingBox(pc);
+        b.min = b.min.cwiseMin(pb.min);
+        b.max = b.max.cwiseMax(pb.max);
+      }
+      any_box[i] = b;
+      for (long cx = static_cast<long>(std::floor(b.min.x() / cell)); cx <= static_cast<long>(std::floor(b.max.x() / cell)); ++cx)
+        for (long cy = static_cast<long>(std::floor(b.min.y() / cell)); cy <= static_cast<long>(std::floor(b.max.y() / cell)); ++cy)
+          grid[key(cx, cy)].push_back(i);
+    }
+    for (const auto& [k, ids] : grid)
+      for (size_t a = 0; a < ids.size(); ++a)
+        for (size_t b2 = a + 1; b2 < ids.size(); ++b2)
+          if (any_box[ids[a]].overlaps(any_box[ids[b2]], 2 * eps)) isolated[ids[a]] = isolated[ids[b2]] = 0;
+  }
+
   std::vector<Component> comps;
   for (const Part& part : parts) {
     ClipperLib::Paths subject, clip;
+    std::vector<geom::Box> zone_boxes;  // wall zones and other terrains of this part
+    std::vector<size_t> direct;         // isolated obstacles inside this part, holes as they are
     geom::Box part_box{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
     for (const auto& poly : part.domain) {
       const Polygon& outer = poly.front();
@@ -1013,10 +1055,21 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
         for (const Vec2& v : poly[h]) hids.push_back(nearestOriginal(v));
         grower.growObstacle(poly[h], hids, &pieces);
       }
-      for (const Polygon& pc : pieces) clip.push_back(toClip(pc));
+      for (const Polygon& pc : pieces) {
+        clip.push_back(toClip(pc));
+        zone_boxes.push_back(geom::boundingBox(pc));
+      }
     }
     for (size_t i = 0; i < grown.size(); ++i) {
       if (!grown_box[i].overlaps(part_box)) continue;
+      bool alone = isolated[i] && part.domain.size() == 1 && part.domain.front().size() == 1 &&
+                   geom::strictlyInside(grown[i].front().front(), part.domain.front().front());
+      for (size_t z = 0; alone && z < zone_boxes.size(); ++z)
+        if (zone_boxes[z].overlaps(ring_box[i], 2 * eps)) alone = false;
+      if (alone) {
+        direct.push_back(i);
+        continue;
+      }
       for (const Polygon& pc : grown[i]) clip.push_back(toClip(pc));
     }
     for (auto& path : clip)
@@ -1028,6 +1081,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     if (!clipper.Execute(ClipperLib::ctDifference, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero))
       throw fail("the configuration-space Boolean operation failed");
     // Outer nodes with their hole children are components; islands inside holes are outers too.
+    const size_t comps_before = comps.size();
     std::vector<const ClipperLib::PolyNode*> stack;
     for (const ClipperLib::PolyNode* c : tree.Childs) stack.push_back(c);
     while (!stack.empty()) {
@@ -1044,6 +1098,34 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
         for (const ClipperLib::PolyNode* island : h->Childs) stack.push_back(island);
       }
       if (geom::area(comp.outer) >= sliver) comps.push_back(std::move(comp));
+    }
+    const size_t part_comps = comps.size() - comps_before;
+    // The isolated obstacles join the component round them (the part is one simple polygon, so
+    // that is the one whose outer ring holds them and no hole of which does).
+    const size_t first_comp = comps.size() - std::min(comps.size(), part_comps);
+    std::vector<std::vector<geom::Box>> clip_hole_boxes(comps.size());
+    std::vector<size_t> clip_holes(comps.size(), 0);
+    for (size_t c = first_comp; c < comps.size(); ++c) {
+      clip_holes[c] = comps[c].holes.size();
+      for (const Polygon& h : comps[c].holes) clip_hole_boxes[c].push_back(geom::boundingBox(h));
+    }
+    for (size_t i : direct) {
+      const Vec2& probe = grown[i].front().front();
+      Component* home = nullptr;
+      for (size_t c = first_comp; c < comps.size() && !home; ++c) {
+        if (!geom::strictlyInside(probe, comps[c].outer)) continue;
+        bool in_hole = false;
+        for (size_t h = 0; h < clip_holes[c] && !in_hole; ++h) {
+          const geom::Box& hb = clip_hole_boxes[c][h];
+          if (probe.x() < hb.min.x() || probe.x() > hb.max.x() || probe.y() < hb.min.y() || probe.y() > hb.max.y()) continue;
+          if (geom::coveredBy(probe, comps[c].holes[h])) in_hole = true;
+        }
+        if (!in_hole) home = &comps[c];
+      }
+      if (!home) throw fail("internal error: an isolated obstacle lies in no free-space component");
+      Polygon hole = geom::counterClockwise(grown[i].front());
+      std::reverse(hole.begin(), hole.end());
+      if (std::fabs(geom::signedArea(hole)) >= sliver) home->holes.push_back(std::move(hole));
     }
   }
   // Which obstacles merged into the border: those not inside a hole of the free space.
