@@ -1,7 +1,42 @@
 cmake_minimum_required(VERSION 3.10)
 project(aura_schema_manager)
 
-# No code yet: this package is the home of the AuRA block named in package.xml, built by a
-# later issue. It builds and installs nothing but its manifest until then.
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(AURA_WARNINGS -Wall -Wextra -Werror)
+
 find_package(catkin REQUIRED COMPONENTS aura_msgs)
-catkin_package(CATKIN_DEPENDS aura_msgs)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES aura_schemas
+  CATKIN_DEPENDS aura_msgs
+)
+
+# ROS-free core: the motor schemas' field equations and move-robot's combination rules.
+add_library(aura_schemas src/schemas.cpp)
+target_include_directories(aura_schemas PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_compile_options(aura_schemas PRIVATE ${AURA_WARNINGS})
+
+# ./aura field: the combined field of a set of schemas over an area (Figs. 47-50).
+add_executable(aura_field src/tools/aura_field.cpp)
+target_link_libraries(aura_field aura_schemas yaml-cpp)
+target_compile_options(aura_field PRIVATE ${AURA_WARNINGS})
+
+install(TARGETS aura_schemas aura_field
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_schemas test/test_schemas.cpp)
+  target_link_libraries(test_schemas aura_schemas gtest_main)
+  target_compile_options(test_schemas PRIVATE ${AURA_WARNINGS})
+endif()

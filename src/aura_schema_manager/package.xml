@@ -2,10 +2,12 @@
 <package format="2">
   <name>aura_schema_manager</name>
   <version>0.1.0</version>
-  <description>AuRA's motor schema manager with move-robot (Arkin 1987, Ch. V). Code arrives with its issue.</description>
+  <description>AuRA's motor schema manager with move-robot (Arkin 1987, Ch. V): the motor schemas' field equations, move-robot's combination rules, and the field plotter.</description>
   <maintainer email="aura@example.org">AuRA developers</maintainer>
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>aura_msgs</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
 </package>
