@@ -1,6 +1,6 @@
 <!-- The AuRA nodes (everything but the simulator), for any robot (interfaces.md section 4).
-     Today: the cartographer (long-term memory), the navigator and the mission planner. The
-     pilot, schema manager and perception nodes join as their issues land. -->
+     Today: the cartographer (long-term memory), the navigator, the mission planner and the
+     motor schema manager. The pilot and the perception nodes join as their issues land. -->
 <launch>
   <arg name="map" default="$(dirname)/../maps/umass_grc_outdoor.yaml"/>
   <arg name="ns" default=""/>
@@ -27,6 +27,10 @@
     <node pkg="aura_navigator" type="mission_planner" name="mission_planner" output="screen" respawn="true">
       <rosparam file="$(find aura_navigator)/config/mission_planner.yaml" command="load"/>
       <param name="search" value="$(arg search)"/>
+      <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>
+    </node>
+    <node pkg="aura_schema_manager" type="motor_schema_manager" name="motor_schema_manager" output="screen" respawn="true">
+      <rosparam file="$(find aura_schema_manager)/config/motor_schema_manager.yaml" command="load"/>
       <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>
     </node>
     <node if="$(arg edit)" pkg="aura_cartographer" type="map_editor.py" name="map_editor" output="screen">

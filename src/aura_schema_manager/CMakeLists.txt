@@ -8,14 +8,14 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS aura_msgs)
+find_package(catkin REQUIRED COMPONENTS aura_msgs roscpp tf2 tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES aura_schemas
-  CATKIN_DEPENDS aura_msgs
+  CATKIN_DEPENDS aura_msgs roscpp tf2 tf2_ros visualization_msgs
 )
 
 # ROS-free core: the motor schemas' field equations and move-robot's combination rules.
@@ -28,7 +28,14 @@ add_executable(aura_field src/tools/aura_field.cpp)
 target_link_libraries(aura_field aura_schemas yaml-cpp)
 target_compile_options(aura_field PRIVATE ${AURA_WARNINGS})
 
-install(TARGETS aura_schemas aura_field
+# The node: a thin wrapper.
+add_executable(motor_schema_manager src/nodes/motor_schema_manager_node.cpp)
+target_include_directories(motor_schema_manager PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(motor_schema_manager aura_schemas ${catkin_LIBRARIES})
+add_dependencies(motor_schema_manager ${catkin_EXPORTED_TARGETS})
+target_compile_options(motor_schema_manager PRIVATE ${AURA_WARNINGS})
+
+install(TARGETS aura_schemas aura_field motor_schema_manager
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -39,4 +46,6 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_schemas test/test_schemas.cpp)
   target_link_libraries(test_schemas aura_schemas gtest_main)
   target_compile_options(test_schemas PRIVATE ${AURA_WARNINGS})
+  find_package(rostest REQUIRED)
+  add_rostest(test/schema_drive.test DEPENDENCIES motor_schema_manager)
 endif()

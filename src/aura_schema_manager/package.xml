@@ -9,5 +9,10 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>aura_msgs</depend>
   <depend>eigen</depend>
+  <depend>roscpp</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
+  <test_depend>rostest</test_depend>
   <depend>yaml-cpp</depend>
 </package>

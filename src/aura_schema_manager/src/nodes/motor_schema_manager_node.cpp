@@ -1,0 +1,353 @@
+// motor_schema_manager: AuRA's motor schema manager with its move-robot SI (Ch. V), a thin
+// wrapper round aura_schemas.
+//   subscribes aura/schema_command  aura_msgs/SchemaCommand (SIs added and removed: F14)
+//              sonar/scan           aura_msgs/SonarScan (the ring: the sonar form of avoid-static-obstacle)
+//   publishes  motor_command        aura_msgs/MotorCommand (the summed, bounded vector: F28)
+//              aura/schema_vectors  aura_msgs/SchemaVectors (every SI's vector and the sum)
+//              aura/schema_status   aura_msgs/SchemaStatus (goal reached, stalled, blocked, idle: F15)
+//              aura/schema_markers  visualization_msgs/MarkerArray (an arrow per active SI and one for the sum)
+// Every control cycle (~control_rate, simulated time) each SI computes its vector at the robot's
+// pose (tf map -> ~robot_frame), move-robot sums and bounds them (2.0 normal units, L2360) and
+// turns the sum into a velocity (v_unit m/s per unit, at most v_max: 0.3 and 0.4 ft/s, L3589).
+//
+// Sonar returns become obstacles for avoid-static-obstacle one vector per return, summed, as on
+// HARV (L2842, L2850; digest §8.5): faithful, and what the text's gains were tuned with; the
+// per-SI parameter `strongest: 1` takes the strongest return only instead, for places where a
+// wall seen by many beams would repel too much.
+#include "aura_schema_manager/schemas.h"
+
+#include <aura_msgs/MotorCommand.h>
+#include <aura_msgs/SchemaCommand.h>
+#include <aura_msgs/SchemaStatus.h>
+#include <aura_msgs/SchemaVectors.h>
+#include <aura_msgs/SonarScan.h>
+#include <ros/ros.h>
+#include <tf2/LinearMath/Matrix3x3.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+
+using namespace aura::schema;
+
+namespace {
+
+struct Instance {
+  aura_msgs::SchemaInstantiation msg;
+  std::map<std::string, double> p;
+  std::unique_ptr<Noise> noise;
+  std::unique_ptr<PathYield> yield;
+  double get(const std::string& k, double def) const {
+    const auto it = p.find(k);
+    return it == p.end() ? def : it->second;
+  }
+};
+
+const std::vector<std::string> kTypes = {"move_ahead", "move_to_goal", "avoid_static_obstacle", "stay_on_path", "noise",
+                                         "follow_the_leader"};
+
+class MotorSchemaManager {
+ public:
+  MotorSchemaManager(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_) {
+    pnh.param("control_rate", rate_, rate_);
+    pnh.param("v_unit", v_unit_, v_unit_);
+    pnh.param("v_max", v_max_, v_max_);
+    pnh.param("v_max_norm", v_max_norm_, v_max_norm_);
+    pnh.param("stall_speed", stall_speed_, stall_speed_);
+    pnh.param("stall_time", stall_time_, stall_time_);
+    pnh.param("scan_max_age", scan_max_age_, scan_max_age_);
+    pnh.param("robot_frame", robot_frame_, robot_frame_);
+    pnh.param("map_frame", map_frame_, map_frame_);
+    motor_pub_ = nh.advertise<aura_msgs::MotorCommand>("motor_command", 10);
+    vectors_pub_ = nh.advertise<aura_msgs::SchemaVectors>("aura/schema_vectors", 10);
+    status_pub_ = nh.advertise<aura_msgs::SchemaStatus>("aura/schema_status", 10, true);
+    marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("aura/schema_markers", 10);
+    cmd_sub_ = nh.subscribe("aura/schema_command", 20, &MotorSchemaManager::onCommand, this);
+    scan_sub_ = nh.subscribe("sonar/scan", 5, &MotorSchemaManager::onScan, this);
+    stall_ = StallMonitor(stall_speed_ / std::max(v_unit_, 1e-9), std::max(1, static_cast<int>(std::lround(stall_time_ * rate_))));
+    timer_ = nh.createTimer(ros::Duration(1.0 / rate_), &MotorSchemaManager::cycle, this);
+  }
+
+ private:
+  void onCommand(const aura_msgs::SchemaCommand::ConstPtr& c) {
+    std::lock_guard<std::mutex> l(mu_);
+    if (c->action == aura_msgs::SchemaCommand::REPLACE_ALL) sis_.clear();
+    if (c->action == aura_msgs::SchemaCommand::REMOVE) {
+      for (const auto& id : c->remove_ids) sis_.erase(id);
+      return;
+    }
+    for (const auto& m : c->instantiations) {
+      if (std::find(kTypes.begin(), kTypes.end(), m.schema) == kTypes.end()) {
+        ROS_ERROR("motor_schema_manager: SI '%s': unknown schema '%s'; refused", m.id.c_str(), m.schema.c_str());
+        continue;
+      }
+      auto in = std::make_unique<Instance>();
+      in->msg = m;
+      for (const auto& kv : m.parameters) in->p[kv.name] = kv.value;
+      if (m.schema == "noise")
+        in->noise = std::make_unique<Noise>(in->get("gain", 0.3), static_cast<int>(in->get("persistence", 5)), in->get("jitter", 0.0),
+                                            static_cast<uint32_t>(in->get("seed", 1)));
+      if (m.schema == "stay_on_path") in->yield = std::make_unique<PathYield>(in->get("yield", 0) > 0.5, in->get("yield_factor", 0.0));
+      ROS_INFO("motor_schema_manager: SI '%s' (%s) instantiated", m.id.c_str(), m.schema.c_str());
+      sis_[m.id] = std::move(in);
+    }
+    goal_reported_ = false;
+    stall_.reset();
+  }
+
+  void onScan(const aura_msgs::SonarScan::ConstPtr& s) {
+    std::lock_guard<std::mutex> l(mu_);
+    scan_ = s;
+  }
+
+  bool pose(Vec2* p, double* yaw) {
+    try {
+      const auto t = tf_.lookupTransform(map_frame_, robot_frame_, ros::Time(0));
+      *p = Vec2(t.transform.translation.x, t.transform.translation.y);
+      tf2::Quaternion q(t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w);
+      double r, pi;
+      tf2::Matrix3x3(q).getRPY(r, pi, *yaw);
+      return true;
+    } catch (const tf2::TransformException& e) {
+      ROS_WARN_THROTTLE(5, "motor_schema_manager: no robot pose (%s -> %s): %s", map_frame_.c_str(), robot_frame_.c_str(), e.what());
+      return false;
+    }
+  }
+
+  void cycle(const ros::TimerEvent&) {
+    std::lock_guard<std::mutex> l(mu_);
+    const ros::Time now = ros::Time::now();
+    aura_msgs::SchemaStatus status;
+    status.header.stamp = now;
+    aura_msgs::MotorCommand cmd;
+    cmd.header.stamp = now;
+    cmd.header.frame_id = robot_frame_;
+    if (sis_.empty()) {
+      // Idle: one stop when the last SI goes, then silence, so that other motor sources (a
+      // teleoperator, a test) are not overridden; the vehicle interface's deadman holds it.
+      status.status = aura_msgs::SchemaStatus::IDLE;
+      status.reason = "no schema instantiated";
+      if (!idle_) motor_pub_.publish(cmd);
+      idle_ = true;
+      publishStatus(status);
+      return;
+    }
+    idle_ = false;
+    Vec2 p;
+    double yaw;
+    if (!pose(&p, &yaw)) {
+      motor_pub_.publish(cmd);  // stand still until the pose comes
+      return;
+    }
+    // The ring in the map frame; stale scans are not used (digest §8.8).
+    std::vector<SonarReturn> returns;
+    double scan_min = 0.2743, scan_max = 7.7724;
+    if (scan_ && (now - scan_->header.stamp).toSec() <= scan_max_age_) {
+      scan_min = scan_->min_range;
+      scan_max = scan_->max_range;
+      for (size_t i = 0; i < scan_->ranges.size() && i < scan_->angles.size(); ++i) {
+        const double r = scan_->ranges[i];
+        if (!std::isfinite(r)) continue;
+        const double a = yaw + scan_->angles[i];
+        returns.push_back({r, Vec2(std::cos(a), std::sin(a))});
+      }
+    }
+    std::vector<Output> outs;
+    aura_msgs::SchemaVectors vec;
+    vec.header.stamp = now;
+    vec.header.frame_id = robot_frame_;
+    const double c = std::cos(-yaw), s = std::sin(-yaw);
+    auto toRobot = [&](const Vec2& w) { return Vec2(c * w.x() - s * w.y(), s * w.x() + c * w.y()); };
+    bool goal_done = false;
+    std::vector<std::pair<std::string, Vec2>> drawn;
+    // The avoid SIs' push, for the yield protocol's restore test.
+    Vec2 avoid_push = Vec2::Zero();
+    std::vector<Instance*> paths;
+    for (auto& [id, in] : sis_) {
+      const auto& m = in->msg;
+      Output o;
+      bool active = true;
+      if (m.schema == "move_ahead") {
+        o = moveAhead(m.heading, in->get("gain", 1.0));
+      } else if (m.schema == "move_to_goal") {
+        o = moveToGoal(p, Vec2(m.goal.x, m.goal.y), in->get("gain", 1.0), in->get("arrive", 0.1524));
+        if (o.done) goal_done = true;
+      } else if (m.schema == "avoid_static_obstacle") {
+        const double R = in->get("radius", scan_min), S = in->get("sphere_of_influence", 0.762);
+        o = avoidSonar(returns, R, S, in->get("gain", 1.0), in->get("strongest", 0) > 0.5 ? SonarCombine::kMax : SonarCombine::kSum);
+        avoid_push += o.v;
+      } else if (m.schema == "stay_on_path") {
+        paths.push_back(in.get());
+        continue;  // after the avoid SIs: its yield needs their push
+      } else if (m.schema == "noise") {
+        o = in->noise->step();
+      } else if (m.schema == "follow_the_leader") {
+        // The nearest reading within +-spread transducers of ahead.
+        const int spread = static_cast<int>(in->get("spread", 2));
+        double best = 1e300;
+        Vec2 dir(1, 0);
+        if (scan_) {
+          const int n = static_cast<int>(scan_->ranges.size());
+          for (int k = -spread; k <= spread && n > 0; ++k) {
+            const int i = ((k % n) + n) % n;
+            const double r = scan_->ranges[static_cast<size_t>(i)];
+            if (std::isfinite(r) && r < scan_max && r < best) {
+              best = r;
+              const double a = yaw + scan_->angles[static_cast<size_t>(i)];
+              dir = Vec2(std::cos(a), std::sin(a));
+            }
+          }
+        }
+        o = followTheLeader(best, dir, in->get("gain", 1.0), in->get("well", 0.9144), in->get("abandon", 2.4384), scan_min);
+        active = !o.lost;
+      }
+      outs.push_back(o);
+      addVector(&vec, id, m.schema, o, active, toRobot);
+      drawn.push_back({id, o.infinite ? Vec2(o.v * v_max_norm_) : o.v});
+    }
+    bool blocked = false;
+    for (Instance* in : paths) {
+      const auto& m = in->msg;
+      const Vec2 a(m.path_start.x, m.path_start.y), b(m.path_end.x, m.path_end.y);
+      const auto st = in->yield->update(stall_.count() >= stallCycles(), avoid_push, b - a);
+      if (st.yielded) ROS_INFO("motor_schema_manager: '%s' yields: the path is blocked (Fig. 49)", m.id.c_str());
+      if (st.restored) ROS_INFO("motor_schema_manager: '%s' restores its field: the obstacle is passed", m.id.c_str());
+      if (st.blocked) blocked = true;
+      const Output o = stayOnPath(p, a, b, in->get("width", 1.8288), in->get("gain", 1.0) * st.scale,
+                                  in->get("off_path_gain", 2.0) * st.scale);
+      outs.push_back(o);
+      addVector(&vec, m.id, m.schema, o, true, toRobot);
+      drawn.push_back({m.id, o.v});
+    }
+    Sum sum = combine(outs, v_max_norm_);
+    if (goal_done || blocked) sum = Sum();  // the stop-when, or a hall that will not yield
+    const MotionCommand mc = toCommand(sum, v_unit_, v_max_);
+    const Vec2 vel_world = mc.stop ? Vec2::Zero() : Vec2(mc.speed * std::cos(mc.heading), mc.speed * std::sin(mc.heading));
+    const Vec2 vel = toRobot(vel_world);
+    cmd.velocity.x = vel.x();
+    cmd.velocity.y = vel.y();
+    motor_pub_.publish(cmd);
+    const Vec2 sum_robot = toRobot(sum.v * v_unit_);
+    vec.sum.x = sum_robot.x();
+    vec.sum.y = sum_robot.y();
+    vectors_pub_.publish(vec);
+    const bool stalled = stall_.update(sum.v.norm());
+    status.speed = mc.stop ? 0.0 : mc.speed;
+    for (const auto& v : vec.vectors) (v.active ? status.active_ids : status.waiting_ids).push_back(v.id);
+    if (goal_done) {
+      status.status = aura_msgs::SchemaStatus::GOAL_REACHED;
+      status.reason = "move-to-goal's stop-when fired";
+    } else if (blocked) {
+      status.status = aura_msgs::SchemaStatus::BLOCKED;
+      status.reason = "a stay-on-path that may not yield is blocked: a new route is needed";
+    } else if (stalled) {
+      status.status = aura_msgs::SchemaStatus::STALLED;
+      status.reason = "speed below the floor: a potential-field minimum";
+    } else {
+      status.status = aura_msgs::SchemaStatus::RUNNING;
+    }
+    publishStatus(status);
+    publishMarkers(p, drawn, sum.v, now);
+  }
+
+  int stallCycles() const { return std::max(1, static_cast<int>(std::lround(stall_time_ * rate_))); }
+
+  template <class F>
+  void addVector(aura_msgs::SchemaVectors* vec, const std::string& id, const std::string& schema, const Output& o, bool active,
+                 const F& toRobot) {
+    aura_msgs::SchemaVector v;
+    v.id = id;
+    v.schema = schema;
+    const Vec2 r = toRobot((o.infinite ? Vec2(o.v * v_max_norm_) : o.v) * v_unit_);
+    v.vector.x = r.x();
+    v.vector.y = r.y();
+    v.certainty = 1.0;
+    v.active = active;
+    vec->vectors.push_back(v);
+  }
+
+  void publishStatus(const aura_msgs::SchemaStatus& s) {
+    if (s.status != last_status_ || s.reason != last_reason_ || ++status_count_ % static_cast<int>(std::max(1.0, rate_)) == 0) {
+      status_pub_.publish(s);
+      last_status_ = s.status;
+      last_reason_ = s.reason;
+    }
+  }
+
+  void publishMarkers(const Vec2& p, const std::vector<std::pair<std::string, Vec2>>& drawn, const Vec2& sum, const ros::Time& now) {
+    visualization_msgs::MarkerArray ma;
+    visualization_msgs::Marker del;
+    del.action = visualization_msgs::Marker::DELETEALL;
+    ma.markers.push_back(del);
+    auto arrow = [&](int id, const std::string& ns, const Vec2& v, double r, double g, double b, double width) {
+      visualization_msgs::Marker m;
+      m.header.frame_id = map_frame_;
+      m.header.stamp = now;
+      m.ns = ns;
+      m.id = id;
+      m.type = visualization_msgs::Marker::ARROW;
+      m.pose.orientation.w = 1;
+      geometry_msgs::Point a, b2;
+      a.x = p.x();
+      a.y = p.y();
+      a.z = 0.6;
+      b2.x = p.x() + v.x();  // 1 normal unit drawn as 1 m
+      b2.y = p.y() + v.y();
+      b2.z = 0.6;
+      m.points = {a, b2};
+      m.scale.x = width;
+      m.scale.y = 2 * width;
+      m.scale.z = 2 * width;
+      m.color.r = r;
+      m.color.g = g;
+      m.color.b = b;
+      m.color.a = 1;
+      ma.markers.push_back(m);
+    };
+    int k = 0;
+    for (const auto& [id, v] : drawn) {
+      if (v.norm() < 1e-6) continue;
+      arrow(k++, "si/" + id, v, 0.95, 0.6, 0.1, 0.05);
+    }
+    if (sum.norm() > 1e-6) arrow(k++, "sum", sum, 0.1, 0.8, 0.2, 0.09);
+    marker_pub_.publish(ma);
+  }
+
+  std::mutex mu_;
+  tf2_ros::Buffer tf_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Publisher motor_pub_, vectors_pub_, status_pub_, marker_pub_;
+  ros::Subscriber cmd_sub_, scan_sub_;
+  ros::Timer timer_;
+  std::map<std::string, std::unique_ptr<Instance>> sis_;
+  aura_msgs::SonarScan::ConstPtr scan_;
+  StallMonitor stall_;
+  bool goal_reported_ = false;
+  bool idle_ = true;
+  uint8_t last_status_ = 255;
+  std::string last_reason_;
+  int status_count_ = 0;
+  double rate_ = 10.0;
+  double v_unit_ = 0.09144;   // m/s per normal unit: 0.3 ft/s (L3589, digest §8.6)
+  double v_max_ = 0.12192;    // m/s: 0.4 ft/s (L3589)
+  double v_max_norm_ = 2.0;   // normal units (L2360)
+  double stall_speed_ = 0.0046;  // m/s: 0.05 normal units (digest §8.17)
+  double stall_time_ = 2.5;      // s: one HARV sonar cycle (L3589, digest §3.3)
+  double scan_max_age_ = 1.0;    // s
+  std::string robot_frame_ = "base_footprint", map_frame_ = "map";
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "motor_schema_manager");
+  ros::NodeHandle nh, pnh("~");
+  MotorSchemaManager m(nh, pnh);
+  ros::spin();
+  return 0;
+}
