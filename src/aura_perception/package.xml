@@ -2,10 +2,13 @@
 <package format="2">
   <name>aura_perception</name>
   <version>0.1.0</version>
-  <description>AuRA's perception: sonar processing, panic shunts, vision (Arkin 1987, Ch. VI). Code arrives with its issue.</description>
+  <description>AuRA's perception (Arkin 1987, Ch. VI): the panic processes (panic-stop, blockage, panic-avoid) straight from the sonar ring to the vehicle interface; sonar processing and vision to come.</description>
   <maintainer email="aura@example.org">AuRA developers</maintainer>
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>aura_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>nav_msgs</depend>
+  <test_depend>rostest</test_depend>
 </package>
