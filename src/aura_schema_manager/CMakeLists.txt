@@ -35,7 +35,11 @@ target_link_libraries(motor_schema_manager aura_schemas ${catkin_LIBRARIES})
 add_dependencies(motor_schema_manager ${catkin_EXPORTED_TARGETS})
 target_compile_options(motor_schema_manager PRIVATE ${AURA_WARNINGS})
 
-install(TARGETS aura_schemas aura_field motor_schema_manager
+add_executable(aura_schema_bench src/tools/aura_schema_bench.cpp)
+target_link_libraries(aura_schema_bench aura_schemas)
+target_compile_options(aura_schema_bench PRIVATE ${AURA_WARNINGS})
+
+install(TARGETS aura_schemas aura_field aura_schema_bench motor_schema_manager
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -70,7 +70,17 @@ class MotorSchemaManager {
     cmd_sub_ = nh.subscribe("aura/schema_command", 20, &MotorSchemaManager::onCommand, this);
     scan_sub_ = nh.subscribe("sonar/scan", 5, &MotorSchemaManager::onScan, this);
     stall_ = StallMonitor(stall_speed_ / std::max(v_unit_, 1e-9), std::max(1, static_cast<int>(std::lround(stall_time_ * rate_))));
-    timer_ = nh.createTimer(ros::Duration(1.0 / rate_), &MotorSchemaManager::cycle, this);
+  }
+
+  // The control loop on one thread (callbacks, then a cycle, then sleep to the next period):
+  // fewer thread hand-offs than a ros::Timer, whose wake-ups dominate the cost on a VM.
+  void run() {
+    ros::Rate period(rate_);
+    while (ros::ok()) {
+      ros::spinOnce();
+      cycle(ros::TimerEvent());
+      period.sleep();
+    }
   }
 
  private:
@@ -235,7 +245,7 @@ class MotorSchemaManager {
     const Vec2 sum_robot = toRobot(sum.v * v_unit_);
     vec.sum.x = sum_robot.x();
     vec.sum.y = sum_robot.y();
-    vectors_pub_.publish(vec);
+    if (vectors_pub_.getNumSubscribers() > 0) vectors_pub_.publish(vec);
     const bool stalled = stall_.update(sum.v.norm());
     status.speed = mc.stop ? 0.0 : mc.speed;
     for (const auto& v : vec.vectors) (v.active ? status.active_ids : status.waiting_ids).push_back(v.id);
@@ -252,7 +262,11 @@ class MotorSchemaManager {
       status.status = aura_msgs::SchemaStatus::RUNNING;
     }
     publishStatus(status);
-    publishMarkers(p, drawn, sum.v, now);
+    // For rviz, at most 10 Hz and only when someone looks.
+    if (marker_pub_.getNumSubscribers() > 0 && (now - last_markers_).toSec() >= 0.1) {
+      publishMarkers(p, drawn, sum.v, now);
+      last_markers_ = now;
+    }
   }
 
   int stallCycles() const { return std::max(1, static_cast<int>(std::lround(stall_time_ * rate_))); }
@@ -323,12 +337,12 @@ class MotorSchemaManager {
   tf2_ros::TransformListener tf_listener_;
   ros::Publisher motor_pub_, vectors_pub_, status_pub_, marker_pub_;
   ros::Subscriber cmd_sub_, scan_sub_;
-  ros::Timer timer_;
   std::map<std::string, std::unique_ptr<Instance>> sis_;
   aura_msgs::SonarScan::ConstPtr scan_;
   StallMonitor stall_;
   bool goal_reported_ = false;
   bool idle_ = true;
+  ros::Time last_markers_;
   uint8_t last_status_ = 255;
   std::string last_reason_;
   int status_count_ = 0;
@@ -348,6 +362,6 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "motor_schema_manager");
   ros::NodeHandle nh, pnh("~");
   MotorSchemaManager m(nh, pnh);
-  ros::spin();
+  m.run();
   return 0;
 }
