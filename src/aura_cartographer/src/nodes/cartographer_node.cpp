@@ -238,6 +238,16 @@ class Cartographer {
       label.text = p.name;
       out.markers.push_back(label);
     }
+    // rviz flags a list marker without points as an error (a map with no obstacles, no zones).
+    out.markers.erase(std::remove_if(out.markers.begin(), out.markers.end(),
+                                     [](const visualization_msgs::Marker& m) {
+                                       const bool list = m.type == visualization_msgs::Marker::LINE_LIST ||
+                                                         m.type == visualization_msgs::Marker::TRIANGLE_LIST ||
+                                                         m.type == visualization_msgs::Marker::SPHERE_LIST ||
+                                                         m.type == visualization_msgs::Marker::LINE_STRIP;
+                                       return list && m.points.empty();
+                                     }),
+                      out.markers.end());
     return out;
   }
 
