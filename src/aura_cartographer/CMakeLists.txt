@@ -30,6 +30,7 @@ add_library(aura_ltm
   src/meadow_builder.cpp
   src/meadow_check.cpp
   src/random_map.cpp
+  src/stm_grid.cpp
 )
 target_include_directories(aura_ltm PUBLIC include ${EIGEN3_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
 find_package(PkgConfig REQUIRED)
@@ -67,7 +68,7 @@ if(CATKIN_ENABLE_TESTING)
   # The maps and worlds the tests read: every shipped one, found from the workspace root.
   get_filename_component(AURA_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
   set(_test_defs AURA_ROOT="${AURA_ROOT}")
-  foreach(t geometry map_validation map_roundtrip map_fuzz meadow_builder)
+  foreach(t geometry map_validation map_roundtrip map_fuzz meadow_builder stm_grid)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} aura_ltm gtest_main)
     target_compile_definitions(test_${t} PRIVATE ${_test_defs})

@@ -1,0 +1,80 @@
+// Short-term memory's top level (Ch. IV §5, L1970-1977, L2002-2004; digest ch4_planning.md §6.1, §6.3, A23,
+// A24), ROS-free: a sonar occupancy grid in the Moravec-Elfes manner. Cells hold a value in
+// [-1, +1] (-1 very likely empty, +1 very likely occupied, 0 no information; A23); no single
+// reading is trusted: each reading's wedge adds evidence of emptiness inside its range and of
+// occupancy on its arc, and a cell's magnitude grows with confirming data and shrinks with
+// contradicting data (kept internally as log-odds, the value being tanh(L / 2) = 2p - 1). The
+// grid lives in a "local-global" frame anchored to the current leg and moves with each new leg
+// (L1970, L1977): 64 x 64 cells of 1 ft by default (A24).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace aura {
+namespace ltm {
+
+struct StmGridParams {
+  int width = 64, height = 64;    // cells (A24)
+  double resolution = 0.3048;     // m per cell: 1 ft (A24)
+  double half_angle = 0.2182;     // rad: half the sonar cone (12.5 deg)
+  double min_range = 0.2743;      // m: 0.9 ft, the sensor's minimum (L2826)
+  double max_range = 7.7724;      // m: 25.5 ft; a reading there is "no echo": emptiness only
+  double arc_depth = 0.2286;      // m: half-thickness of the occupied arc, 0.75 ft (at least 0.6 cell: the arc must meet cell centres)
+  double empty_gain = 0.4;        // log-odds per full-strength empty evidence
+  double occupied_gain = 0.9;     // log-odds per full-strength occupied evidence
+  double clamp = 6.0;             // |log-odds| at most this (values within +-0.995)
+};
+
+// One obstacle the grid holds: a connected group of cells at or above the threshold.
+struct StmObstacle {
+  Eigen::Vector2d centre;  // m, map frame
+  double radius = 0;       // m, enclosing the cells
+  double certainty = 0;    // mean value of its cells, 0..1
+  int cells = 0;
+};
+
+class StmGrid {
+ public:
+  explicit StmGrid(const StmGridParams& p = StmGridParams());
+
+  // Moves the grid to a new leg (L1977): cleared, its centre at `centre` (map frame), its x axis
+  // along `yaw`.
+  void reanchor(const Eigen::Vector2d& centre, double yaw);
+
+  // One reading from a transducer at `origin` (map frame) pointing along `bearing` (rad, map).
+  // Returns false (and counts it) for a reading that is not a finite non-negative number.
+  bool addReading(const Eigen::Vector2d& origin, double bearing, double range);
+
+  double value(int ix, int iy) const;  // [-1, 1]
+  bool known(int ix, int iy) const;    // some reading has touched it
+  // The cell holding a map-frame point, or false when outside.
+  bool cellOf(const Eigen::Vector2d& p, int* ix, int* iy) const;
+  Eigen::Vector2d cellCentre(int ix, int iy) const;  // map frame
+
+  // nav_msgs/OccupancyGrid view (A23): round(50 (v + 1)) in 0..100, -1 where unknown; row-major
+  // from the grid's origin corner, as OccupancyGrid wants.
+  std::vector<int8_t> occupancyView() const;
+  // The grid's lower-left corner and orientation in the map frame.
+  Eigen::Vector2d originCorner() const;
+  double yaw() const { return yaw_; }
+
+  // Connected groups (8-neighbour) of cells with value >= threshold (A26: +0.5).
+  std::vector<StmObstacle> obstacles(double threshold = 0.5) const;
+
+  const StmGridParams& params() const { return p_; }
+  long dropped() const { return dropped_; }
+
+ private:
+  StmGridParams p_;
+  Eigen::Vector2d centre_{0, 0};
+  double yaw_ = 0;
+  std::vector<float> logodds_;
+  std::vector<uint8_t> known_;
+  long dropped_ = 0;
+};
+
+}  // namespace ltm
+}  // namespace aura

@@ -1,0 +1,122 @@
+// The STM occupancy grid (digest ch4_planning.md §6, scenario 15): a sweep at an empty corridor
+// pushes the cells along the beam toward -1 and those at the range arc toward +1; confirming
+// readings grow a cell's magnitude, contradicting ones shrink it; no echo means emptiness only;
+// invalid readings are dropped and counted; the grid moves with each leg; the OccupancyGrid view
+// and the obstacles it reports.
+#include "aura_cartographer/stm_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using aura::ltm::StmGrid;
+using aura::ltm::StmGridParams;
+using Eigen::Vector2d;
+
+namespace {
+constexpr double kFt = 0.3048;
+}
+
+TEST(StmGrid, DefaultsAre64By64CellsOf1Foot) {
+  StmGrid g;
+  EXPECT_EQ(g.params().width, 64);
+  EXPECT_EQ(g.params().height, 64);
+  EXPECT_NEAR(g.params().resolution, kFt, 1e-12);
+  for (int y = 0; y < 64; y += 9)
+    for (int x = 0; x < 64; x += 9) {
+      EXPECT_EQ(g.value(x, y), 0.0) << "unknown is 0";
+      EXPECT_FALSE(g.known(x, y));
+    }
+}
+
+TEST(StmGrid, CorridorSweepEmptiesTheBeamAndFillsTheArc) {
+  StmGrid g;
+  g.reanchor(Vector2d(0, 0), 0.0);
+  // A wall 12 ft ahead of a robot at the grid's centre, read along the axis, five times.
+  const Vector2d robot(0, 0);
+  for (int k = 0; k < 5; ++k) g.addReading(robot, 0.0, 12 * kFt);
+  int ix, iy;
+  ASSERT_TRUE(g.cellOf(robot + Vector2d(6 * kFt, 0.1), &ix, &iy));
+  const double mid = g.value(ix, iy);
+  ASSERT_TRUE(g.cellOf(robot + Vector2d(12 * kFt, 0.05), &ix, &iy));
+  const double arc = g.value(ix, iy);
+  EXPECT_LT(mid, -0.5) << "along the beam: toward -1";
+  EXPECT_GT(arc, 0.5) << "on the arc: toward +1";
+  ASSERT_TRUE(g.cellOf(robot + Vector2d(20 * kFt, 0.05), &ix, &iy));
+  EXPECT_FALSE(g.known(ix, iy)) << "beyond the arc: nothing learnt";
+  ASSERT_TRUE(g.cellOf(robot + Vector2d(6 * kFt, 6 * kFt), &ix, &iy));
+  EXPECT_FALSE(g.known(ix, iy)) << "outside the cone: nothing learnt";
+}
+
+TEST(StmGrid, ConfirmingReadingsGrowAndContradictingOnesShrink) {
+  StmGrid g;
+  g.reanchor(Vector2d(0, 0), 0.0);
+  int ix, iy;
+  ASSERT_TRUE(g.cellOf(Vector2d(10 * kFt, 0.05), &ix, &iy));
+  g.addReading(Vector2d(0, 0), 0.0, 10 * kFt);
+  const double once = g.value(ix, iy);
+  g.addReading(Vector2d(0, 0), 0.0, 10 * kFt);
+  const double twice = g.value(ix, iy);
+  EXPECT_GT(once, 0);
+  EXPECT_GT(twice, once) << "confirmed: more certain";
+  // The thing moves away: readings now pass through the cell to 20 ft.
+  for (int k = 0; k < 2; ++k) g.addReading(Vector2d(0, 0), 0.0, 20 * kFt);
+  EXPECT_LT(g.value(ix, iy), twice) << "contradicted: less certain";
+  for (int k = 0; k < 10; ++k) g.addReading(Vector2d(0, 0), 0.0, 20 * kFt);
+  EXPECT_LT(g.value(ix, iy), 0) << "and in the end believed empty";
+  EXPECT_GE(g.value(ix, iy), -1.0);
+}
+
+TEST(StmGrid, NoEchoMeansEmptinessOnlyAndBadReadingsAreDropped) {
+  StmGridParams p;
+  p.width = p.height = 100;
+  StmGrid g(p);
+  g.reanchor(Vector2d(0, 0), 0.0);
+  g.addReading(Vector2d(0, 0), 0.0, p.max_range);
+  int ix, iy;
+  ASSERT_TRUE(g.cellOf(Vector2d(p.max_range - 0.05, 0.0), &ix, &iy));
+  EXPECT_LE(g.value(ix, iy), 0.0) << "a reading at max range is no echo: no occupied arc";
+  EXPECT_TRUE(g.obstacles().empty());
+  EXPECT_FALSE(g.addReading(Vector2d(0, 0), 0.0, NAN));
+  EXPECT_FALSE(g.addReading(Vector2d(0, 0), 0.0, -1.0));
+  EXPECT_FALSE(g.addReading(Vector2d(NAN, 0), 0.0, 1.0));
+  EXPECT_EQ(g.dropped(), 3);
+}
+
+TEST(StmGrid, MovesWithEachLegAndReportsItsObstacles) {
+  StmGrid g;
+  g.reanchor(Vector2d(10, 5), M_PI / 2);  // a leg heading north
+  int ix, iy;
+  ASSERT_TRUE(g.cellOf(Vector2d(10, 5), &ix, &iy));
+  EXPECT_TRUE(ix == 31 || ix == 32);
+  EXPECT_FALSE(g.cellOf(Vector2d(0, 5), &ix, &iy)) << "10 m west is off a 19.5 m grid centred at x = 10";
+  // A cone seen from three places.
+  const Vector2d cone(10, 8);
+  for (const Vector2d& from : {Vector2d(10, 5), Vector2d(9, 5.5), Vector2d(11, 5.5)})
+    for (int k = 0; k < 4; ++k) {
+      const Vector2d d = cone - from;
+      g.addReading(from, std::atan2(d.y(), d.x()), d.norm() - 0.1);
+    }
+  const auto obs = g.obstacles(0.5);
+  ASSERT_FALSE(obs.empty());
+  double best = 1e9;
+  for (const auto& o : obs) best = std::min(best, (o.centre - cone).norm());
+  EXPECT_LT(best, 0.5) << "an obstacle where the cone is";
+  // The OccupancyGrid view: 0..100 where known, -1 elsewhere.
+  const auto view = g.occupancyView();
+  ASSERT_EQ(view.size(), 64u * 64u);
+  int known = 0, unknown = 0;
+  for (int8_t v : view) {
+    if (v == -1) ++unknown;
+    else {
+      ++known;
+      EXPECT_GE(v, 0);
+      EXPECT_LE(v, 100);
+    }
+  }
+  EXPECT_GT(known, 10);
+  EXPECT_GT(unknown, 1000);
+  // A new leg: the grid moves and forgets.
+  g.reanchor(Vector2d(30, 5), 0.0);
+  EXPECT_TRUE(g.obstacles().empty());
+}
