@@ -52,6 +52,8 @@ def main():
         display('rviz/MarkerArray', 'World (drv_sim)', **{'Marker Topic': 'drv_sim/world', 'Queue Size': 10}),
         display('rviz/MarkerArray', 'Moving obstacles', **{'Marker Topic': 'drv_sim/moving_obstacles',
                                                            'Queue Size': 10}),
+        display('rviz/Map', 'STM occupancy grid (cartographer)', Topic='aura/stm/occupancy', Alpha=0.6,
+                **{'Color Scheme': 'map', 'Draw Behind': False}),
         display('rviz/MarkerArray', 'Meadow map (cartographer)', **{'Marker Topic': 'aura/meadows',
                                                                     'Queue Size': 10}),
         display('rviz/InteractiveMarkers', 'Map editor (edit:=true)', **{'Update Topic': 'aura_map_editor/update',

@@ -13,6 +13,9 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>aura_msgs</depend>
   <depend>roscpp</depend>
+  <depend>nav_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>std_srvs</depend>

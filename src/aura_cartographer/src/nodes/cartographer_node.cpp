@@ -5,6 +5,8 @@
 //                     passable and impassable edges, transition zones, landmarks and places
 //   aura/get_meadow_map, aura/get_meadow_at, aura/get_meadows_along_route   services
 // A map that cannot be loaded or decomposed is refused whole: the node says why and exits 1.
+#include "stm_manager.h"
+
 #include <aura_cartographer/map_file.h>
 #include <aura_cartographer/markers.h>
 #include <aura_cartographer/meadow_builder.h>
@@ -413,6 +415,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");
   try {
     aura::carto::Cartographer node(nh, pnh);
+    aura::carto::StmManager stm(nh, pnh);  // short-term memory's sonar grid
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("cartographer: %s", e.what());

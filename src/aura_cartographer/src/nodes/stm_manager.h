@@ -1,0 +1,159 @@
+// The cartographer's STM manager (L2002-2004): the sonar occupancy grid of short-term memory,
+// fed by every ring scan, anchored to the current leg (re-anchored when the pilot starts a leg,
+// L1977), published for rviz and for the pilot's local replanning.
+//   subscribes sonar/scan, aura/route, aura/leg_status
+//   publishes  aura/stm/occupancy  nav_msgs/OccupancyGrid (latched, ~publish_rate)
+//              aura/stm/obstacles  aura_msgs/PerceivedObstacles (the cells at or above +0.5, A26)
+#pragma once
+
+#include "aura_cartographer/stm_grid.h"
+
+#include <aura_msgs/LegStatus.h>
+#include <aura_msgs/PerceivedObstacles.h>
+#include <aura_msgs/Route.h>
+#include <aura_msgs/SonarScan.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ros/ros.h>
+#include <tf2/LinearMath/Matrix3x3.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/LinearMath/Transform.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <cmath>
+
+namespace aura {
+namespace carto {
+
+class StmManager {
+ public:
+  StmManager(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_) {
+    ltm::StmGridParams p;
+    pnh.param("stm_width", p.width, p.width);
+    pnh.param("stm_height", p.height, p.height);
+    pnh.param("stm_resolution", p.resolution, p.resolution);
+    pnh.param("stm_threshold", threshold_, threshold_);
+    pnh.param("sonar_ring_radius", ring_radius_, ring_radius_);
+    pnh.param("map_frame", map_frame_, map_frame_);
+    double rate = 1.0;
+    pnh.param("stm_publish_rate", rate, rate);
+    grid_ = ltm::StmGrid(p);
+    grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("aura/stm/occupancy", 1, true);
+    obstacles_pub_ = nh.advertise<aura_msgs::PerceivedObstacles>("aura/stm/obstacles", 1, true);
+    scan_sub_ = nh.subscribe("sonar/scan", 5, &StmManager::onScan, this);
+    route_sub_ = nh.subscribe("aura/route", 2, &StmManager::onRoute, this);
+    leg_sub_ = nh.subscribe("aura/leg_status", 10, &StmManager::onLeg, this);
+    timer_ = nh.createTimer(ros::Duration(1.0 / std::max(0.1, rate)), &StmManager::publish, this);
+  }
+
+ private:
+  void onRoute(const aura_msgs::Route::ConstPtr& r) { route_ = r; }
+
+  void onLeg(const aura_msgs::LegStatus::ConstPtr& s) {
+    if (s->status != aura_msgs::LegStatus::STARTED || !route_ || s->route_id != route_->id || s->leg_index >= route_->legs.size())
+      return;
+    // The grid moves with each new leg: along it, the leg's start a little inside its back edge.
+    const auto& leg = route_->legs[s->leg_index];
+    const Eigen::Vector2d a(leg.start.x, leg.start.y), b(leg.end.x, leg.end.y);
+    const Eigen::Vector2d d = b - a;
+    const double len = d.norm(), yaw = len > 1e-9 ? std::atan2(d.y(), d.x()) : 0.0;
+    const double half = 0.5 * grid_.params().width * grid_.params().resolution;
+    const double ahead = std::min(0.5 * len, std::max(0.0, half - 2 * grid_.params().resolution));
+    grid_.reanchor(a + (len > 1e-9 ? Eigen::Vector2d(d / len * ahead) : Eigen::Vector2d::Zero()), yaw);
+    anchored_ = true;
+    ROS_INFO("cartographer: STM grid re-anchored to leg %u of route %u", s->leg_index, s->route_id);
+  }
+
+  void onScan(const aura_msgs::SonarScan::ConstPtr& s) {
+    // The robot's pose at the scan, in the map frame (the scan carries it in odom).
+    double x = s->pose.pose.position.x, y = s->pose.pose.position.y;
+    tf2::Quaternion q(s->pose.pose.orientation.x, s->pose.pose.orientation.y, s->pose.pose.orientation.z, s->pose.pose.orientation.w);
+    double roll, pitch, yaw;
+    tf2::Matrix3x3(q).getRPY(roll, pitch, yaw);
+    const std::string& from = s->pose.header.frame_id;
+    if (!from.empty() && from != map_frame_) {
+      try {
+        const auto t = tf_.lookupTransform(map_frame_, from, ros::Time(0));
+        tf2::Transform tr;
+        tr.setOrigin({t.transform.translation.x, t.transform.translation.y, t.transform.translation.z});
+        tr.setRotation({t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w});
+        const tf2::Vector3 p = tr * tf2::Vector3(x, y, 0);
+        double r2, p2, y2;
+        tf2::Matrix3x3(tr.getRotation()).getRPY(r2, p2, y2);
+        x = p.x();
+        y = p.y();
+        yaw += y2;
+      } catch (const tf2::TransformException& e) {
+        ROS_WARN_THROTTLE(10, "cartographer: STM: no %s -> %s transform: %s", map_frame_.c_str(), from.c_str(), e.what());
+        return;
+      }
+    }
+    if (!anchored_) {
+      grid_.reanchor(Eigen::Vector2d(x, y), yaw);
+      anchored_ = true;
+    }
+    for (size_t i = 0; i < s->ranges.size() && i < s->angles.size(); ++i) {
+      const double bearing = yaw + s->angles[i];
+      const Eigen::Vector2d origin(x + ring_radius_ * std::cos(bearing), y + ring_radius_ * std::sin(bearing));
+      grid_.addReading(origin, bearing, s->ranges[i]);
+    }
+    if (grid_.dropped() > dropped_reported_) {
+      ROS_WARN_THROTTLE(10, "cartographer: STM: %ld invalid sonar readings dropped so far", grid_.dropped());
+      dropped_reported_ = grid_.dropped();
+    }
+    dirty_ = true;
+  }
+
+  void publish(const ros::TimerEvent&) {
+    if (!anchored_ || !dirty_) return;
+    dirty_ = false;
+    nav_msgs::OccupancyGrid g;
+    g.header.stamp = ros::Time::now();
+    g.header.frame_id = map_frame_;
+    g.info.map_load_time = g.header.stamp;
+    g.info.resolution = static_cast<float>(grid_.params().resolution);
+    g.info.width = static_cast<uint32_t>(grid_.params().width);
+    g.info.height = static_cast<uint32_t>(grid_.params().height);
+    const Eigen::Vector2d o = grid_.originCorner();
+    g.info.origin.position.x = o.x();
+    g.info.origin.position.y = o.y();
+    tf2::Quaternion q;
+    q.setRPY(0, 0, grid_.yaw());
+    g.info.origin.orientation.x = q.x();
+    g.info.origin.orientation.y = q.y();
+    g.info.origin.orientation.z = q.z();
+    g.info.origin.orientation.w = q.w();
+    g.data = grid_.occupancyView();
+    grid_pub_.publish(g);
+    aura_msgs::PerceivedObstacles obs;
+    obs.header = g.header;
+    uint32_t id = 0;
+    for (const auto& ob : grid_.obstacles(threshold_)) {
+      aura_msgs::PerceivedObstacle p;
+      p.header = g.header;
+      p.id = id++;
+      p.position.x = ob.centre.x();
+      p.position.y = ob.centre.y();
+      p.radius = ob.radius;
+      p.certainty = ob.certainty;
+      p.observations = static_cast<uint32_t>(ob.cells);
+      obs.obstacles.push_back(p);
+    }
+    obstacles_pub_.publish(obs);
+  }
+
+  tf2_ros::Buffer tf_;
+  tf2_ros::TransformListener tf_listener_;
+  ltm::StmGrid grid_;
+  aura_msgs::Route::ConstPtr route_;
+  bool anchored_ = false, dirty_ = false;
+  long dropped_reported_ = 0;
+  double threshold_ = 0.5;       // A26: cells at or above +0.5 are obstacles
+  double ring_radius_ = 0.4572;  // m: the transducers on the 1.5 ft body (L4359)
+  std::string map_frame_ = "map";
+  ros::Publisher grid_pub_, obstacles_pub_;
+  ros::Subscriber scan_sub_, route_sub_, leg_sub_;
+  ros::Timer timer_;
+};
+
+}  // namespace carto
+}  // namespace aura
