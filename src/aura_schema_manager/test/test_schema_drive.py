@@ -10,7 +10,8 @@ import rospy
 import rostest
 import tf2_ros
 from aura_msgs.msg import Collision, SchemaCommand, SchemaInstantiation, SchemaParameter, SchemaStatus, SchemaVectors
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry
+from aura_msgs.msg import PerceivedObstacles
 
 FT = 0.3048
 
@@ -77,6 +78,31 @@ class SchemaDriveTest(unittest.TestCase):
         # It went round them: some of the path left the straight line.
         self.assertGreater(max(abs(t.pose.pose.position.y - 15 * FT) for t in truth), 0.3)
         self.assertTrue(any(len(v.vectors) == 3 for v in vectors))
+        # Short-term memory's sonar grid saw the cone on the way: an obstacle there, the cells
+        # the robot drove through believed empty.
+        grid = rospy.wait_for_message('aura/stm/occupancy', OccupancyGrid, timeout=30)
+        obs = rospy.wait_for_message('aura/stm/obstacles', PerceivedObstacles, timeout=30)
+        covering = [o for o in obs.obstacles if math.hypot(o.position.x - cone[0], o.position.y - cone[1]) <= o.radius]
+        self.assertTrue(covering, 'no STM obstacle covers the cone: %s' %
+                        [(round(o.position.x, 2), round(o.position.y, 2), round(o.radius, 2)) for o in obs.obstacles])
+
+        def cell(x, y):
+            q = grid.info.origin.orientation
+            gyaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+            dx, dy = x - grid.info.origin.position.x, y - grid.info.origin.position.y
+            u = math.cos(gyaw) * dx + math.sin(gyaw) * dy
+            v = -math.sin(gyaw) * dx + math.cos(gyaw) * dy
+            i, j = int(u // grid.info.resolution), int(v // grid.info.resolution)
+            if 0 <= i < grid.info.width and 0 <= j < grid.info.height:
+                return grid.data[j * grid.info.width + i]
+            return None
+        # (The grid is in odometric coordinates: allow the drift of the 5 m driven when it was seen.)
+        around = [cell(cone[0] + dx * grid.info.resolution, cone[1] + dy * grid.info.resolution)
+                  for dx in range(-3, 4) for dy in range(-3, 4)]
+        self.assertTrue(any(c is not None and c > 60 for c in around), 'the cone is not occupied in the grid: %s' % around)
+        start_cell = cell(9 * FT, 15 * FT)
+        self.assertIsNotNone(start_cell)
+        self.assertTrue(0 <= start_cell < 50, 'where the robot was is not believed empty: %s' % start_cell)
         # Removing every SI stops it.
         pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL))
         rospy.sleep(3.0)
