@@ -880,6 +880,29 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     return planOmpl(start, goal, o, tau);
   }
   Impl im(*this, o, std::move(tau));
+  // The result from the final path: waypoints, legs with their meadows and costs.
+  auto finish = [&](const std::vector<Impl::Node>& path, const char* what) {
+    for (const auto& n : path) {
+      r.waypoints.push_back(n.p);
+      r.waypoint_portal.push_back(n.portal);
+    }
+    r.cost = 0;
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+      const SegmentWalk w = im.segNodes(path[i], path[i + 1]);
+      r.leg_meadows.push_back(w.meadows);
+      r.leg_cost.push_back(w.clear ? w.cost : kInf);
+      r.cost += r.leg_cost.back();
+      r.length += (path[i + 1].p - path[i].p).norm();
+    }
+    r.stages.push_back({"final", r.cost});
+    if (!std::isfinite(r.cost)) {
+      r.status = Status::kNoPath;
+      r.reason = std::string("internal error: the ") + what + " path left the passable free space";
+      return r;
+    }
+    r.status = Status::kOk;
+    return r;
+  };
   auto passable = [&](std::vector<int> ms) {
     ms.erase(std::remove_if(ms.begin(), ms.end(), [&](int m) { return !std::isfinite(im.tau[static_cast<size_t>(m)]); }),
              ms.end());
@@ -932,25 +955,7 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
       r.raw_cost = im.pathCost(path);
       for (size_t i = 0; i + 1 < path.size(); ++i) r.raw_length += (path[i + 1].p - path[i].p).norm();
       r.stages.push_back({"exact", r.raw_cost});
-      for (const auto& n : path) {
-        r.waypoints.push_back(n.p);
-        r.waypoint_portal.push_back(-1);
-      }
-      for (size_t i = 0; i + 1 < path.size(); ++i) {
-        const SegmentWalk w = im.seg(path[i].p, path[i + 1].p);
-        r.leg_meadows.push_back(w.meadows);
-        r.leg_cost.push_back(w.clear ? w.cost : kInf);
-        r.cost += r.leg_cost.back();
-        r.length += (path[i + 1].p - path[i].p).norm();
-      }
-      r.stages.push_back({"final", r.cost});
-      if (!std::isfinite(r.cost)) {
-        r.status = Status::kNoPath;
-        r.reason = "internal error: the exact path left the passable free space";
-        return r;
-      }
-      r.status = Status::kOk;
-      return r;
+      return finish(path, "exact");
     }
   }
   auto t0 = Clock::now();
@@ -1002,26 +1007,7 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   }
   r.ms_improve = msSince(t0);
   r.tz_crossings = static_cast<int>(im.crossings(path).size());
-  for (const auto& n : path) {
-    r.waypoints.push_back(n.p);
-    r.waypoint_portal.push_back(n.portal);
-  }
-  r.cost = 0;
-  for (size_t i = 0; i + 1 < path.size(); ++i) {
-    const SegmentWalk w = im.segNodes(path[i], path[i + 1]);
-    r.leg_meadows.push_back(w.meadows);
-    r.leg_cost.push_back(w.clear ? w.cost : kInf);
-    r.cost += w.clear ? w.cost : kInf;
-    r.length += (path[i + 1].p - path[i].p).norm();
-  }
-  r.stages.push_back({"final", r.cost});
-  if (!std::isfinite(r.cost)) {
-    r.status = Status::kNoPath;
-    r.reason = "internal error: the improved path left the passable free space";
-    return r;
-  }
-  r.status = Status::kOk;
-  return r;
+  return finish(path, "improved");
 }
 
 // ---------------------------------------------------------------------------------------------
