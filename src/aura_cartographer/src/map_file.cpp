@@ -1095,5 +1095,12 @@ void writeWorldJson(const WorldFile& w, std::ostream& out) {
   out.precision(old_precision);
 }
 
+void writeJsonString(std::ostream& out, const std::string& s) { jsonString(out, s); }
+
+void writeJsonNumber(std::ostream& out, double v) {
+  if (std::isfinite(v)) out << v;
+  else out << "null";
+}
+
 }  // namespace ltm
 }  // namespace aura

@@ -141,6 +141,9 @@ bool looksLikeWorld(const std::string& yaml_text);
 void writeMap(const MapFile& map, std::ostream& out);
 // The loaded map as JSON (metres), for tools: what `aura_map_tool dump` prints.
 void writeMapJson(const MapFile& map, std::ostream& out);
+// JSON pieces for the tools' outputs: an escaped string, and a number (null when not finite).
+void writeJsonString(std::ostream& out, const std::string& s);
+void writeJsonNumber(std::ostream& out, double v);
 void writeWorldJson(const WorldFile& world, std::ostream& out);
 
 }  // namespace ltm

@@ -33,27 +33,14 @@ int usage(const std::string& why) {
   return 2;
 }
 
-void jstr(std::ostream& o, const std::string& s) {
-  o << '"';
-  for (char c : s) {
-    if (c == '"' || c == '\\') o << '\\' << c;
-    else if (static_cast<unsigned char>(c) < 0x20) o << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c) << std::dec << std::setfill(' ');
-    else o << c;
-  }
-  o << '"';
-}
-void jnum(std::ostream& o, double v) {
-  if (std::isfinite(v)) o << v;
-  else o << "null";
-}
 void jpoly(std::ostream& o, const geom::Polygon& p) {
   o << '[';
   for (size_t i = 0; i < p.size(); ++i) {
     if (i) o << ", ";
     o << '[';
-    jnum(o, p[i].x());
+    ltm::writeJsonNumber(o, p[i].x());
     o << ", ";
-    jnum(o, p[i].y());
+    ltm::writeJsonNumber(o, p[i].y());
     o << ']';
   }
   o << ']';
@@ -62,9 +49,9 @@ void jpoly(std::ostream& o, const geom::Polygon& p) {
 void writeJson(const MeadowMapData& m, std::ostream& o) {
   o << std::setprecision(10);
   o << "{\"units\": \"meters\", \"map\": ";
-  jstr(o, m.name);
+  ltm::writeJsonString(o, m.name);
   o << ", \"source_file\": ";
-  jstr(o, m.source_file);
+  ltm::writeJsonString(o, m.source_file);
   o << ", \"robot_radius\": " << m.robot_radius << ", \"safety_margin\": " << m.safety_margin;
   o << ", \"modes\": {\"corner\": \"" << toString(m.params.corner) << "\", \"split\": \"" << toString(m.params.split)
     << "\", \"victim\": \"" << toString(m.params.victim) << "\"}";
@@ -74,9 +61,9 @@ void writeJson(const MeadowMapData& m, std::ostream& o) {
     o << (i ? ",\n  " : "\n  ") << "{\"id\": " << md.id << ", \"polygon\": ";
     jpoly(o, md.polygon);
     o << ", \"terrain\": ";
-    jstr(o, md.terrain);
+    ltm::writeJsonString(o, md.terrain);
     o << ", \"traversability\": ";
-    jnum(o, md.traversability);
+    ltm::writeJsonNumber(o, md.traversability);
     o << ", \"transition_zone\": " << (md.transition_zone ? "true" : "false");
     std::vector<int> nb;
     for (const BuiltEdge& e : md.edges)
@@ -97,9 +84,9 @@ void writeJson(const MeadowMapData& m, std::ostream& o) {
   for (size_t i = 0; i < m.transition_zones.size(); ++i) {
     const BuiltTransitionZone& t = m.transition_zones[i];
     o << (i ? ",\n  " : "\n  ") << "{\"meadow_id\": " << t.meadow_id << ", \"terrain_a\": ";
-    jstr(o, t.terrain_a);
+    ltm::writeJsonString(o, t.terrain_a);
     o << ", \"terrain_b\": ";
-    jstr(o, t.terrain_b);
+    ltm::writeJsonString(o, t.terrain_b);
     o << ", \"meadow_a\": " << t.meadow_a << ", \"meadow_b\": " << t.meadow_b << ", \"width\": " << t.width
       << ", \"shared_edge\": ";
     jpoly(o, {t.shared_start, t.shared_end});

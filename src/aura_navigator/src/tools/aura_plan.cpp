@@ -26,19 +26,6 @@ int usage(const std::string& why) {
   return 2;
 }
 
-void jstr(std::ostream& o, const std::string& s) {
-  o << '"';
-  for (char c : s) {
-    if (c == '"' || c == '\\') o << '\\' << c;
-    else if (static_cast<unsigned char>(c) < 0x20) o << ' ';
-    else o << c;
-  }
-  o << '"';
-}
-void jnum(std::ostream& o, double v) {
-  if (std::isfinite(v)) o << v;
-  else o << "null";
-}
 
 bool number(const char* s, double* out) {
   char* end = nullptr;
@@ -148,25 +135,22 @@ int main(int argc, char** argv) {
       return 2;
     }
     o << std::setprecision(10) << "{\"units\": \"meters\", \"status\": \"" << nav::toString(r.status) << "\", \"reason\": ";
-    jstr(o, r.reason);
+    ltm::writeJsonString(o, r.reason);
     o << ", \"planner\": \"" << opt.planner << "\", \"search\": \"" << nav::toString(opt.search) << "\", \"improved\": "
       << (opt.improve && !opt.funnel ? "true" : "false") << ", \"funnel\": " << (opt.funnel ? "true" : "false");
+    auto points = [&](const std::vector<geom::Vec2>& ps) {
+      for (size_t i = 0; i < ps.size(); ++i) {
+        o << (i ? ", " : "") << "[";
+        ltm::writeJsonNumber(o, ps[i].x());
+        o << ", ";
+        ltm::writeJsonNumber(o, ps[i].y());
+        o << "]";
+      }
+    };
     o << ",\n \"waypoints\": [";
-    for (size_t i = 0; i < r.waypoints.size(); ++i) {
-      o << (i ? ", " : "") << "[";
-      jnum(o, r.waypoints[i].x());
-      o << ", ";
-      jnum(o, r.waypoints[i].y());
-      o << "]";
-    }
+    points(r.waypoints);
     o << "],\n \"raw_waypoints\": [";
-    for (size_t i = 0; i < r.raw_waypoints.size(); ++i) {
-      o << (i ? ", " : "") << "[";
-      jnum(o, r.raw_waypoints[i].x());
-      o << ", ";
-      jnum(o, r.raw_waypoints[i].y());
-      o << "]";
-    }
+    points(r.raw_waypoints);
     o << "],\n \"leg_meadows\": [";
     for (size_t i = 0; i < r.leg_meadows.size(); ++i) {
       o << (i ? ", " : "") << "[";
@@ -174,18 +158,18 @@ int main(int argc, char** argv) {
       o << "]";
     }
     o << "],\n \"length_m\": ";
-    jnum(o, r.length);
+    ltm::writeJsonNumber(o, r.length);
     o << ", \"cost\": ";
-    jnum(o, r.cost);
+    ltm::writeJsonNumber(o, r.cost);
     o << ", \"raw_length_m\": ";
-    jnum(o, r.raw_length);
+    ltm::writeJsonNumber(o, r.raw_length);
     o << ", \"raw_cost\": ";
-    jnum(o, r.raw_cost);
+    ltm::writeJsonNumber(o, r.raw_cost);
     o << ", \"legs\": " << (r.waypoints.size() > 1 ? r.waypoints.size() - 1 : 0) << ", \"tz_crossings\": " << r.tz_crossings
       << ", \"nodes_expanded\": " << r.nodes_expanded << ",\n \"stages\": [";
     for (size_t i = 0; i < r.stages.size(); ++i) {
       o << (i ? ", " : "") << "{\"stage\": \"" << r.stages[i].stage << "\", \"cost\": ";
-      jnum(o, r.stages[i].cost);
+      ltm::writeJsonNumber(o, r.stages[i].cost);
       o << "}";
     }
     o << "],\n \"timings_ms\": {\"search\": " << r.ms_search << ", \"improve\": " << r.ms_improve << "}}\n";
