@@ -6,6 +6,8 @@ find_package(catkin REQUIRED COMPONENTS message_generation actionlib_msgs geomet
 add_message_files(FILES
   Blockage.msg
   Collision.msg
+  Door.msg
+  Doors.msg
   DrvCommand.msg
   DrvSetpoint.msg
   DrvStatus.msg

@@ -2,7 +2,7 @@
 <package format="2">
   <name>aura_perception</name>
   <version>0.1.0</version>
-  <description>AuRA's perception (Arkin 1987, Ch. VI): the panic processes (panic-stop, blockage, panic-avoid) straight from the sonar ring to the vehicle interface; sonar processing and vision to come.</description>
+  <description>AuRA's perception (Arkin 1987, Ch. VI): the panic processes (panic-stop, blockage, panic-avoid) straight from the sonar ring to the vehicle interface; the sonar processor (perceived obstacles with certainty, door finding); vision to come.</description>
   <maintainer email="aura@example.org">AuRA developers</maintainer>
   <license>BSD</license>
 
@@ -10,5 +10,8 @@
   <depend>aura_msgs</depend>
   <depend>roscpp</depend>
   <depend>nav_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>eigen</depend>
   <test_depend>rostest</test_depend>
 </package>

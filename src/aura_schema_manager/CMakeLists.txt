@@ -8,14 +8,16 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS aura_msgs roscpp tf2 tf2_ros visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS aura_msgs dynamic_reconfigure roscpp tf2 tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+
+generate_dynamic_reconfigure_options(cfg/MotorSchemaManager.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES aura_schemas
-  CATKIN_DEPENDS aura_msgs roscpp tf2 tf2_ros visualization_msgs
+  CATKIN_DEPENDS aura_msgs dynamic_reconfigure roscpp tf2 tf2_ros visualization_msgs
 )
 
 # ROS-free core: the motor schemas' field equations and move-robot's combination rules.
@@ -30,9 +32,9 @@ target_compile_options(aura_field PRIVATE ${AURA_WARNINGS})
 
 # The node: a thin wrapper.
 add_executable(motor_schema_manager src/nodes/motor_schema_manager_node.cpp)
-target_include_directories(motor_schema_manager PRIVATE ${catkin_INCLUDE_DIRS})
+target_include_directories(motor_schema_manager PRIVATE ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 target_link_libraries(motor_schema_manager aura_schemas ${catkin_LIBRARIES})
-add_dependencies(motor_schema_manager ${catkin_EXPORTED_TARGETS})
+add_dependencies(motor_schema_manager ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 target_compile_options(motor_schema_manager PRIVATE ${AURA_WARNINGS})
 
 add_executable(aura_schema_bench src/tools/aura_schema_bench.cpp)

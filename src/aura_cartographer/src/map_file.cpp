@@ -769,7 +769,7 @@ WorldFile parseWorldUnguarded(const std::string& yaml_text, const std::string& f
       for (size_t i = 0; i < ms.size(); ++i) {
         const YAML::Node mv = ms[i];
         const std::string e = entryName("moving_obstacles", i, mv);
-        if (!r.mapping(mv, e, {"radius", "waypoints", "speed"}, {"shape", "name", "loop", "height"}))
+        if (!r.mapping(mv, e, {"radius", "waypoints", "speed"}, {"shape", "name", "loop", "height", "start_time", "stop_at_end"}))
           continue;
         MovingObstacle o;
         o.name = "moving_" + std::to_string(i);
@@ -807,6 +807,14 @@ WorldFile parseWorldUnguarded(const std::string& yaml_text, const std::string& f
         if (mv["height"]) {
           auto h = r.positive(mv["height"], e + ".height");
           if (h) o.height = *h * s; else ok = false;
+        }
+        if (mv["start_time"]) {
+          auto t = r.nonNegative(mv["start_time"], e + ".start_time");
+          if (t) o.start_time = *t; else ok = false;
+        }
+        if (mv["stop_at_end"]) {
+          auto st = r.boolean(mv["stop_at_end"], e + ".stop_at_end");
+          if (st) o.stop_at_end = *st; else ok = false;
         }
         if (!ok) continue;
         o.radius = *rad * s;
@@ -1085,6 +1093,7 @@ void writeWorldJson(const WorldFile& w, std::ostream& out) {
     jsonString(out, o.name);
     out << ", \"radius\": " << o.radius << ", \"speed\": " << o.speed
         << ", \"loop\": " << (o.loop ? "true" : "false") << ", \"height\": " << o.height
+        << ", \"start_time\": " << o.start_time << ", \"stop_at_end\": " << (o.stop_at_end ? "true" : "false")
         << ", \"waypoints\": ";
     jsonPolygon(out, o.waypoints);
     out << "}";

@@ -355,4 +355,8 @@ TEST_F(WorldRules, MovingObstacleRules) {
                 {"moving_obstacles 'moving_0'", "waypoint 1 is outside"});
   expectRefused("map: map.yaml\nrobot_start: {x: 5, y: 5}\nmoving_obstacles:\n  - {radius: 1, waypoints: [[40, 40]], speed: 1, loop: maybe}\n",
                 {"moving_obstacles[0].loop", "true or false"});
+  expectRefused("map: map.yaml\nrobot_start: {x: 5, y: 5}\nmoving_obstacles:\n  - {radius: 1, waypoints: [[40, 40]], speed: 1, start_time: -2}\n",
+                {"moving_obstacles[0].start_time"});
+  expectRefused("map: map.yaml\nrobot_start: {x: 5, y: 5}\nmoving_obstacles:\n  - {radius: 1, waypoints: [[40, 40]], speed: 1, stop_at_end: 3}\n",
+                {"moving_obstacles[0].stop_at_end", "true or false"});
 }

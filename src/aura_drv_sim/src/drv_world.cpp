@@ -220,7 +220,9 @@ void DrvWorld::step(double dt) {
   // Moving obstacles walk their waypoints at their speed, kinematically.
   for (Mover& k : m.movers) {
     Eigen::Vector2d vel = Eigen::Vector2d::Zero();
-    if (k.spec.waypoints.size() > 1) {
+    const bool done = k.spec.stop_at_end && k.target + 1 == k.spec.waypoints.size() &&
+                      (k.position - k.spec.waypoints.back()).norm() < 1e-9 && k.spec.waypoints.size() > 1;
+    if (k.spec.waypoints.size() > 1 && time_ >= k.spec.start_time && !done) {
       double left = k.spec.speed * dt;
       while (left > 1e-12) {
         const Eigen::Vector2d goal = k.spec.waypoints[k.target];
@@ -230,6 +232,7 @@ void DrvWorld::step(double dt) {
           k.position = goal;
           left -= dist;
           const size_t n = k.spec.waypoints.size();
+          if (k.spec.stop_at_end && k.target + 1 == n) break;  // arrived: it stays
           if (k.spec.loop) {
             k.target = (k.target + 1) % n;
           } else {

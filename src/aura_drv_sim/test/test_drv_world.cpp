@@ -112,6 +112,20 @@ TEST(DrvWorld, MovingObstaclesWalkTheirWaypoints) {
   EXPECT_NEAR(world.movingObstaclePositions()[0].x(), 4.0, 1e-6);
 }
 
+// A door that opens later (start_time) and a leader who stops (stop_at_end).
+TEST(DrvWorld, MovingObstaclesWaitAndStop) {
+  ltm::WorldFile w = room();
+  w.moving_obstacles[0].start_time = 1.0;
+  w.moving_obstacles[0].stop_at_end = true;
+  DrvWorld world(w, drvModel());
+  for (int i = 0; i < 500; ++i) world.step(0.002);  // 1 s: still waiting
+  EXPECT_NEAR(world.movingObstaclePositions()[0].x(), 2.0, 1e-6);
+  for (int i = 0; i < 1000; ++i) world.step(0.002);  // 2 s more: 2 m walked
+  EXPECT_NEAR(world.movingObstaclePositions()[0].x(), 4.0, 1e-3);
+  for (int i = 0; i < 5000; ++i) world.step(0.002);  // 10 s more: at the end, and it stays
+  EXPECT_NEAR(world.movingObstaclePositions()[0].x(), 6.0, 1e-9);
+}
+
 // Table 3 through the physics: the drive, the error model and the ODE body stepped exactly as
 // drv_sim steps them (physics step 2 ms), 10 ft moves on concrete and on grass. The body's true
 // travel falls short of the encoders' by the terrain's mean translational error (plus its

@@ -7,3 +7,4 @@ geometry_msgs/Polygon polygon         # m, outline when known (may be empty)
 float64 certainty                     # 0..1, rises with consistent returns and decays without them
 uint32 observations                   # number of returns that supported it
 geometry_msgs/PoseStamped observer_pose   # pose of the robot at the scan that last saw it
+geometry_msgs/Vector3 velocity        # m/s in header.frame_id, estimated from the track (zero when static)

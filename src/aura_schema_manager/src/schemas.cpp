@@ -94,6 +94,35 @@ Output avoidMovingObstacle(const Vec2& robot, const Vec2& vr, const Vec2& obstac
   return avoidStaticObstacle(robot_t, obstacle_t, R, S, G);
 }
 
+ObstacleBinding::Step ObstacleBinding::update(const std::vector<Percept>& percepts, const Vec2& robot, const Vec2& vr) {
+  Step st;
+  std::map<uint32_t, bool> now;
+  for (const Percept& q : percepts) {
+    if (p_.moving && q.velocity.norm() < p_.min_speed) continue;  // not this schema's kind of percept
+    Child c;
+    c.percept = q.id;
+    c.certainty = q.certainty;
+    const double R = q.radius + p_.robot_radius;
+    const double S_max = R + p_.sphere;
+    c.sphere = p_.grow_sphere ? certaintySphere(q.certainty, R, S_max, p_.threshold) : (q.certainty > p_.threshold ? S_max : 0.0);
+    c.active = c.sphere > 0;
+    if (c.active) {
+      c.out = p_.moving ? avoidMovingObstacle(robot, vr, q.position, q.velocity, R, c.sphere, p_.gain, p_.horizon)
+                        : avoidStaticObstacle(robot, q.position, R, c.sphere, p_.gain);
+    }
+    auto it = acted_.find(q.id);
+    now[q.id] = (it != acted_.end() && it->second) || c.active;
+    st.children.push_back(c);
+  }
+  for (const auto& [id, acted] : acted_)
+    if (!now.count(id)) {
+      st.removed.push_back(id);
+      if (!acted) st.phantoms.push_back(id);
+    }
+  acted_ = std::move(now);
+  return st;
+}
+
 Output stayOnPath(const Vec2& robot, const Vec2& a, const Vec2& b, double W, double G, double P) {
   Output o;
   const Vec2 ab = b - a;

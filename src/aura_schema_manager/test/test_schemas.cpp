@@ -267,3 +267,92 @@ TEST(Schemas, As4BlockedSidewalkYield) {
   EXPECT_TRUE(blocked) << "a hall reports the blockage";
   EXPECT_LT(hall_end.x(), 15.0);
 }
+
+// AS-15: an avoid SI bound to find-obstacle produces nothing until its percept passes the
+// threshold for action (Fig. 51: 0.7), a field afterwards; the sphere grows with certainty.
+TEST(ObstacleBinding, GatedByCertainty) {
+  BindingParams bp;
+  bp.threshold = 0.7;
+  bp.sphere = 1.0;
+  ObstacleBinding b(bp);
+  const Vec2 robot(0, 0);
+  double last_sphere = 0;
+  bool acted = false;
+  for (double c : {0.4, 0.5, 0.6, 0.7, 0.75, 0.8}) {
+    Percept q;
+    q.id = 7;
+    q.position = Vec2(0.8, 0);
+    q.radius = 0.1;
+    q.certainty = c;
+    const auto st = b.update({q}, robot);
+    ASSERT_EQ(st.children.size(), 1u);
+    const auto& ch = st.children[0];
+    if (c <= 0.7) {
+      EXPECT_FALSE(ch.active) << c;
+      EXPECT_EQ(ch.out.v.norm(), 0.0) << c;
+    } else {
+      EXPECT_TRUE(ch.active) << c;
+      EXPECT_GT(ch.sphere, last_sphere);
+      last_sphere = ch.sphere;
+      acted = acted || ch.out.v.norm() > 0;
+      EXPECT_LT(ch.out.v.x(), 0.0 + 1e-12);  // pushed away, toward -x
+    }
+    EXPECT_TRUE(st.removed.empty());
+  }
+  EXPECT_TRUE(acted);
+  // It goes away after acting: removed, not a phantom.
+  const auto st = b.update({}, robot);
+  EXPECT_EQ(st.removed, std::vector<uint32_t>{7});
+  EXPECT_TRUE(st.phantoms.empty());
+}
+
+// AS-15: a phantom (certainty falling to nothing before the threshold) removes both SIs with no
+// motor output ever emitted.
+TEST(ObstacleBinding, PhantomNeverActs) {
+  ObstacleBinding b;
+  for (double c : {0.3, 0.51, 0.4, 0.2}) {
+    Percept q;
+    q.id = 3;
+    q.position = Vec2(0.6, 0.1);
+    q.certainty = c;
+    const auto st = b.update({q}, Vec2::Zero());
+    ASSERT_EQ(st.children.size(), 1u);
+    EXPECT_FALSE(st.children[0].active);
+    EXPECT_EQ(st.children[0].out.v.norm(), 0.0);
+  }
+  const auto st = b.update({}, Vec2::Zero());
+  EXPECT_EQ(st.removed, std::vector<uint32_t>{3});
+  EXPECT_EQ(st.phantoms, std::vector<uint32_t>{3});
+}
+
+// avoid-moving-obstacle bound to find-obstacle: only moving percepts, pushed by the point of
+// closest approach (a walker crossing ahead pushes the robot back before it is near).
+TEST(ObstacleBinding, MovingBindingTakesOnlyMovingPercepts) {
+  BindingParams bp;
+  bp.moving = true;
+  bp.grow_sphere = false;
+  bp.sphere = 0.5;
+  ObstacleBinding b(bp);
+  Percept still, walker;
+  still.id = 1;
+  still.position = Vec2(1.0, 0.0);
+  still.certainty = 0.9;
+  walker.id = 2;
+  walker.position = Vec2(1.0, -1.5);
+  walker.velocity = Vec2(0, 0.5);
+  walker.certainty = 0.9;
+  const auto st = b.update({still, walker}, Vec2::Zero(), Vec2(0.1, 0));
+  ASSERT_EQ(st.children.size(), 1u);
+  EXPECT_EQ(st.children[0].percept, 2u);
+  EXPECT_TRUE(st.children[0].active);
+  // Static field of the walker where it is now: nothing (it is 1.8 m away, R + S = 0.96 m)...
+  EXPECT_EQ(avoidStaticObstacle(Vec2::Zero(), walker.position, 0.4572, 0.4572 + 0.5, 1.0).v.norm(), 0.0);
+  // ...but at closest approach it is in the way: a push.
+  EXPECT_GT(st.children[0].out.v.norm(), 0.0);
+}
+
+TEST(TemporalDelay, HoldsForItsInterval) {
+  EXPECT_TRUE(temporalDelayHolds(0.0, 5.0));
+  EXPECT_TRUE(temporalDelayHolds(4.99, 5.0));
+  EXPECT_FALSE(temporalDelayHolds(5.0, 5.0));
+}

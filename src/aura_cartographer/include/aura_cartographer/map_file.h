@@ -92,8 +92,10 @@ struct MovingObstacle {
   double radius = 0.0;
   std::vector<Vec2> waypoints;  // m
   double speed = 0.0;           // m/s
-  bool loop = true;
+  bool loop = true;             // true: round the waypoints; false: back and forth
   double height = 0.0;  // m
+  double start_time = 0.0;      // s of simulated time it stands at its first waypoint (a door that opens later)
+  bool stop_at_end = false;     // stays at its last waypoint once there (a leader who stops)
 };
 
 struct WorldFile {

@@ -11,7 +11,9 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <map>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace aura {
@@ -99,6 +101,61 @@ class Noise {
 // Beyond the text: a gain that grows while the robot is held up, G0 (1 + rate t) up to G_max,
 // back to G0 once it moves; so a goal-directed SI presses harder against a temporary blockage.
 double impatientGain(double G0, double waited_s, double rate_per_s, double G_max);
+
+// --- Perceptual binding: the find-obstacle life-cycle (Ch. III §2.5, Ch. V §2.1, L2180-2190;
+// digest §4.2, AS-15) ----------------------------------------------------------------------------
+// One avoid SI bound to find-obstacle stands for a motor SI per perceived obstacle: each child
+// hibernates (no output) until its percept's certainty passes the SI's threshold for action
+// (Fig. 51: 70%), then acts with a sphere of influence that grows with the certainty above the
+// threshold (certaintySphere, as in the Ch. V simulations); a percept that goes away takes its
+// child with it, and one that goes before it ever passed the threshold was a phantom: both SIs
+// deinstantiated, no motor output ever produced.
+struct Percept {
+  uint32_t id = 0;
+  Vec2 position = Vec2::Zero();  // same frame as the robot
+  double radius = 0;             // m
+  double certainty = 0;          // 0..1
+  Vec2 velocity = Vec2::Zero();  // m/s
+};
+
+struct BindingParams {
+  double threshold = 0.7;       // threshold for action (Fig. 51)
+  double robot_radius = 0.4572; // m: added to the percept's radius, so R is the contact distance
+  double sphere = 0.9144;       // m: S_max beyond R (sphere of influence at full certainty)
+  double gain = 1.0;
+  bool grow_sphere = true;      // false: the full sphere as soon as the threshold is passed
+  bool moving = false;          // avoid-moving-obstacle: the field at the point of closest approach
+  double min_speed = 0.05;      // m/s: slower percepts are static to avoid-moving-obstacle
+  double horizon = 5.0;         // s: look-ahead of avoid-moving-obstacle
+};
+
+class ObstacleBinding {
+ public:
+  explicit ObstacleBinding(const BindingParams& p = BindingParams()) : p_(p) {}
+  struct Child {
+    uint32_t percept = 0;
+    double certainty = 0;
+    bool active = false;  // past the threshold this cycle
+    double sphere = 0;    // m, the sphere in force (0 while hibernating)
+    Output out;
+  };
+  struct Step {
+    std::vector<Child> children;     // one per current percept
+    std::vector<uint32_t> removed;   // children whose percept went away this cycle
+    std::vector<uint32_t> phantoms;  // of those, the ones that never acted
+  };
+  Step update(const std::vector<Percept>& percepts, const Vec2& robot, const Vec2& robot_velocity = Vec2::Zero());
+  const BindingParams& params() const { return p_; }
+  void setParams(const BindingParams& p) { p_ = p; }
+
+ private:
+  BindingParams p_;
+  std::map<uint32_t, bool> acted_;  // percept id -> its child has produced output
+};
+
+// --- temporal delay ("patient waiting", Ch. VIII §2.6) -----------------------------------------
+// Turns the robot's motion off for a set interval after it is instantiated, then lets go.
+inline bool temporalDelayHolds(double since_instantiated_s, double duration_s) { return since_instantiated_s < duration_s; }
 
 // --- move-robot (§2.9, §3.1-3.2) --------------------------------------------------------------
 struct Sum {

@@ -2,6 +2,7 @@
 // wrapper round aura_schemas.
 //   subscribes aura/schema_command  aura_msgs/SchemaCommand (SIs added and removed: F14)
 //              sonar/scan           aura_msgs/SonarScan (the ring: the sonar form of avoid-static-obstacle)
+//              aura/perceived_obstacles  aura_msgs/PerceivedObstacles (find-obstacle's tracks, for SIs bound to it)
 //   publishes  motor_command        aura_msgs/MotorCommand (the summed, bounded vector: F28)
 //              aura/schema_vectors  aura_msgs/SchemaVectors (every SI's vector and the sum)
 //              aura/schema_status   aura_msgs/SchemaStatus (goal reached, stalled, blocked, idle: F15)
@@ -13,14 +14,29 @@
 // Sonar returns become obstacles for avoid-static-obstacle one vector per return, summed, as on
 // HARV (L2842, L2850; digest §8.5): faithful, and what the text's gains were tuned with; the
 // per-SI parameter `strongest: 1` takes the strongest return only instead, for places where a
-// wall seen by many beams would repel too much.
+// wall seen by many beams would repel too much. An avoid SI whose perceptual schema is
+// `find_obstacle` is instead bound to the sonar processor's tracks (Ch. III §2.5, Fig. 51): one
+// child SI per perceived obstacle, hibernating until the track's certainty passes the SI's
+// certainty_threshold, its sphere growing with certainty, removed with its percept (phantoms
+// never act). avoid_moving_obstacle always works that way, on the tracks that move.
+//
+// Perceptual schemas accepted: '' or sonar (the raw ring), encoder / odometry (the pose),
+// find_obstacle (tracks). Any other is refused with its SI named: nothing here could feed it.
+//
+// Also: temporal_delay (patient waiting, Ch. VIII §2.6: no motion for `duration` s, then it
+// removes itself); impatient waiting on move-ahead / move-to-goal (`impatience` per s and
+// `max_gain`: the gain grows while the robot is held up, impatientGain); gains, spheres and
+// speed limits scaled live through dynamic_reconfigure (cfg/MotorSchemaManager.cfg).
 #include "aura_schema_manager/schemas.h"
 
 #include <aura_msgs/MotorCommand.h>
+#include <aura_msgs/PerceivedObstacles.h>
 #include <aura_msgs/SchemaCommand.h>
 #include <aura_msgs/SchemaStatus.h>
 #include <aura_msgs/SchemaVectors.h>
 #include <aura_msgs/SonarScan.h>
+#include <aura_schema_manager/MotorSchemaManagerConfig.h>
+#include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
@@ -42,18 +58,22 @@ struct Instance {
   std::map<std::string, double> p;
   std::unique_ptr<Noise> noise;
   std::unique_ptr<PathYield> yield;
+  std::unique_ptr<ObstacleBinding> binding;  // bound to find-obstacle's tracks
+  ros::Time created;
+  double waited = 0;  // s held up (impatient waiting)
   double get(const std::string& k, double def) const {
     const auto it = p.find(k);
     return it == p.end() ? def : it->second;
   }
 };
 
-const std::vector<std::string> kTypes = {"move_ahead", "move_to_goal", "avoid_static_obstacle", "stay_on_path", "noise",
-                                         "follow_the_leader"};
+const std::vector<std::string> kTypes = {"move_ahead",   "move_to_goal",      "avoid_static_obstacle", "avoid_moving_obstacle",
+                                         "stay_on_path", "noise",             "follow_the_leader",     "temporal_delay"};
+const std::vector<std::string> kPercepts = {"", "sonar", "encoder", "odometry", "find_obstacle"};
 
 class MotorSchemaManager {
  public:
-  MotorSchemaManager(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_) {
+  MotorSchemaManager(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_), reconfigure_(pnh) {
     pnh.param("control_rate", rate_, rate_);
     pnh.param("v_unit", v_unit_, v_unit_);
     pnh.param("v_max", v_max_, v_max_);
@@ -69,6 +89,8 @@ class MotorSchemaManager {
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("aura/schema_markers", 10);
     cmd_sub_ = nh.subscribe("aura/schema_command", 20, &MotorSchemaManager::onCommand, this);
     scan_sub_ = nh.subscribe("sonar/scan", 5, &MotorSchemaManager::onScan, this);
+    percept_sub_ = nh.subscribe("aura/perceived_obstacles", 5, &MotorSchemaManager::onPercepts, this);
+    reconfigure_.setCallback([this](aura_schema_manager::MotorSchemaManagerConfig& c, uint32_t) { onReconfigure(c); });
     stall_ = StallMonitor(stall_speed_ / std::max(v_unit_, 1e-9), std::max(1, static_cast<int>(std::lround(stall_time_ * rate_))));
   }
 
@@ -96,6 +118,16 @@ class MotorSchemaManager {
         ROS_ERROR("motor_schema_manager: SI '%s': unknown schema '%s'; refused", m.id.c_str(), m.schema.c_str());
         continue;
       }
+      if (std::find(kPercepts.begin(), kPercepts.end(), m.perceptual_schema) == kPercepts.end()) {
+        ROS_ERROR("motor_schema_manager: SI '%s': perceptual_schema '%s' is not one this manager can feed (%s); refused",
+                  m.id.c_str(), m.perceptual_schema.c_str(), "'', sonar, encoder, odometry, find_obstacle");
+        continue;
+      }
+      if (!(m.certainty_threshold >= 0 && m.certainty_threshold < 1)) {
+        ROS_ERROR("motor_schema_manager: SI '%s': certainty_threshold %g is outside [0, 1); refused", m.id.c_str(),
+                  m.certainty_threshold);
+        continue;
+      }
       auto in = std::make_unique<Instance>();
       in->msg = m;
       for (const auto& kv : m.parameters) in->p[kv.name] = kv.value;
@@ -103,6 +135,20 @@ class MotorSchemaManager {
         in->noise = std::make_unique<Noise>(in->get("gain", 0.3), static_cast<int>(in->get("persistence", 5)), in->get("jitter", 0.0),
                                             static_cast<uint32_t>(in->get("seed", 1)));
       if (m.schema == "stay_on_path") in->yield = std::make_unique<PathYield>(in->get("yield", 0) > 0.5, in->get("yield_factor", 0.0));
+      if (m.schema == "avoid_moving_obstacle" || (m.schema == "avoid_static_obstacle" && m.perceptual_schema == "find_obstacle")) {
+        BindingParams bp;
+        // 0 means "not given": the 50% of the Ch. V simulations (digest §8.13).
+        bp.threshold = m.certainty_threshold > 0 ? m.certainty_threshold : 0.5;
+        bp.robot_radius = in->get("robot_radius", bp.robot_radius);
+        bp.sphere = in->get("sphere_of_influence", bp.sphere);
+        bp.gain = in->get("gain", 1.0);
+        bp.grow_sphere = in->get("certainty_sphere", 1) > 0.5;
+        bp.moving = m.schema == "avoid_moving_obstacle";
+        bp.min_speed = in->get("min_speed", bp.min_speed);
+        bp.horizon = in->get("horizon", bp.horizon);
+        in->binding = std::make_unique<ObstacleBinding>(bp);
+      }
+      in->created = ros::Time::now();
       ROS_INFO("motor_schema_manager: SI '%s' (%s) instantiated", m.id.c_str(), m.schema.c_str());
       sis_[m.id] = std::move(in);
     }
@@ -113,6 +159,58 @@ class MotorSchemaManager {
   void onScan(const aura_msgs::SonarScan::ConstPtr& s) {
     std::lock_guard<std::mutex> l(mu_);
     scan_ = s;
+  }
+
+  void onPercepts(const aura_msgs::PerceivedObstacles::ConstPtr& m) {
+    std::lock_guard<std::mutex> l(mu_);
+    percepts_msg_ = m;
+  }
+
+  void onReconfigure(const aura_schema_manager::MotorSchemaManagerConfig& c) {
+    // The first call comes from the server's start, with the node's own ~v_unit and ~v_max.
+    std::lock_guard<std::mutex> l(mu_);
+    scale_ = c;
+    v_unit_ = c.v_unit;
+    v_max_ = c.v_max;
+    ROS_INFO("motor_schema_manager: reconfigured: avoid x%.2f, sphere x%.2f, goal x%.2f, ahead x%.2f, path x%.2f, noise x%.2f, "
+             "follow x%.2f, v_unit %.4f, v_max %.4f",
+             c.avoid_gain_scale, c.sphere_scale, c.goal_gain_scale, c.ahead_gain_scale, c.path_gain_scale, c.noise_gain_scale,
+             c.follow_gain_scale, c.v_unit, c.v_max);
+  }
+
+  // find-obstacle's tracks in the map frame; stale ones are not used.
+  std::vector<Percept> percepts(const ros::Time& now) {
+    std::vector<Percept> out;
+    if (!percepts_msg_ || (now - percepts_msg_->header.stamp).toSec() > scan_max_age_) return out;
+    double c = 1, s = 0, tx = 0, ty = 0;
+    const std::string& frame = percepts_msg_->header.frame_id;
+    if (!frame.empty() && frame != map_frame_) {
+      try {
+        const auto t = tf_.lookupTransform(map_frame_, frame, ros::Time(0));
+        tf2::Quaternion q(t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w);
+        double r, pi, yaw;
+        tf2::Matrix3x3(q).getRPY(r, pi, yaw);
+        c = std::cos(yaw);
+        s = std::sin(yaw);
+        tx = t.transform.translation.x;
+        ty = t.transform.translation.y;
+      } catch (const tf2::TransformException& e) {
+        ROS_WARN_THROTTLE(5, "motor_schema_manager: perceived obstacles in '%s' cannot be put in '%s': %s", frame.c_str(),
+                          map_frame_.c_str(), e.what());
+        return out;
+      }
+    }
+    for (const auto& o : percepts_msg_->obstacles) {
+      if (!std::isfinite(o.position.x) || !std::isfinite(o.position.y) || !std::isfinite(o.certainty)) continue;
+      Percept q;
+      q.id = o.id;
+      q.position = Vec2(c * o.position.x - s * o.position.y + tx, s * o.position.x + c * o.position.y + ty);
+      q.velocity = Vec2(c * o.velocity.x - s * o.velocity.y, s * o.velocity.x + c * o.velocity.y);
+      q.radius = std::isfinite(o.radius) ? std::max(0.0, o.radius) : 0.0;
+      q.certainty = std::clamp(o.certainty, 0.0, 1.0);
+      out.push_back(q);
+    }
+    return out;
   }
 
   bool pose(Vec2* p, double* yaw) {
@@ -173,7 +271,11 @@ class MotorSchemaManager {
     vec.header.frame_id = robot_frame_;
     const double c = std::cos(-yaw), s = std::sin(-yaw);
     auto toRobot = [&](const Vec2& w) { return Vec2(c * w.x() - s * w.y(), s * w.x() + c * w.y()); };
-    bool goal_done = false;
+    bool goal_done = false, delayed = false;
+    std::vector<std::string> expired;
+    const double dt = last_cycle_.isZero() ? 0.0 : std::max(0.0, (now - last_cycle_).toSec());
+    last_cycle_ = now;
+    const std::vector<Percept> seen = percepts(now);
     std::vector<std::pair<std::string, Vec2>> drawn;
     // The avoid SIs' push, for the yield protocol's restore test.
     Vec2 avoid_push = Vec2::Zero();
@@ -182,20 +284,56 @@ class MotorSchemaManager {
       const auto& m = in->msg;
       Output o;
       bool active = true;
-      if (m.schema == "move_ahead") {
-        o = moveAhead(m.heading, in->get("gain", 1.0));
-      } else if (m.schema == "move_to_goal") {
-        o = moveToGoal(p, Vec2(m.goal.x, m.goal.y), in->get("gain", 1.0), in->get("arrive", 0.1524));
-        if (o.done) goal_done = true;
+      if (m.schema == "move_ahead" || m.schema == "move_to_goal") {
+        // Impatient waiting: held up (slower than held_speed normal units), the gain grows.
+        const double rate = in->get("impatience", 0.0);
+        in->waited = last_speed_norm_ < in->get("held_speed", 0.3) ? in->waited + dt : 0.0;
+        const double G0 = in->get("gain", 1.0) * (m.schema == "move_ahead" ? scale_.ahead_gain_scale : scale_.goal_gain_scale);
+        const double G = rate > 0 ? impatientGain(G0, in->waited, rate, in->get("max_gain", 2.0 * G0)) : G0;
+        if (m.schema == "move_ahead") {
+          o = moveAhead(m.heading, G);
+        } else {
+          o = moveToGoal(p, Vec2(m.goal.x, m.goal.y), G, in->get("arrive", 0.1524));
+          if (o.done) goal_done = true;
+        }
+      } else if (m.schema == "temporal_delay") {
+        // Patient waiting: no motion until the interval has passed, then the SI goes.
+        if (temporalDelayHolds((now - in->created).toSec(), in->get("duration", 5.0))) {
+          delayed = true;
+        } else {
+          expired.push_back(id);
+        }
+      } else if (in->binding) {
+        // Bound to find-obstacle: a child SI per track, gated by its certainty.
+        BindingParams bp = in->binding->params();
+        bp.gain = in->get("gain", 1.0) * scale_.avoid_gain_scale;
+        bp.sphere = in->get("sphere_of_influence", 0.9144) * scale_.sphere_scale;
+        in->binding->setParams(bp);
+        const auto st = in->binding->update(seen, p, last_vel_world_);
+        for (uint32_t ph : st.phantoms)
+          ROS_INFO("motor_schema_manager: '%s/%u': its percept was a phantom; both SIs deinstantiated, no output ever (Fig. 51)",
+                   id.c_str(), ph);
+        for (const auto& ch : st.children) {
+          const std::string cid = id + "/" + std::to_string(ch.percept);
+          if (ch.active) {
+            outs.push_back(ch.out);
+            avoid_push += ch.out.v;
+          }
+          addVector(&vec, cid, m.schema, ch.out, ch.active, toRobot, ch.certainty);
+          drawn.push_back({cid, ch.out.infinite ? Vec2(ch.out.v * v_max_norm_) : ch.out.v});
+        }
+        continue;
       } else if (m.schema == "avoid_static_obstacle") {
-        const double R = in->get("radius", scan_min), S = in->get("sphere_of_influence", 0.762);
-        o = avoidSonar(returns, R, S, in->get("gain", 1.0), in->get("strongest", 0) > 0.5 ? SonarCombine::kMax : SonarCombine::kSum);
+        const double R = in->get("radius", scan_min), S = in->get("sphere_of_influence", 0.762) * scale_.sphere_scale;
+        o = avoidSonar(returns, R, S, in->get("gain", 1.0) * scale_.avoid_gain_scale,
+                       in->get("strongest", 0) > 0.5 ? SonarCombine::kMax : SonarCombine::kSum);
         avoid_push += o.v;
       } else if (m.schema == "stay_on_path") {
         paths.push_back(in.get());
         continue;  // after the avoid SIs: its yield needs their push
       } else if (m.schema == "noise") {
         o = in->noise->step();
+        o.v *= scale_.noise_gain_scale;
       } else if (m.schema == "follow_the_leader") {
         // The nearest reading within +-spread transducers of ahead.
         const int spread = static_cast<int>(in->get("spread", 2));
@@ -213,7 +351,8 @@ class MotorSchemaManager {
             }
           }
         }
-        o = followTheLeader(best, dir, in->get("gain", 1.0), in->get("well", 0.9144), in->get("abandon", 2.4384), scan_min);
+        o = followTheLeader(best, dir, in->get("gain", 1.0) * scale_.follow_gain_scale, in->get("well", 0.9144),
+                            in->get("abandon", 2.4384), scan_min);
         active = !o.lost;
       }
       outs.push_back(o);
@@ -228,17 +367,23 @@ class MotorSchemaManager {
       if (st.yielded) ROS_INFO("motor_schema_manager: '%s' yields: the path is blocked (Fig. 49)", m.id.c_str());
       if (st.restored) ROS_INFO("motor_schema_manager: '%s' restores its field: the obstacle is passed", m.id.c_str());
       if (st.blocked) blocked = true;
-      const Output o = stayOnPath(p, a, b, in->get("width", 1.8288), in->get("gain", 1.0) * st.scale,
-                                  in->get("off_path_gain", 2.0) * st.scale);
+      const double k = st.scale * scale_.path_gain_scale;
+      const Output o = stayOnPath(p, a, b, in->get("width", 1.8288), in->get("gain", 1.0) * k, in->get("off_path_gain", 2.0) * k);
       outs.push_back(o);
       addVector(&vec, m.id, m.schema, o, true, toRobot);
       drawn.push_back({m.id, o.v});
     }
+    for (const auto& id : expired) {
+      ROS_INFO("motor_schema_manager: '%s': the delay is over; deinstantiated", id.c_str());
+      sis_.erase(id);
+    }
     Sum sum = combine(outs, v_max_norm_);
-    if (goal_done || blocked) sum = Sum();  // the stop-when, or a hall that will not yield
+    if (goal_done || blocked || delayed) sum = Sum();  // the stop-when, a hall that will not yield, a delay
     const MotionCommand mc = toCommand(sum, v_unit_, v_max_);
     const Vec2 vel_world = mc.stop ? Vec2::Zero() : Vec2(mc.speed * std::cos(mc.heading), mc.speed * std::sin(mc.heading));
     const Vec2 vel = toRobot(vel_world);
+    last_vel_world_ = vel_world;
+    last_speed_norm_ = (mc.stop || v_unit_ <= 0) ? 0.0 : mc.speed / v_unit_;
     cmd.velocity.x = vel.x();
     cmd.velocity.y = vel.y();
     motor_pub_.publish(cmd);
@@ -255,6 +400,9 @@ class MotorSchemaManager {
     } else if (blocked) {
       status.status = aura_msgs::SchemaStatus::BLOCKED;
       status.reason = "a stay-on-path that may not yield is blocked: a new route is needed";
+    } else if (delayed) {
+      status.status = aura_msgs::SchemaStatus::RUNNING;
+      status.reason = "temporal delay: waiting patiently";
     } else if (stalled) {
       status.status = aura_msgs::SchemaStatus::STALLED;
       status.reason = "speed below the floor: a potential-field minimum";
@@ -273,14 +421,14 @@ class MotorSchemaManager {
 
   template <class F>
   void addVector(aura_msgs::SchemaVectors* vec, const std::string& id, const std::string& schema, const Output& o, bool active,
-                 const F& toRobot) {
+                 const F& toRobot, double certainty = 1.0) {
     aura_msgs::SchemaVector v;
     v.id = id;
     v.schema = schema;
     const Vec2 r = toRobot((o.infinite ? Vec2(o.v * v_max_norm_) : o.v) * v_unit_);
     v.vector.x = r.x();
     v.vector.y = r.y();
-    v.certainty = 1.0;
+    v.certainty = certainty;
     v.active = active;
     vec->vectors.push_back(v);
   }
@@ -336,7 +484,13 @@ class MotorSchemaManager {
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener tf_listener_;
   ros::Publisher motor_pub_, vectors_pub_, status_pub_, marker_pub_;
-  ros::Subscriber cmd_sub_, scan_sub_;
+  ros::Subscriber cmd_sub_, scan_sub_, percept_sub_;
+  dynamic_reconfigure::Server<aura_schema_manager::MotorSchemaManagerConfig> reconfigure_;
+  aura_schema_manager::MotorSchemaManagerConfig scale_ = aura_schema_manager::MotorSchemaManagerConfig::__getDefault__();
+  aura_msgs::PerceivedObstacles::ConstPtr percepts_msg_;
+  Vec2 last_vel_world_ = Vec2::Zero();
+  double last_speed_norm_ = 0;
+  ros::Time last_cycle_;
   std::map<std::string, std::unique_ptr<Instance>> sis_;
   aura_msgs::SonarScan::ConstPtr scan_;
   StallMonitor stall_;

@@ -1,0 +1,2 @@
+Header header
+Door[] doors                          # every door found so far, oldest first
