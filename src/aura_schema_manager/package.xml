@@ -15,5 +15,7 @@
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <test_depend>rostest</test_depend>
+  <test_depend>aura_perception</test_depend>
+  <test_depend>aura_drv_sim</test_depend>
   <depend>yaml-cpp</depend>
 </package>

@@ -61,6 +61,8 @@ struct Instance {
   std::unique_ptr<ObstacleBinding> binding;  // bound to find-obstacle's tracks
   ros::Time created;
   double waited = 0;  // s held up (impatient waiting)
+  double leader_bearing = NAN;  // rad, map frame: where follow-the-leader last saw its leader
+  double missing = 0;           // s follow-the-leader has not seen its leader
   double get(const std::string& k, double def) const {
     const auto it = p.find(k);
     return it == p.end() ? def : it->second;
@@ -311,7 +313,7 @@ class MotorSchemaManager {
         in->binding->setParams(bp);
         const auto st = in->binding->update(seen, p, last_vel_world_);
         for (uint32_t ph : st.phantoms)
-          ROS_INFO("motor_schema_manager: '%s/%u': its percept was a phantom; both SIs deinstantiated, no output ever (Fig. 51)",
+          ROS_DEBUG("motor_schema_manager: '%s/%u': its percept was a phantom; both SIs deinstantiated, no output ever (Fig. 51)",
                    id.c_str(), ph);
         for (const auto& ch : st.children) {
           const std::string cid = id + "/" + std::to_string(ch.percept);
@@ -335,14 +337,26 @@ class MotorSchemaManager {
         o = in->noise->step();
         o.v *= scale_.noise_gain_scale;
       } else if (m.schema == "follow_the_leader") {
-        // The nearest reading within +-spread transducers of ahead.
+        // The nearest reading within +-spread transducers of where the leader was last seen (at
+        // first: ahead). Not of the body's heading: a synchro-drive turns its ring with its wheels,
+        // so backing out of the well would turn the spread away from the leader.
         const int spread = static_cast<int>(in->get("spread", 2));
         double best = 1e300;
         Vec2 dir(1, 0);
         if (scan_) {
-          const int n = static_cast<int>(scan_->ranges.size());
+          const int n = static_cast<int>(std::min(scan_->ranges.size(), scan_->angles.size()));
+          const double want = std::isfinite(in->leader_bearing) ? in->leader_bearing - yaw : 0.0;
+          int centre = 0;
+          double centre_d = 1e300;
+          for (int i = 0; i < n; ++i) {
+            const double d = std::fabs(std::remainder(scan_->angles[static_cast<size_t>(i)] - want, 2 * M_PI));
+            if (d < centre_d) {
+              centre_d = d;
+              centre = i;
+            }
+          }
           for (int k = -spread; k <= spread && n > 0; ++k) {
-            const int i = ((k % n) + n) % n;
+            const int i = (((centre + k) % n) + n) % n;
             const double r = scan_->ranges[static_cast<size_t>(i)];
             if (std::isfinite(r) && r < scan_max && r < best) {
               best = r;
@@ -353,7 +367,12 @@ class MotorSchemaManager {
         }
         o = followTheLeader(best, dir, in->get("gain", 1.0) * scale_.follow_gain_scale, in->get("well", 0.9144),
                             in->get("abandon", 2.4384), scan_min);
-        active = !o.lost;
+        // A leader unseen for a scan or two (the ring turning with the wheels, a glancing echo) is
+        // waited for, standing, for lost_time before it is given up (not in the text).
+        in->missing = o.lost ? in->missing + dt : 0.0;
+        if (o.lost && in->missing < in->get("lost_time", 1.0)) o = Output();
+        active = !(o.lost && in->missing >= in->get("lost_time", 1.0));
+        if (!o.lost) in->leader_bearing = std::atan2(dir.y(), dir.x());
       }
       outs.push_back(o);
       addVector(&vec, id, m.schema, o, active, toRobot);
