@@ -1,6 +1,6 @@
 <!-- The AuRA nodes (everything but the simulator), for any robot (interfaces.md section 4).
      Today: the cartographer (long-term memory), the navigator, the mission planner, the motor
-     schema manager and the panic monitor. The pilot and the other perception nodes join as
+     schema manager, the sonar processor and the panic monitor. The pilot and vision join as
      their issues land. -->
 <launch>
   <arg name="map" default="$(dirname)/../maps/umass_grc_outdoor.yaml"/>
@@ -33,6 +33,9 @@
     <node pkg="aura_schema_manager" type="motor_schema_manager" name="motor_schema_manager" output="screen" respawn="true">
       <rosparam file="$(find aura_schema_manager)/config/motor_schema_manager.yaml" command="load"/>
       <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>
+    </node>
+    <node pkg="aura_perception" type="sonar_processor" name="sonar_processor" output="screen" respawn="true">
+      <rosparam file="$(find aura_perception)/config/sonar_processor.yaml" command="load"/>
     </node>
     <node pkg="aura_perception" type="panic_monitor" name="panic_monitor" output="screen" respawn="true">
       <rosparam file="$(find aura_perception)/config/panic_monitor.yaml" command="load"/>

@@ -65,6 +65,8 @@ def main():
         display('rviz/MarkerArray', 'Route (navigator)', **{'Marker Topic': 'aura/route_markers', 'Queue Size': 10}),
         display('rviz/MarkerArray', 'Schema vectors (motor schema manager)', **{'Marker Topic': 'aura/schema_markers',
                                                                                 'Queue Size': 10}),
+        display('rviz/MarkerArray', 'Perceived obstacles and doors (sonar processor)',
+                **{'Marker Topic': 'aura/perception_markers', 'Queue Size': 10}),
         display('rviz/Path', 'True path', Topic='drv_sim/true_path', Color='0; 200; 0', Alpha=1,
                 **{'Line Style': 'Billboards', 'Line Width': 0.05, 'Buffer Length': 1}),
         display('rviz/Path', 'Odometry path', Topic='drv_sim/odom_path', Color='230; 40; 40', Alpha=1,

@@ -3,7 +3,8 @@ control_rate: 10.0     # Hz of schema evaluation (the 1987 VAX took 2-3 s per so
 v_unit: 0.09144        # m/s per normal velocity unit: 0.3 ft/s (L3589; digest §8.6)
 v_max: 0.12192         # m/s: 0.4 ft/s, the HARV's top speed in the obstacle runs (L3589)
 v_max_norm: 2.0        # normal units: the Ch. V cap (L2360; digest §8.23)
-stall_speed: 0.00457   # m/s: 0.05 normal units, a potential-field minimum below it (digest §8.17)
+stall_speed: 0.00914   # m/s: 0.1 normal units, a potential-field minimum below it (digest §8.17: below
+                       # the 0.14 of a normal run; above the jitter sonar noise gives a balanced sum)
 stall_time: 2.5        # s below it before a stall is reported: one HARV sonar cycle (L3589)
 scan_max_age: 1.0      # s: older sonar scans are not used (digest §8.8)
 robot_frame: base_footprint

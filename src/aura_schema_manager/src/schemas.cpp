@@ -242,6 +242,23 @@ bool StallMonitor::update(double speed_norm) {
   return count_ >= cycles_;
 }
 
+bool StallMonitor::update(const Vec2& sum) {
+  const size_t n = static_cast<size_t>(std::max(1, cycles_));
+  if (window_.size() < n) {
+    window_.push_back(sum);
+  } else {
+    window_[next_] = sum;
+    next_ = (next_ + 1) % n;
+  }
+  Vec2 mean = Vec2::Zero();
+  for (const Vec2& v : window_) mean += v;
+  mean /= static_cast<double>(window_.size());
+  // count_ reaches cycles_ exactly when a full window's mean is below the floor.
+  if (window_.size() == n && mean.norm() < floor_) count_ = std::max(count_ + 1, cycles_);
+  else count_ = 0;
+  return count_ >= cycles_;
+}
+
 PathYield::Step PathYield::update(bool stalled, const Vec2& push, const Vec2& path_dir) {
   Step st;
   if (!yielded_) {

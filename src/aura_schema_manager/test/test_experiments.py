@@ -16,6 +16,10 @@ drv_sim/collisions. The launch file picks the world and the experiment (~experim
   herding       AS-7 / Fig. 81: avoid only; it rests until a person walks up behind it, is
                 pushed ahead, and rests again
   explore       AS-8 / Fig. 82: noise + avoid wander a room with posts without touching them
+  stall         Fig. 50 / AS-3: move-to-goal + avoid stall head-on in front of a box (STALLED is
+                reported); noise added breaks the symmetry and the goal is reached
+  sidewalk      Fig. 49 / AS-4: a hall's stay-on-path (no yield) stops at a crate across it and
+                reports BLOCKED; a sidewalk's (yield) lowers its field, goes round, comes back
   perceived     Fig. 51: avoid bound to find-obstacle (sonar_processor tracks, 70% threshold)
                 takes the robot past the cone yard's obstacles to the goal
 """
@@ -25,6 +29,7 @@ import unittest
 
 import rospy
 import rostest
+import tf2_ros
 from aura_msgs.msg import Collision, Doors, SchemaCommand, SchemaInstantiation, SchemaParameter, SchemaStatus, SchemaVectors
 from nav_msgs.msg import Odometry
 from visualization_msgs.msg import MarkerArray
@@ -67,6 +72,10 @@ class Experiment(unittest.TestCase):
             (rospy.Time.now().to_sec(), [(k.pose.position.x, k.pose.position.y) for k in m.markers])))
         rospy.Subscriber('aura/doors', Doors, lambda m: self.doors.append(m))
         self.pub = rospy.Publisher('aura/schema_command', SchemaCommand, queue_size=1, latch=True)
+        # What the schema manager believes (odometry through tf), sampled as the run goes.
+        self.tf = tf2_ros.Buffer()
+        self.tf_listener = tf2_ros.TransformListener(self.tf)
+        self.believed = []
         while not self.truth and not rospy.is_shutdown():
             rospy.sleep(0.1)
         # The schema manager must be listening before the SIs go (polling, in simulated time).
@@ -80,6 +89,11 @@ class Experiment(unittest.TestCase):
         """Simulated seconds, or until done() holds; True when done() held."""
         t_end = rospy.Time.now().to_sec() + seconds
         while not rospy.is_shutdown() and rospy.Time.now().to_sec() < t_end:
+            try:
+                tr = self.tf.lookup_transform('map', 'base_footprint', rospy.Time(0))
+                self.believed.append((tr.header.stamp.to_sec(), tr.transform.translation.x / FT, tr.transform.translation.y / FT))
+            except (tf2_ros.LookupException, tf2_ros.ExtrapolationException, tf2_ros.ConnectivityException):
+                pass
             if done is not None and done():
                 return True
             rospy.sleep(0.5)
@@ -232,6 +246,56 @@ class Experiment(unittest.TestCase):
         cells = {(int(p[1] // 2), int(p[2] // 2)) for p in self.since(t0)}
         rospy.loginfo('explore: %d of 150 2 x 2 ft cells visited, %.1f ft travelled', len(cells), self.path_length(self.since(t0)))
         self.assertGreaterEqual(len(cells), 12, 'did not wander')
+        self.assert_no_contact()
+
+    def run_stall(self):
+        goal = (60 * FT, 40 * FT)
+        base = [si('to_goal', 'move_to_goal', goal=goal, gain=1.0, arrive=0.5 * FT),
+                si('avoid', 'avoid_static_obstacle', sphere_of_influence=3.0 * FT, gain=1.0)]
+        self.command(*base)
+        stalled = self.run_until(300, lambda: any(s.status == SchemaStatus.STALLED for s in self.status))
+        x, y = self.pose()
+        rospy.loginfo('stall: STALLED reported at %.1f, %.1f ft', x, y)
+        self.assertTrue(stalled, 'no stall reported: at %.1f, %.1f ft' % (x, y))
+        self.assertLess(x, 30.0 - 1.5)
+        bx, by = self.believed[-1][1:]
+        rospy.loginfo('stall: odometry says %.1f, %.1f ft', bx, by)
+        self.assertLess(abs(by - 40.0), 1.0, 'it slid off before stalling: not head-on')
+        # Fig. 50: noise breaks the stall.
+        self.pub.publish(SchemaCommand(action=SchemaCommand.ADD, instantiations=[si('noise', 'noise', gain=0.5, persistence=25, seed=3)]))
+        t1 = rospy.Time.now().to_sec()
+        reached = self.run_until(900, lambda: any(s.status == SchemaStatus.GOAL_REACHED and s.header.stamp.to_sec() > t1
+                                                  for s in self.status))
+        rospy.loginfo('stall: with noise, goal reached after %.0f s', rospy.Time.now().to_sec() - t1)
+        self.assertTrue(reached, 'noise did not break the stall: at %.1f, %.1f ft' % self.pose())
+        self.assert_no_contact()
+
+    def run_sidewalk(self):
+        def sis(yields):
+            m = si('path', 'stay_on_path', width=6.0 * FT, gain=1.0, off_path_gain=2.0, **({'yield': 1.0} if yields else {}))
+            m.path_start.x, m.path_start.y = 10 * FT, 40 * FT
+            m.path_end.x, m.path_end.y = 90 * FT, 40 * FT
+            return [si('ahead', 'move_ahead', heading_deg=0.0, gain=1.0), m,
+                    si('avoid', 'avoid_static_obstacle', sphere_of_influence=3.0 * FT, gain=1.0)]
+        # A hall: the stay-on-path may not yield; it stops and says so.
+        self.command(*sis(False))
+        blocked = self.run_until(300, lambda: any(s.status == SchemaStatus.BLOCKED for s in self.status))
+        x, y = self.pose()
+        rospy.loginfo('sidewalk: hall stay-on-path BLOCKED at %.1f, %.1f ft', x, y)
+        self.assertTrue(blocked, 'no blockage reported: at %.1f, %.1f ft' % (x, y))
+        self.assertLess(x, 30.0 - 1.5)
+        # A sidewalk: it yields, goes round the crate, and comes back onto the path.
+        self.command(*sis(True))
+        t1 = rospy.Time.now().to_sec()
+        self.assertTrue(self.run_until(900, lambda: self.believed and self.believed[-1][1] >= 60.0),
+                        'did not get round: at %.1f, %.1f ft' % self.pose())
+        # The path is followed as odometry sees it (the true track drifts by Table 3's errors).
+        pts = [p for p in self.believed if p[0] >= t1]
+        off = max(abs(p[2] - 40.0) for p in pts)
+        back = [abs(p[2] - 40.0) for p in pts if p[1] >= 55.0] or [float('inf')]
+        rospy.loginfo('sidewalk: widest detour %.1f ft off the centreline; %.2f ft off it from x = 55 ft (odometry)', off, max(back))
+        self.assertGreater(off, 3.0, 'never left the path (it should have gone round the crate)')
+        self.assertLess(max(back), 3.0, 'not back on the sidewalk after the crate')
         self.assert_no_contact()
 
     def run_perceived(self):

@@ -356,3 +356,20 @@ TEST(TemporalDelay, HoldsForItsInterval) {
   EXPECT_TRUE(temporalDelayHolds(4.99, 5.0));
   EXPECT_FALSE(temporalDelayHolds(5.0, 5.0));
 }
+
+// The windowed stall test: a sum jittering round zero is a stall, a slow steady one is not.
+TEST(StallMonitor, MeanOfTheWindow) {
+  StallMonitor m(0.1, 25);
+  bool stalled = false;
+  for (int i = 0; i < 25; ++i) stalled = m.update(Vec2(i % 2 ? 0.3 : -0.3, (i % 3 - 1) * 0.2));
+  EXPECT_TRUE(stalled) << "jitter of +-0.3 about nothing";
+  EXPECT_TRUE(m.stalled());
+  stalled = m.update(Vec2(5.0, 0));  // a real move pulls the mean up
+  EXPECT_FALSE(stalled);
+  StallMonitor slow(0.1, 25);
+  for (int i = 0; i < 50; ++i) stalled = slow.update(Vec2(0.15, 0));
+  EXPECT_FALSE(stalled) << "slow but going somewhere";
+  StallMonitor fresh(0.1, 25);
+  for (int i = 0; i < 24; ++i) EXPECT_FALSE(fresh.update(Vec2::Zero())) << "not before a full window";
+  EXPECT_TRUE(fresh.update(Vec2::Zero()));
+}

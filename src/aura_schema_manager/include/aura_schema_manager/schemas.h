@@ -180,13 +180,24 @@ class StallMonitor {
  public:
   StallMonitor(double v_floor = 0.05, int cycles = 5) : floor_(v_floor), cycles_(cycles) {}
   bool update(double speed_norm);  // true while stalled
-  void reset() { count_ = 0; }
+  // The same test on the mean of the last `cycles` summed vectors (beyond the text): with real
+  // sonar the sum at a minimum jitters by a few tenths of a unit (0.1 ft quantization, noise,
+  // a synchro-drive that turns to each new heading) while the robot goes nowhere; its mean over
+  // the window is what says "not going anywhere".
+  bool update(const Vec2& sum);
+  void reset() {
+    count_ = 0;
+    window_.clear();
+  }
   int count() const { return count_; }
+  bool stalled() const { return count_ >= cycles_; }
 
  private:
   double floor_;
   int cycles_;
   int count_ = 0;
+  std::vector<Vec2> window_;
+  size_t next_ = 0;
 };
 
 // The blocked-sidewalk protocol of Fig. 49 (L2225-2229; §3.5, §8.11) for one stay-on-path SI.

@@ -382,7 +382,7 @@ class MotorSchemaManager {
     for (Instance* in : paths) {
       const auto& m = in->msg;
       const Vec2 a(m.path_start.x, m.path_start.y), b(m.path_end.x, m.path_end.y);
-      const auto st = in->yield->update(stall_.count() >= stallCycles(), avoid_push, b - a);
+      const auto st = in->yield->update(stall_.stalled(), avoid_push, b - a);
       if (st.yielded) ROS_INFO("motor_schema_manager: '%s' yields: the path is blocked (Fig. 49)", m.id.c_str());
       if (st.restored) ROS_INFO("motor_schema_manager: '%s' restores its field: the obstacle is passed", m.id.c_str());
       if (st.blocked) blocked = true;
@@ -410,7 +410,7 @@ class MotorSchemaManager {
     vec.sum.x = sum_robot.x();
     vec.sum.y = sum_robot.y();
     if (vectors_pub_.getNumSubscribers() > 0) vectors_pub_.publish(vec);
-    const bool stalled = stall_.update(sum.v.norm());
+    const bool stalled = stall_.update(sum.v);
     status.speed = mc.stop ? 0.0 : mc.speed;
     for (const auto& v : vec.vectors) (v.active ? status.active_ids : status.waiting_ids).push_back(v.id);
     if (goal_done) {
@@ -435,8 +435,6 @@ class MotorSchemaManager {
       last_markers_ = now;
     }
   }
-
-  int stallCycles() const { return std::max(1, static_cast<int>(std::lround(stall_time_ * rate_))); }
 
   template <class F>
   void addVector(aura_msgs::SchemaVectors* vec, const std::string& id, const std::string& schema, const Output& o, bool active,
@@ -523,7 +521,7 @@ class MotorSchemaManager {
   double v_unit_ = 0.09144;   // m/s per normal unit: 0.3 ft/s (L3589, digest §8.6)
   double v_max_ = 0.12192;    // m/s: 0.4 ft/s (L3589)
   double v_max_norm_ = 2.0;   // normal units (L2360)
-  double stall_speed_ = 0.0046;  // m/s: 0.05 normal units (digest §8.17)
+  double stall_speed_ = 0.00914;  // m/s: 0.1 normal units (digest §8.17)
   double stall_time_ = 2.5;      // s: one HARV sonar cycle (L3589, digest §3.3)
   double scan_max_age_ = 1.0;    // s
   std::string robot_frame_ = "base_footprint", map_frame_ = "map";
