@@ -16,6 +16,9 @@
        motor commands as they come (the run then depends on their timing). -->
   <arg name="lockstep_motor_period" default="0"/>
   <arg name="trajectory_log" default=""/>      <!-- CSV of every true pose and sonar reading -->
+  <!-- With lockstep: names of lockstep clients (aura_drv_sim.lockstep) that hold the simulation
+       at t = 0 until they join, comma-separated. -->
+  <arg name="lockstep_clients" default=""/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -32,6 +35,7 @@
       <param name="odometry_error" value="$(arg odometry_error)"/>
       <param name="max_sim_time" value="$(arg max_sim_time)"/>
       <param name="trajectory_log" value="$(arg trajectory_log)"/>
+      <param name="lockstep_clients" value="$(arg lockstep_clients)"/>
       <param name="odom_rate" value="$(arg control_rate)"/>
       <param name="tf_prefix" value="$(eval (arg('ns') + '/') if arg('ns') else '')"/>
     </node>

@@ -25,11 +25,13 @@ drv_sim/collisions. The launch file picks the world and the experiment (~experim
 """
 import bisect
 import math
+import time
 import unittest
 
 import rospy
 import rostest
 import tf2_ros
+from aura_drv_sim.lockstep import LockstepClient
 from aura_msgs.msg import Collision, Doors, SchemaCommand, SchemaInstantiation, SchemaParameter, SchemaStatus, SchemaVectors
 from nav_msgs.msg import Odometry
 from visualization_msgs.msg import MarkerArray
@@ -76,11 +78,11 @@ class Experiment(unittest.TestCase):
         self.tf = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf)
         self.believed = []
-        while not self.truth and not rospy.is_shutdown():
-            rospy.sleep(0.1)
-        # The schema manager must be listening before the SIs go (polling, in simulated time).
-        while self.pub.get_num_connections() == 0 and not rospy.is_shutdown():
-            rospy.sleep(0.1)
+        # The simulator runs in lockstep and waits at t = 0 for this checker (lockstep_clients):
+        # everything below happens at the same simulated instants however loaded the machine is.
+        self.lock = LockstepClient('experiment_checker')
+        while (not self.truth or self.pub.get_num_connections() == 0) and not rospy.is_shutdown():
+            time.sleep(0.01)
 
     def command(self, *sis):
         self.pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL, instantiations=list(sis)))
@@ -96,7 +98,7 @@ class Experiment(unittest.TestCase):
                 pass
             if done is not None and done():
                 return True
-            rospy.sleep(0.5)
+            self.lock.sleep(0.5)
         return done is not None and done()
 
     def pose(self):
@@ -312,7 +314,11 @@ class Experiment(unittest.TestCase):
                  math.hypot(v.vector.x, v.vector.y) > 0}
         rospy.loginfo('perceived: %d obstacle SIs instantiated, %d hibernated first, %d acted', len(children), len(waited), len(acted))
         self.assertTrue(acted, 'no perceived obstacle ever pushed')
-        self.assertTrue(waited >= acted, 'an obstacle SI acted before its percept passed the threshold')
+        self.assertTrue(waited, 'no obstacle SI ever hibernated')
+        # The gate itself, on every vector seen: active exactly when the certainty is past 70%.
+        wrong = [(v.id, v.certainty, v.active) for m in self.vectors for v in m.vectors
+                 if v.id.startswith('avoid/') and v.active != (v.certainty > 0.7)]
+        self.assertEqual(wrong, [], 'an obstacle SI acted below its threshold or hibernated above it')
         cone = (20 * FT, 15.6 * FT)
         closest = min(math.hypot(x - cone[0], y - cone[1]) for _, x, y in self.truth)
         self.assertGreater(closest, (1.5 + 0.6) * FT)
@@ -320,7 +326,10 @@ class Experiment(unittest.TestCase):
 
     def test_experiment(self):
         name = rospy.get_param('~experiment')
-        getattr(self, 'run_' + name)()
+        try:
+            getattr(self, 'run_' + name)()
+        finally:
+            self.lock.leave()
 
 
 if __name__ == '__main__':

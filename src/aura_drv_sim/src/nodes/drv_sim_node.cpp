@@ -146,6 +146,18 @@ class DrvSim {
     }
     // Scripts and checkers join the lockstep by publishing holds (aura_drv_sim.lockstep).
     if (lockstep_) hold_sub_ = nh.subscribe("drv_sim/lockstep_hold", 100, &DrvSim::onHold, this, ros::TransportHints().tcpNoDelay());
+    // Clients named here hold the simulation at t = 0 until they speak (a rostest checker that
+    // starts after the simulator would otherwise find it already far along): comma-separated.
+    std::string clients;
+    pnh.param<std::string>("lockstep_clients", clients, "");
+    if (lockstep_) {
+      std::stringstream ss(clients);
+      for (std::string c; std::getline(ss, c, ',');) {
+        c.erase(0, c.find_first_not_of(" \t"));
+        c.erase(c.find_last_not_of(" \t") + 1);
+        if (!c.empty()) holds_[c] = ros::Time(0);
+      }
+    }
     pnh.param<std::string>("tf_prefix", prefix_, "");
     odom_path_.header.frame_id = prefix_ + "odom";
     geometry_msgs::TransformStamped map_odom;

@@ -85,6 +85,7 @@ class MotorSchemaManager {
     pnh.param("scan_max_age", scan_max_age_, scan_max_age_);
     pnh.param("robot_frame", robot_frame_, robot_frame_);
     pnh.param("map_frame", map_frame_, map_frame_);
+    pnh.param("lockstep", lockstep_, lockstep_);
     motor_pub_ = nh.advertise<aura_msgs::MotorCommand>("motor_command", 10);
     vectors_pub_ = nh.advertise<aura_msgs::SchemaVectors>("aura/schema_vectors", 10);
     status_pub_ = nh.advertise<aura_msgs::SchemaStatus>("aura/schema_status", 10, true);
@@ -98,7 +99,38 @@ class MotorSchemaManager {
 
   // The control loop on one thread (callbacks, then a cycle, then sleep to the next period):
   // fewer thread hand-offs than a ros::Timer, whose wake-ups dominate the cost on a VM.
+  // In lockstep (with drv_sim's lockstep and the vehicle interface's lockstep_motor_period set to
+  // this node's period) a cycle runs at every multiple of the period in simulated time and
+  // always answers, idle or not: the simulator waits for it, so a run is the same however
+  // loaded the machine is.
   void run() {
+    if (lockstep_) {
+      const double period = 1.0 / rate_;
+      double next = 0.0;
+      ros::WallTime stand = ros::WallTime(0);
+      while (ros::ok()) {
+        ros::spinOnce();
+        const double now = ros::Time::now().toSec();
+        if (ros::Time::now().isZero()) {
+          // Simulated time 0: the vehicle interface waits for a first answer; stand still.
+          if (ros::WallTime::now() > stand) {
+            aura_msgs::MotorCommand cmd;
+            cmd.header.frame_id = robot_frame_;
+            motor_pub_.publish(cmd);
+            stand = ros::WallTime::now() + ros::WallDuration(0.2);
+          }
+          ros::WallDuration(0.001).sleep();
+          continue;
+        }
+        if (now + 1e-9 >= next) {
+          cycle(ros::TimerEvent());
+          next = (std::floor(now / period + 1e-6) + 1.0) * period;
+        } else {
+          ros::WallDuration(0.0002).sleep();
+        }
+      }
+      return;
+    }
     ros::Rate period(rate_);
     while (ros::ok()) {
       ros::spinOnce();
@@ -242,7 +274,7 @@ class MotorSchemaManager {
       // teleoperator, a test) are not overridden; the vehicle interface's deadman holds it.
       status.status = aura_msgs::SchemaStatus::IDLE;
       status.reason = "no schema instantiated";
-      if (!idle_) motor_pub_.publish(cmd);
+      if (!idle_ || lockstep_) motor_pub_.publish(cmd);
       idle_ = true;
       publishStatus(status);
       return;
@@ -525,6 +557,7 @@ class MotorSchemaManager {
   double stall_time_ = 2.5;      // s: one HARV sonar cycle (L3589, digest §3.3)
   double scan_max_age_ = 1.0;    // s
   std::string robot_frame_ = "base_footprint", map_frame_ = "map";
+  bool lockstep_ = false;
 };
 
 }  // namespace
