@@ -54,6 +54,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_schemas PRIVATE ${AURA_WARNINGS})
   find_package(rostest REQUIRED)
   add_rostest(test/schema_drive.test DEPENDENCIES motor_schema_manager)
+  add_rostest(test/reconfigure.test DEPENDENCIES motor_schema_manager)
   # The Ch. VIII §2 experiments, one world each.
   foreach(e hall hall_door door_entry leader impatient herding explore stall sidewalk perceived)
     add_rostest(test/exp_${e}.test DEPENDENCIES motor_schema_manager)
