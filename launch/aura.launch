@@ -1,7 +1,7 @@
 <!-- The AuRA nodes (everything but the simulator), for any robot (interfaces.md section 4).
-     Today: the cartographer (long-term memory), the navigator, the mission planner, the motor
-     schema manager, the sonar processor and the panic monitor. The pilot and vision join as
-     their issues land. -->
+     Today: the cartographer (long-term memory), the navigator, the mission planner, the pilot,
+     the motor schema manager, the sonar processor and the panic monitor. Vision joins as its
+     issue lands. -->
 <launch>
   <arg name="map" default="$(dirname)/../maps/umass_grc_outdoor.yaml"/>
   <arg name="ns" default=""/>
@@ -11,6 +11,9 @@
   <arg name="edit" default="false"/>        <!-- drag obstacles, landmarks and places in rviz: edits the map file -->
   <arg name="search" default="a1"/>         <!-- a1 | a3: the navigator's A* variant (L1565) -->
   <arg name="tf_prefix" default="$(eval (arg('ns') + '/') if arg('ns') else '')"/>
+  <arg name="lockstep" default="false"/>    <!-- with sim.launch lockstep:=true lockstep_motor_period:=0.1 -->
+  <arg name="pilot" default="true"/>        <!-- false: no pilot (a test drives the legs itself) -->
+  <arg name="pilot_rules" default="$(find aura_pilot)/config/pilot_rules.yaml"/>
 
   <group ns="$(eval arg('ns') if arg('ns') else '/')">
     <node pkg="aura_cartographer" type="cartographer" name="cartographer" output="screen" required="true">
@@ -33,6 +36,10 @@
     <node pkg="aura_schema_manager" type="motor_schema_manager" name="motor_schema_manager" output="screen" respawn="true">
       <rosparam file="$(find aura_schema_manager)/config/motor_schema_manager.yaml" command="load"/>
       <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
+    </node>
+    <node if="$(arg pilot)" pkg="aura_pilot" type="pilot.py" name="pilot" output="screen" respawn="true">
+      <param name="rules" value="$(arg pilot_rules)"/>
     </node>
     <node pkg="aura_perception" type="sonar_processor" name="sonar_processor" output="screen" respawn="true">
       <rosparam file="$(find aura_perception)/config/sonar_processor.yaml" command="load"/>

@@ -1,7 +1,17 @@
 cmake_minimum_required(VERSION 3.10)
 project(aura_pilot)
 
-# No code yet: this package is the home of the AuRA block named in package.xml, built by a
-# later issue. It builds and installs nothing but its manifest until then.
-find_package(catkin REQUIRED COMPONENTS aura_msgs)
-catkin_package(CATKIN_DEPENDS aura_msgs)
+# The pilot (Ch. IV §6): a rule base in config/pilot_rules.yaml, its ROS-free engine
+# (python/aura_pilot/rules.py) and the node (scripts/pilot.py).
+find_package(catkin REQUIRED COMPONENTS aura_msgs rospy std_msgs)
+catkin_python_setup()
+catkin_package(CATKIN_DEPENDS aura_msgs rospy std_msgs)
+
+catkin_install_python(PROGRAMS scripts/pilot.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_nosetests(test/test_rules.py)
+  find_package(rostest REQUIRED)
+  add_rostest(test/pilot_mission.test)
+endif()

@@ -1,0 +1,49 @@
+# The pilot's rule base (Ch. IV §6.2, L2053; the leg-3 example of L1066-1145; digest ch5
+# §1.2-1.4). Every rule whose `if` holds fires, in order; a later SI replaces an earlier one of
+# the same id; `remove` drops ids. Facts: terrain, kind, leg_width, leg_length, leg_heading,
+# crosses_transition_zone, first_leg, last_leg, obstacles_seen, leg_index. SI units (m, rad).
+terrain_kinds:
+  tile: hall          # indoors: walls on both sides (Ch. VIII §2.3)
+  concrete: sidewalk  # the GRC sidewalks
+  gravel: path        # the gravel path of leg 3 (L1098)
+  parking: open
+  grass: open
+rules:
+  - name: "avoid obstacles, always (digest §1.2: avoid-static-obstacle is always generated; sonar, L2842)"
+    if: {}
+    add:
+      - {id: avoid, schema: avoid_static_obstacle, params: {sphere_of_influence: 0.9144, gain: 1.0}}
+  - name: "head for the leg's end by dead reckoning (encoder move-to-goal, Ch. VIII §2.4)"
+    if: {}
+    add:
+      - {id: to_goal, schema: move_to_goal, params: {gain: 1.0, arrive: 0.3048}}
+  - name: "open terrain - a little noise against stalls (Fig. 50)"
+    if: {kind: [open, road]}
+    add:
+      - {id: noise, schema: noise, params: {gain: 0.2, persistence: 25}}
+  - name: "sidewalk or path - stay on it and yield when blocked (Fig. 49, L2225-2229; leg 3 A)"
+    if: {kind: [sidewalk, path], crosses_transition_zone: false, leg_width_above: 0.9144}
+    add:
+      - {id: path, schema: stay_on_path, params: {width: $leg_width, gain: 1.0, off_path_gain: 2.0, yield: 1}}
+      - {id: noise, schema: noise, params: {gain: 0.2, persistence: 25}}
+  - name: "hall - stay in it, never yield, report the blockage (L2200-2210)"
+    if: {kind: [hall], crosses_transition_zone: false, leg_width_above: 0.9144}
+    add:
+      - {id: path, schema: stay_on_path, params: {width: $leg_width, gain: 1.0, off_path_gain: 2.0, yield: 0}}
+  - name: "narrow way or doorway - the door-entry avoid (sphere 2.5 ft, gain 0.7, L3611)"
+    if: {leg_width_below: 1.524}   # 5 ft: a door for the 3 ft DRV (the text's 4.8 ft effective width)
+    add:
+      - {id: avoid, schema: avoid_static_obstacle, params: {sphere_of_influence: 0.762, gain: 0.7}}
+  - name: "transition-zone crossing - straight across, no stay-on-path (A20, Fig. 34)"
+    if: {crosses_transition_zone: true}
+    remove: [path]
+  - name: "obstacles already seen on the leg - bind avoid to the tracked obstacles too (Fig. 51, 70%)"
+    if: {obstacles_seen_above: 0}
+    add:
+      - {id: avoid_tracked, schema: avoid_static_obstacle, perceptual_schema: find_obstacle, certainty_threshold: 0.7,
+         params: {sphere_of_influence: 0.9144, gain: 1.0}}
+  - name: "goal approach - arrive within 0.5 ft, no noise"
+    if: {last_leg: true}
+    add:
+      - {id: to_goal, schema: move_to_goal, params: {gain: 1.0, arrive: 0.1524}}
+    remove: [noise]
