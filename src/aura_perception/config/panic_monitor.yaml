@@ -8,5 +8,6 @@ avoid: true             # panic-avoid ("flight", L2906)
 ttc: 5.0                # s: time to contact that triggers it (digest ch6 A27; the text gives none)
 confirm_scans: 3        # consecutive confirming scans (A27)
 closing_speed: 0.061    # m/s = 0.2 ft/s: the object's own approach speed at least this (A27)
+max_closing_speed: 3.0  # m/s: faster is a range jump as the ring turns, not an approach (not in the text)
 avoid_distance: 0.9144  # m = 3 ft run sideways (not in the text)
 command_timeout: 1.0    # s: a motor command older than this says nothing of the intended direction

@@ -90,12 +90,16 @@ PanicAvoid::Decision PanicAvoid::update(const Scan& s, double speed, double moti
   if (history_.size() >= static_cast<size_t>(std::max(2, p_.rate_window))) {
     for (size_t i = 0; i < n; ++i) {
       // The range rate: a least-squares slope over the window.
-      double st = 0, sr = 0, stt = 0, str = 0;
+      double st = 0, sr = 0, stt = 0, str = 0, jump = 0, last_t = 0, last_r = -1;
       int k = 0;
       for (const Scan& h : history_) {
         const double r = h.ranges[i];
         if (!valid(r)) continue;
         const double t = h.stamp - s.stamp;
+        // The fastest change between two scans of the window: a jump spoils the whole fit.
+        if (last_r >= 0 && t - last_t > 1e-9) jump = std::max(jump, std::fabs(r - last_r) / (t - last_t));
+        last_t = t;
+        last_r = r;
         st += t;
         sr += r;
         stt += t * t;
@@ -112,7 +116,10 @@ PanicAvoid::Decision PanicAvoid::update(const Scan& s, double speed, double moti
       // Closing speed of the object itself: the range rate less the robot's own approach.
       const double own = speed * std::cos(wrap(s.angles[i] - motion_direction));
       const double closing = -rate - std::max(0.0, own);
-      const bool approaching = closing > p_.closing_speed && -rate > 1e-9 && s.ranges[i] / -rate < p_.ttc;
+      // A window holding a change faster than anything walks or rolls here is a range jump (a
+      // beam swinging from a far surface to a near one as the ring turns), not an approach.
+      const bool approaching = closing > p_.closing_speed && jump < p_.max_closing_speed + speed && -rate > 1e-9 &&
+                               s.ranges[i] / -rate < p_.ttc;
       confirmations_[i] = approaching ? confirmations_[i] + 1 : 0;
       if (confirmations_[i] >= p_.confirm_scans && !d.avoid) {
         d.avoid = true;

@@ -125,3 +125,15 @@ TEST(Panic, AvoidOnAConfirmedHeadOnApproach) {
     }
   }
 }
+
+// A range "closing" faster than anything walks or rolls (the beam swinging from a far surface
+// to a near one as the ring turns) is no approach: no flight.
+TEST(Panic, ImplausiblyFastClosingIsNoApproach) {
+  PanicAvoid a;
+  Scan s = ring(7.0);
+  for (int k = 0; k < 20; ++k) {
+    s.stamp = 0.14 * k;
+    s.ranges[0] = std::max(0.5, 7.0 - 4.0 * s.stamp);  // 4 m/s
+    EXPECT_FALSE(a.update(s, 0.0, 0.0).avoid) << "scan " << k;
+  }
+}

@@ -25,6 +25,7 @@ struct PanicParams {
   double ttc = 5.0;               // s: panic-avoid time to contact (A27)
   int confirm_scans = 3;          // consecutive confirming scans (A27)
   double closing_speed = 0.061;   // m/s: 0.2 ft/s beyond the robot's own (A27)
+  double max_closing_speed = 3.0; // m/s: faster is a range jump, not an approach (not in the text: a running person)
   double avoid_distance = 0.9144; // m: how far to run sideways (3 ft; not in the text)
   double turning_rate = 0.05;     // rad/s: turning faster than this, range rates are not trusted
   int rate_window = 8;            // scans the range rate is fitted over: readings come in 0.1 ft steps,

@@ -36,6 +36,7 @@ class PanicMonitor {
     pnh.param("ttc", p_.ttc, p_.ttc);
     pnh.param("confirm_scans", p_.confirm_scans, p_.confirm_scans);
     pnh.param("closing_speed", p_.closing_speed, p_.closing_speed);
+    pnh.param("max_closing_speed", p_.max_closing_speed, p_.max_closing_speed);
     pnh.param("avoid_distance", p_.avoid_distance, p_.avoid_distance);
     pnh.param("avoid", avoid_enabled_, avoid_enabled_);
     pnh.param("command_timeout", command_timeout_, command_timeout_);
