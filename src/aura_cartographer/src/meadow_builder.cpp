@@ -207,8 +207,7 @@ struct Grower {
 struct RVertex {
   Vec2 p;
   int orig = -1;
-  long seq = 0;      // position in the bridged ring: FIRST mode scans from the lowest
-  double th = -1.0;  // interior pseudo-angle in the current region (2 = straight or convex); -1 unknown
+  long seq = 0;  // position in the bridged ring: FIRST mode scans from the lowest
 };
 enum class EdgeKind : uint8_t { kWall, kObstacle, kSplit, kBridge };
 const char* kindName(EdgeKind k) {
@@ -230,22 +229,34 @@ struct Region {
   std::string terrain;
 };
 
+// The cells of a uniform grid over the map's box, about one item per cell on average.
+struct GridFrame {
+  Vec2 lo;
+  double h = 1.0;
+  long nx = 1, ny = 1;
+
+  GridFrame(const Vec2& lo_in, const Vec2& hi, size_t expected, double eps) : lo(lo_in) {
+    const Vec2 span = (hi - lo).cwiseMax(Vec2(eps, eps));
+    const double cell = std::sqrt(span.x() * span.y() / std::max<double>(1.0, static_cast<double>(expected)));
+    h = std::max(cell, 1e3 * eps);
+    nx = std::max(1L, std::min(4096L, static_cast<long>(std::ceil(span.x() / h))));
+    ny = std::max(1L, std::min(4096L, static_cast<long>(std::ceil(span.y() / h))));
+    h = std::max(h, std::max(span.x() / static_cast<double>(nx), span.y() / static_cast<double>(ny)));
+  }
+  long col(double x) const { return std::clamp(static_cast<long>(std::floor((x - lo.x()) / h)), 0L, nx - 1); }
+  long row(double y) const { return std::clamp(static_cast<long>(std::floor((y - lo.y()) / h)), 0L, ny - 1); }
+  size_t cells() const { return static_cast<size_t>(nx * ny); }
+};
+
 // All edges laid so far (walls, bridges, diagonals), for clear-segment tests: a uniform grid
 // over the map's box, each edge listed in every cell its eps-widened segment meets. A query
 // walks the cells its own segment meets and stops at the first blocking edge. (A Boost R-tree
 // did the same job at several times the cost: its segment-box predicate dominated the build.)
 class EdgeIndex {
  public:
-  EdgeIndex(double eps, const Vec2& lo, const Vec2& hi, size_t expected_edges) : eps_(eps), lo_(lo) {
-    const Vec2 span = (hi - lo).cwiseMax(Vec2(eps, eps));
-    // About one edge per cell on average.
-    const double cell = std::sqrt(span.x() * span.y() / std::max<double>(1.0, static_cast<double>(expected_edges)));
-    h_ = std::max(cell, 1e3 * eps);
-    nx_ = std::max(1L, std::min(4096L, static_cast<long>(std::ceil(span.x() / h_))));
-    ny_ = std::max(1L, std::min(4096L, static_cast<long>(std::ceil(span.y() / h_))));
-    h_ = std::max(h_, std::max(span.x() / static_cast<double>(nx_), span.y() / static_cast<double>(ny_)));
-    cells_.resize(static_cast<size_t>(nx_ * ny_));
-  }
+  EdgeIndex(double eps, const Vec2& lo, const Vec2& hi, size_t expected_edges)
+      : eps_(eps), g_(lo, hi, expected_edges, eps), cells_(g_.cells()) {}
+  const GridFrame& frame() const { return g_; }
   void add(const Vec2& a, const Vec2& b) {
     const int id = static_cast<int>(segs_.size());
     segs_.push_back({a, b});
@@ -260,10 +271,7 @@ class EdgeIndex {
     const Vec2 d = b - a;
     const double len = d.norm();
     if (len < eps_) return false;
-    if (++stamp_ == 0) {
-      std::fill(mark_.begin(), mark_.end(), 0u);
-      stamp_ = 1;
-    }
+    nextStamp();
     return forCells(a, b, [&](size_t c) {
       for (int id : cells_[c]) {
         unsigned& m = mark_[static_cast<size_t>(id)];
@@ -275,21 +283,75 @@ class EdgeIndex {
       return true;
     });
   }
+  // An edge the ray o + t dir meets at the least t > t_min (its end points in *p, *q), walking
+  // the cells along the ray until the nearest meeting is behind it. False if there is none.
+  bool firstHit(const Vec2& o, const Vec2& dir, double t_min, Vec2* p, Vec2* q) {
+    nextStamp();
+    long cx = g_.col(o.x()), cy = g_.row(o.y());
+    const long sx = dir.x() > 0 ? 1 : -1, sy = dir.y() > 0 ? 1 : -1;
+    const double inf = std::numeric_limits<double>::infinity();
+    // Ray parameter of the next vertical and horizontal cell boundary, and per cell.
+    double tx = inf, ty = inf, dtx = inf, dty = inf;
+    if (dir.x() != 0) {
+      tx = (g_.lo.x() + static_cast<double>(cx + (sx > 0 ? 1 : 0)) * g_.h - o.x()) / dir.x();
+      dtx = g_.h / std::fabs(dir.x());
+    }
+    if (dir.y() != 0) {
+      ty = (g_.lo.y() + static_cast<double>(cy + (sy > 0 ? 1 : 0)) * g_.h - o.y()) / dir.y();
+      dty = g_.h / std::fabs(dir.y());
+    }
+    double best = inf;
+    int hit = -1;
+    for (;;) {
+      for (int id : cells_[static_cast<size_t>(cy * g_.nx + cx)]) {
+        unsigned& m = mark_[static_cast<size_t>(id)];
+        if (m == stamp_) continue;
+        m = stamp_;
+        const auto& s = segs_[static_cast<size_t>(id)];
+        const Vec2 e = s.second - s.first, w = s.first - o;
+        const double den = cross(dir, e);
+        if (den == 0) continue;
+        const double t = cross(w, e) / den, f = cross(w, dir) / den;
+        if (f >= 0 && f <= 1 && t > t_min && t < best) {
+          best = t;
+          hit = id;
+        }
+      }
+      if (best <= std::min(tx, ty)) break;
+      if (tx < ty) {
+        cx += sx;
+        if (cx < 0 || cx >= g_.nx) break;
+        tx += dtx;
+      } else {
+        cy += sy;
+        if (cy < 0 || cy >= g_.ny) break;
+        ty += dty;
+      }
+    }
+    if (hit < 0) return false;
+    *p = segs_[static_cast<size_t>(hit)].first;
+    *q = segs_[static_cast<size_t>(hit)].second;
+    return true;
+  }
 
  private:
-  long col(double x) const { return std::clamp(static_cast<long>(std::floor((x - lo_.x()) / h_)), 0L, nx_ - 1); }
-  long row(double y) const { return std::clamp(static_cast<long>(std::floor((y - lo_.y()) / h_)), 0L, ny_ - 1); }
+  void nextStamp() {
+    if (++stamp_ == 0) {
+      std::fill(mark_.begin(), mark_.end(), 0u);
+      stamp_ = 1;
+    }
+  }
   // Calls f(cell) for every cell within w of the segment a-b, row by row, until f says stop.
   template <class F>
   bool forCells(const Vec2& a, const Vec2& b, F&& f) const {
     const double w = 2 * eps_;
     const double ymin = std::min(a.y(), b.y()), ymax = std::max(a.y(), b.y());
     const double dy = b.y() - a.y(), dx = b.x() - a.x();
-    const long r0 = row(ymin - w), r1 = row(ymax + w);
+    const long r0 = g_.row(ymin - w), r1 = g_.row(ymax + w);
     for (long r = r0; r <= r1; ++r) {
       // The part of the segment whose y lies within w of this row.
-      const double y0 = std::max(ymin, lo_.y() + static_cast<double>(r) * h_ - w);
-      const double y1 = std::min(ymax, lo_.y() + static_cast<double>(r + 1) * h_ + w);
+      const double y0 = std::max(ymin, g_.lo.y() + static_cast<double>(r) * g_.h - w);
+      const double y1 = std::min(ymax, g_.lo.y() + static_cast<double>(r + 1) * g_.h + w);
       double x0, x1;
       if (r0 == r1 || std::fabs(dy) < 1e-300) {
         x0 = std::min(a.x(), b.x());
@@ -300,9 +362,9 @@ class EdgeIndex {
         x0 = std::min(xa, xb);
         x1 = std::max(xa, xb);
       }
-      const long c1 = col(x1 + w);
-      for (long c = col(x0 - w); c <= c1; ++c)
-        if (!f(static_cast<size_t>(r * nx_ + c))) return false;
+      const long c1 = g_.col(x1 + w);
+      for (long c = g_.col(x0 - w); c <= c1; ++c)
+        if (!f(static_cast<size_t>(r * g_.nx + c))) return false;
     }
     return true;
   }
@@ -328,26 +390,110 @@ class EdgeIndex {
   }
 
   double eps_;
-  Vec2 lo_;
-  double h_ = 1.0;
-  long nx_ = 1, ny_ = 1;
+  GridFrame g_;
   std::vector<std::vector<int>> cells_;
   std::vector<std::pair<Vec2, Vec2>> segs_;
   std::vector<unsigned> mark_;
   unsigned stamp_ = 0;
 };
 
-// Interior angle at occurrence i of a ring (free space on the left), in [0, 2 pi).
-double interiorAngle(const std::vector<RVertex>& v, size_t i) {
-  const size_t n = v.size();
-  const Vec2& c = v[i].p;
-  const Vec2 out = v[(i + 1) % n].p - c, in = v[(i + n - 1) % n].p - c;
-  return ccwAngle(out, in);
-}
+// Points (vertex occurrences of the decomposition) on the edge index's grid, for "which
+// vertices lie near this triangle" without a scan of the region.
+class PointGrid {
+ public:
+  explicit PointGrid(const GridFrame& g) : g_(g), cells_(g.cells()) {}
+  void add(const Vec2& p, int id) { cells_[static_cast<size_t>(g_.row(p.y()) * g_.nx + g_.col(p.x()))].push_back({p, id}); }
+  // Calls f(id) for every point within m of each side line of the triangle x, y, z (a
+  // superset of the points within m of the triangle), visiting the cells of the triangle's
+  // x-extent within each row's band.
+  template <class F>
+  void nearTriangle(const Vec2& x, const Vec2& y, const Vec2& z, double m, F&& f) const {
+    const Vec2* corner[3] = {&x, &y, &z};
+    if (orient(x, y, z) < 0) std::swap(corner[1], corner[2]);
+    // Inward unit normals and offsets of the sides: n.q >= off - m holds near the triangle.
+    Vec2 normal[3];
+    double off[3];
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 e = *corner[(k + 1) % 3] - *corner[k];
+      const double len = e.norm();
+      normal[k] = len > 0 ? Vec2(-e.y() / len, e.x() / len) : Vec2(0, 0);
+      off[k] = normal[k].dot(*corner[k]) - m;
+    }
+    const double ymin = std::min({x.y(), y.y(), z.y()}), ymax = std::max({x.y(), y.y(), z.y()});
+    const long r0 = g_.row(ymin - m), r1 = g_.row(ymax + m);
+    for (long r = r0; r <= r1; ++r) {
+      const double y0 = g_.lo.y() + static_cast<double>(r) * g_.h - m, y1 = y0 + g_.h + 2 * m;
+      double x0 = std::numeric_limits<double>::infinity(), x1 = -x0;
+      for (int k = 0; k < 3; ++k) {
+        const Vec2 &p = *corner[k], &q = *corner[(k + 1) % 3];
+        const double lo = std::min(p.y(), q.y()), hi = std::max(p.y(), q.y());
+        if (hi < y0 || lo > y1) continue;
+        for (double yy : {std::clamp(y0, lo, hi), std::clamp(y1, lo, hi)}) {
+          const double xx = hi > lo ? p.x() + (yy - p.y()) * (q.x() - p.x()) / (q.y() - p.y()) : p.x();
+          x0 = std::min({x0, xx, hi > lo ? xx : q.x()});
+          x1 = std::max({x1, xx, hi > lo ? xx : q.x()});
+        }
+      }
+      if (!(x0 <= x1)) continue;
+      const long c1 = g_.col(x1 + m);
+      for (long c = g_.col(x0 - m); c <= c1; ++c)
+        for (const Item& it : cells_[static_cast<size_t>(r * g_.nx + c)])
+          if (normal[0].dot(it.p) >= off[0] && normal[1].dot(it.p) >= off[1] && normal[2].dot(it.p) >= off[2]) f(it.id);
+    }
+  }
 
-// Direction dir leaves occurrence i into the free space strictly inside its wedge (by more than
-// eps_angle radians from either side), by orientation tests alone: this runs for every
-// candidate split and link.
+ private:
+  struct Item {
+    Vec2 p;
+    int id;
+  };
+  GridFrame g_;
+  std::vector<std::vector<Item>> cells_;
+};
+
+// The reflex angles (pseudo-angles) in the decomposition, with their counts, bucketed by
+// 2^-38 (3.6e-12): whether another angle lies within 2e-12 of one, in constant time.
+class NearTies {
+ public:
+  void add(double v) {
+    auto& b = buckets_[key(v)];
+    for (auto& [w, n] : b)
+      if (w == v) {
+        ++n;
+        return;
+      }
+    b.push_back({v, 1});
+  }
+  void remove(double v) {
+    auto& b = buckets_[key(v)];
+    for (size_t i = 0; i < b.size(); ++i)
+      if (b[i].first == v) {
+        if (--b[i].second == 0) {
+          b[i] = b.back();
+          b.pop_back();
+        }
+        return;
+      }
+  }
+  // An angle other than v in [lo, hi] (an interval under 2^-38 wide).
+  bool other(double v, double lo, double hi) const {
+    for (long long k = key(lo); k <= key(hi); ++k) {
+      auto it = buckets_.find(k);
+      if (it == buckets_.end()) continue;
+      for (const auto& [w, n] : it->second)
+        if (w != v && w >= lo && w <= hi) return true;
+    }
+    return false;
+  }
+
+ private:
+  static long long key(double v) { return static_cast<long long>(std::floor(v * 0x1p38)); }
+  std::unordered_map<long long, std::vector<std::pair<double, int>>> buckets_;
+};
+
+// Direction dir leaves vertex cur (ring neighbours prev, next; free space on the left) into the
+// free space strictly inside its wedge (by more than eps_angle radians from either side), by
+// orientation tests alone: this runs for every candidate split and link.
 bool inWedgeAt(const Vec2& prev, const Vec2& cur, const Vec2& next, const Vec2& dir, double eps_angle) {
   const Vec2 out = next - cur, in = prev - cur;
   const double nd = dir.norm();
@@ -363,179 +509,451 @@ bool inWedge(const std::vector<RVertex>& v, size_t i, const Vec2& dir, double ep
   return inWedgeAt(v[(i + n - 1) % n].p, v[i].p, v[(i + 1) % n].p, dir, eps_angle);
 }
 
-// The interior angle at occurrence i as a pseudo-angle in [0, 4) (monotone in the angle;
-// 2 is a straight angle): enough to rank concave vertices without trigonometry.
-double interiorPseudoAngle(const std::vector<RVertex>& v, size_t i) {
-  const size_t n = v.size();
-  const Vec2 out = v[(i + 1) % n].p - v[i].p, in = v[(i + n - 1) % n].p - v[i].p;
+// The interior angle at y (ring x -> y -> z) as a pseudo-angle in [0, 4) (monotone in the
+// angle; 2 is a straight angle) where the turn is to the right (a reflex vertex), else 2:
+// enough to rank concave vertices without trigonometry.
+double reflexPseudoAngle(const Vec2& x, const Vec2& y, const Vec2& z) {
+  const double o = orient(x, y, z);
+  if (!(o < 0 || (o == 0 && (y - x).dot(z - y) < 0))) return 2.0;
+  const Vec2 out = z - y, in = x - y;
   const double a = pseudoAngle(out.dot(in), cross(out, in));
   return a < 0 ? a + 4 : a;
 }
 
+// Recursive convex decomposition (L1441-1504) with an explicit stack of regions. The regions
+// share one pool of vertex occurrences linked into rings, so a split costs two new occurrences
+// and the relabelling of its smaller child, not copies of both. In a large region the concave
+// vertex comes from its heap of reflex occurrences and the "opposite" victim from the vertices
+// near the bisector (nearVictim); a small region, and every other victim mode, is scanned, which
+// is cheaper there. Either way the choice is the scan's, tie for tie.
 struct Decomposer {
   const BuildParams& p;
   EdgeIndex& edges;
   int& next_link;
   BuildStats& stats;
-  double eps_angle = 1e-9;
+  double eps;  // the build's scale-relative tolerance
+
+  static constexpr double kEpsAngle = 1e-9;
+  struct Occ {
+    Vec2 p;
+    int orig = -1;
+    long label = 0;     // index in its initial region's ring: the order of the region's scans
+    double th = 2.0;    // reflexPseudoAngle in the current region
+    REdge e;            // the edge to next
+    int next = -1, prev = -1;
+    int region = -1;
+    unsigned version = 0;  // bumped with every new th: heap entries of older ones are stale
+    bool counted = false;  // th is in `ties`
+  };
+  std::vector<Occ> occ;
+  // A reflex occurrence as its region's heap holds it (stale once the occurrence has left the
+  // region or changed its angle).
+  struct Ranked {
+    double th;
+    long label;
+    int o;
+    unsigned version;
+  };
+  static constexpr int kLarge = 64;  // occurrences from which a region is searched, not scanned
+  // A region's scans run round its ring from its start (A5). A bridged ring is numbered
+  // (RVertex::seq) and the halves of a split start at their lowest number, as the parent's
+  // order runs; a component without holes is not, and its halves start at the split's ends.
+  struct RegionInfo {
+    int start;  // the occurrence its scans start from
+    int root;   // the initial region (component, terrain, numbering) it came from
+    int size;
+    bool heaped;               // large and of a numbered ring
+    std::vector<Ranked> heap;  // if heaped: best (by split mode, then label) first
+  };
+  std::vector<RegionInfo> regions;
+  struct Root {
+    long ring;      // its ring's length: labels are below it
+    bool numbered;  // a bridged ring
+  };
+  std::vector<Root> roots;
+  NearTies ties;  // the reflex angles in heaps (and some that were)
+  std::optional<PointGrid> points;
+  double delta = 0.0;  // pseudo-angle within which a ray past a vertex passes within eps of it
   struct Cand {
     double key;
     double phi;
-    size_t i;
+    long seq;  // position in the region's scan order
+    int o;
     bool wedge;
   };
-  std::vector<Cand> cand_buffer;
-  std::vector<double> theta;
+  std::vector<Cand> cands;
+  std::vector<int> band;
+  std::vector<Ranked> popped;
 
-  // Splits until every region is convex; explicit stack (L1504).
-  std::vector<Region> run(std::vector<Region> initial) {
-    std::vector<Region> stack = std::move(initial), out;
+  Decomposer(const BuildParams& params, EdgeIndex& index, int& link_counter, BuildStats& build_stats, double tolerance)
+      : p(params), edges(index), next_link(link_counter), stats(build_stats), eps(tolerance) {}
+
+  static bool isReflex(double th) { return th > 2.0 + 1e-9; }
+  // a ranks below b in a heap: by angle (most: largest first; least: smallest; first: none),
+  // then by ring order.
+  bool below(const Ranked& a, const Ranked& b) const {
+    if (p.split != SplitMode::kFirst && a.th != b.th) return p.split == SplitMode::kMost ? a.th < b.th : a.th > b.th;
+    return a.label > b.label;
+  }
+  bool heapable(int root, int size) const { return size >= kLarge && roots[static_cast<size_t>(root)].numbered; }
+  void push(int r, const Ranked& e) {
+    auto& h = regions[static_cast<size_t>(r)].heap;
+    h.push_back(e);
+    std::push_heap(h.begin(), h.end(), [&](const Ranked& a, const Ranked& b) { return below(a, b); });
+  }
+  // Position of o in its region's scan order.
+  long position(int o) const {
+    const Occ& x = occ[static_cast<size_t>(o)];
+    const RegionInfo& r = regions[static_cast<size_t>(x.region)];
+    const long d = x.label - occ[static_cast<size_t>(r.start)].label;
+    return d >= 0 ? d : d + roots[static_cast<size_t>(r.root)].ring;
+  }
+  const Vec2& pos(int o) const { return occ[static_cast<size_t>(o)].p; }
+  int nxt(int o) const { return occ[static_cast<size_t>(o)].next; }
+  int prv(int o) const { return occ[static_cast<size_t>(o)].prev; }
+  // (Re)computes the angle at o from its current neighbours and lists it if reflex.
+  void rank(int o) {
+    Occ& x = occ[static_cast<size_t>(o)];
+    if (x.counted) ties.remove(x.th);
+    x.th = reflexPseudoAngle(pos(x.prev), x.p, pos(x.next));
+    ++x.version;
+    x.counted = isReflex(x.th) && regions[static_cast<size_t>(x.region)].heaped;
+    if (x.counted) {
+      ties.add(x.th);
+      push(x.region, {x.th, x.label, o, x.version});
+    }
+  }
+
+  // Splits until every region is convex; explicit stack (L1504): the last region pushed is
+  // split first, the two halves of a split are pushed in ring order.
+  std::vector<Region> run(const std::vector<Region>& initial) {
+    Vec2 lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max()), hi = -lo;
+    for (size_t ri = 0; ri < initial.size(); ++ri) {
+      const Region& r = initial[ri];
+      const int base = static_cast<int>(occ.size()), n = static_cast<int>(r.v.size());
+      for (int i = 0; i < n; ++i) {
+        Occ x;
+        x.p = r.v[static_cast<size_t>(i)].p;
+        x.orig = r.v[static_cast<size_t>(i)].orig;
+        x.label = i;
+        x.e = r.e[static_cast<size_t>(i)];
+        x.next = base + (i + 1) % n;
+        x.prev = base + (i + n - 1) % n;
+        x.region = static_cast<int>(ri);
+        occ.push_back(x);
+        lo = lo.cwiseMin(x.p);
+        hi = hi.cwiseMax(x.p);
+      }
+      roots.push_back({n, n > 1 && r.v[0].seq != r.v[1].seq});
+      regions.push_back({base, static_cast<int>(ri), n, heapable(static_cast<int>(ri), n), {}});
+    }
+    points.emplace(edges.frame());
+    for (size_t o = 0; o < occ.size(); ++o) {
+      if (regions[static_cast<size_t>(occ[o].region)].size >= kLarge) points->add(occ[o].p, static_cast<int>(o));
+      rank(static_cast<int>(o));
+    }
+    delta = occ.empty() ? 0.0 : eps / (2 * std::max(eps, (hi - lo).norm()));
+    std::vector<int> stack;
+    for (size_t ri = 0; ri < initial.size(); ++ri) stack.push_back(static_cast<int>(ri));
+    std::vector<Region> out;
     while (!stack.empty()) {
-      Region r = std::move(stack.back());
+      const int r = stack.back();
       stack.pop_back();
-      const size_t n = r.v.size();
-      // Interior angles (as pseudo-angles, 2 = straight), computed only where the turn is to
-      // the right (a reflex vertex); a convex or straight vertex gets 2.
-      // Kept with the vertices: a split changes the angles at its two ends only.
-      theta.resize(n);
-      for (size_t i = 0; i < n; ++i) {
-        double& th = r.v[i].th;
-        if (th < 0) {
-          const Vec2 &x = r.v[(i + n - 1) % n].p, &y = r.v[i].p, &z = r.v[(i + 1) % n].p;
-          const double o = orient(x, y, z);
-          th = (o < 0 || (o == 0 && (y - x).dot(z - y) < 0)) ? interiorPseudoAngle(r.v, i) : 2.0;
-        }
-        theta[i] = th;
-      }
-      // Concave (reflex) vertex by mode (A5).
-      long c = -1;
-      for (size_t i = 0; i < n; ++i) {
-        if (theta[i] <= 2.0 + 1e-9) continue;
-        if (c < 0) {
-          c = static_cast<long>(i);
-          if (p.split == SplitMode::kFirst) break;
-          continue;
-        }
-        if (p.split == SplitMode::kMost && theta[i] > theta[static_cast<size_t>(c)] + 1e-12) c = static_cast<long>(i);
-        if (p.split == SplitMode::kLeast && theta[i] < theta[static_cast<size_t>(c)] - 1e-12) c = static_cast<long>(i);
-      }
+      const int c = concave(r);
       if (c < 0) {
-        out.push_back(std::move(r));
+        std::vector<Ranked>().swap(regions[static_cast<size_t>(r)].heap);
+        out.push_back(flatten(r));
+        out.back().component = initial[static_cast<size_t>(regions[static_cast<size_t>(r)].root)].component;
+        out.back().terrain = initial[static_cast<size_t>(regions[static_cast<size_t>(r)].root)].terrain;
         continue;
       }
-      const size_t ci = static_cast<size_t>(c);
-      const long vi = victim(r, ci, interiorAngle(r.v, ci));
-      if (vi < 0) {
+      const int v = victim(c);
+      if (v < 0) {
+        const Region reg = flatten(r);
         std::ostringstream os;
-        os << "no clear split from the concave vertex at (" << r.v[ci].p.x() << ", " << r.v[ci].p.y()
-           << ") of a " << n << "-vertex region";
+        os << "no clear split from the concave vertex at (" << pos(c).x() << ", " << pos(c).y() << ") of a "
+           << reg.v.size() << "-vertex region";
         if (std::getenv("AURA_DEBUG_SPLIT")) {
           os.precision(12);
+          const size_t n = reg.v.size();
           for (size_t i = 0; i < n; ++i)
-            os << "\n  " << i << " (" << r.v[i].p.x() << ", " << r.v[i].p.y() << ") theta " << interiorAngle(r.v, i) * 180 / kPi
-               << " edge " << kindName(r.e[i].kind);
+            os << "\n  " << i << " (" << reg.v[i].p.x() << ", " << reg.v[i].p.y() << ") theta "
+               << ccwAngle(reg.v[(i + 1) % n].p - reg.v[i].p, reg.v[(i + n - 1) % n].p - reg.v[i].p) * 180 / kPi
+               << " edge " << kindName(reg.e[i].kind);
         }
         throw BuildError(os.str());
       }
-      split(std::move(r), ci, static_cast<size_t>(vi), &stack);
+      const auto [r1, r2] = split(r, c, v);
+      stack.push_back(r1);
+      stack.push_back(r2);
       ++stats.splits;
     }
     return out;
   }
 
-  long victim(const Region& r, size_t ci, double theta_c) {
-    const size_t n = r.v.size();
-    const Vec2& c = r.v[ci].p;
-    const Vec2 out = r.v[(ci + 1) % n].p - c;
-    const Vec2 in = r.v[(ci + n - 1) % n].p - c;
-    const double out_n = out.norm(), in_n = in.norm();
+  // The region's ring from its start.
+  Region flatten(int r) const {
+    const int start = regions[static_cast<size_t>(r)].start;
+    Region reg;
+    int o = start;
+    do {
+      const Occ& x = occ[static_cast<size_t>(o)];
+      reg.v.push_back({x.p, x.orig, x.label});
+      reg.e.push_back(x.e);
+      o = x.next;
+    } while (o != start);
+    return reg;
+  }
+
+  // Concave (reflex) vertex by mode (A5), or -1 if the region is convex. The text's rule is a
+  // scan in ring order that moves to a vertex only when its angle beats the one held by more
+  // than 1e-12; so near-equal angles go to the earlier vertex, not always the largest. Its
+  // result depends only on the band of angles down to the first gap wider than that (every
+  // vertex below the gap loses to every vertex in it): the band's values, each at its first
+  // occurrence, are scanned the same way. A numbered ring's heap yields the band in order (the
+  // best angle alone unless another angle lies within 2e-12 of it); other rings are scanned.
+  int concave(int r) {
+    const bool most = p.split == SplitMode::kMost, first = p.split == SplitMode::kFirst;
+    RegionInfo& reg = regions[static_cast<size_t>(r)];
+    if (!reg.heaped) {
+      int c = -1;
+      int o = reg.start;
+      do {
+        const double th = occ[static_cast<size_t>(o)].th;
+        if (isReflex(th)) {
+          if (c < 0) {
+            c = o;
+            if (first) break;
+          } else if (most && th > occ[static_cast<size_t>(c)].th + 1e-12) {
+            c = o;
+          } else if (!most && !first && th < occ[static_cast<size_t>(c)].th - 1e-12) {
+            c = o;
+          }
+        }
+        o = nxt(o);
+      } while (o != reg.start);
+      return c;
+    }
+    auto& h = reg.heap;
+    auto lower = [&](const Ranked& a, const Ranked& b) { return below(a, b); };
+    auto valid = [&](const Ranked& e) {
+      const Occ& x = occ[static_cast<size_t>(e.o)];
+      return x.region == r && x.version == e.version;
+    };
+    auto drop = [&]() {
+      std::pop_heap(h.begin(), h.end(), lower);
+      h.pop_back();
+    };
+    while (!h.empty() && !valid(h.front())) drop();
+    if (h.empty()) return -1;
+    const double v = h.front().th;
+    if (first || !ties.other(v, most ? v - 2e-12 : v, most ? v : v + 2e-12)) return h.front().o;
+    band.clear();
+    popped.clear();
+    for (double last = v; !h.empty();) {
+      const Ranked e = h.front();
+      if (!valid(e)) {
+        drop();
+        continue;
+      }
+      if (most ? e.th < last - 2e-12 : e.th > last + 2e-12) break;
+      drop();
+      popped.push_back(e);
+      if (band.empty() || occ[static_cast<size_t>(band.back())].th != e.th) band.push_back(e.o);  // lowest label first
+      last = e.th;
+    }
+    for (const Ranked& e : popped) push(r, e);
+    std::sort(band.begin(), band.end(), [&](int a, int b) { return occ[static_cast<size_t>(a)].label < occ[static_cast<size_t>(b)].label; });
+    int c = band.front();
+    for (int x : band) {
+      const double th = occ[static_cast<size_t>(x)].th, thc = occ[static_cast<size_t>(c)].th;
+      if (most ? th > thc + 1e-12 : th < thc - 1e-12) c = x;
+    }
+    return c;
+  }
+
+  // The candidate o for a split from c (bisector u), ranked by victim mode.
+  Cand candidate(int o, const Vec2& c, const Vec2& u, const Vec2& out, const Vec2& in, double out_n, double in_n) const {
+    const Vec2 d = pos(o) - c;
+    // Signed angle from the bisector (+ to the left) as a pseudo-angle: monotone in the
+    // angle, odd, no atan2.
+    const double phi = pseudoAngle(u.dot(d), cross(u, d));
+    // The resolving wedge: both new angles at c at most 180 degrees.
+    const double dn = d.norm();
+    const bool wedge = cross(out, d) >= -1e-9 * out_n * dn && cross(d, in) >= -1e-9 * in_n * dn;
+    double key;
+    switch (p.victim) {
+      case VictimMode::kOpposite: key = std::fabs(phi) + (phi < 0 ? 0.0 : 1e-12); break;
+      case VictimMode::kLeftmost: key = -phi; break;
+      default: key = phi; break;
+    }
+    return {key, phi, position(o), o, wedge};
+  }
+  bool excluded(int o, int c) const {
+    return o == c || o == nxt(c) || o == prv(c) || (pos(o) - pos(c)).squaredNorm() < 1e-18;
+  }
+
+  int victim(int c) {
+    const Vec2& cp = pos(c);
+    const Vec2 out = pos(nxt(c)) - cp, in = pos(prv(c)) - cp;
+    const double theta_c = ccwAngle(out, in);
     // Bisector of the reflex interior angle, into the region.
     const double a_out = std::atan2(out.y(), out.x());
     const Vec2 u(std::cos(a_out + theta_c / 2), std::sin(a_out + theta_c / 2));
-    std::vector<Cand>& cands = cand_buffer;
+    int v = -1;
+    if (p.victim == VictimMode::kOpposite && regions[static_cast<size_t>(occ[static_cast<size_t>(c)].region)].size >= kLarge &&
+        nearVictim(c, u, out, in, &v))
+      return v;
     cands.clear();
-    for (size_t i = 0; i < n; ++i) {
-      if (i == ci || i == (ci + 1) % n || i == (ci + n - 1) % n) continue;
-      const Vec2 d = r.v[i].p - c;
-      if (d.squaredNorm() < 1e-18) continue;
-      // Signed angle from the bisector (+ to the left) as a pseudo-angle: monotone in the
-      // angle, odd, no atan2 (this runs for every vertex of every region split).
-      const double phi = pseudoAngle(u.dot(d), cross(u, d));
-      // The resolving wedge: both new angles at c at most 180 degrees.
-      const double dn = d.norm();
-      const bool wedge = cross(out, d) >= -1e-9 * out_n * dn && cross(d, in) >= -1e-9 * in_n * dn;
-      double key;
-      switch (p.victim) {
-        case VictimMode::kOpposite: key = std::fabs(phi) + (phi < 0 ? 0.0 : 1e-12); break;
-        case VictimMode::kLeftmost: key = -phi; break;
-        default: key = phi; break;
-      }
-      cands.push_back({key, phi, i, wedge});
-    }
+    const double out_n = out.norm(), in_n = in.norm();
+    for (int o = nxt(c); o != c; o = nxt(o))
+      if (!excluded(o, c)) cands.push_back(candidate(o, cp, u, out, in, out_n, in_n));
+    return cands.empty() ? -1 : cands[static_cast<size_t>(pick(c).first)].o;
+  }
+
+  // The first clear candidate in rank order, resolving-wedge candidates first (A7): its index
+  // in cands and the pass (0 wedge, 1 any), or (-1, -1).
+  std::pair<long, int> pick(int c) {
     // Best key first, lazily: the best candidate is usually clear, so it is tried on its own
     // before a heap (linear to build) orders the rest.
-    auto worse = [](const Cand& a, const Cand& b) { return a.key != b.key ? a.key > b.key : a.i > b.i; };
+    auto worse = [](const Cand& a, const Cand& b) { return a.key != b.key ? a.key > b.key : a.seq > b.seq; };
     {
       const Cand* top = nullptr;
       for (const Cand& k : cands)
         if ((!p.resolving_wedge || k.wedge) && (!top || worse(*top, k))) top = &k;
-      if (top && clear(r, ci, top->i)) return static_cast<long>(top->i);
+      if (top && clear(c, top->o)) return {top - cands.data(), p.resolving_wedge ? 0 : 1};
     }
+    std::vector<long> heap;
     for (int pass = p.resolving_wedge ? 0 : 1; pass < 2; ++pass) {
-      std::vector<Cand> heap;
-      for (const Cand& k : cands)
-        if (pass == 1 || k.wedge) heap.push_back(k);
-      std::make_heap(heap.begin(), heap.end(), worse);
+      heap.clear();
+      for (size_t i = 0; i < cands.size(); ++i)
+        if (pass == 1 || cands[i].wedge) heap.push_back(static_cast<long>(i));
+      auto later = [&](long a, long b) { return worse(cands[static_cast<size_t>(a)], cands[static_cast<size_t>(b)]); };
+      std::make_heap(heap.begin(), heap.end(), later);
       while (!heap.empty()) {
-        std::pop_heap(heap.begin(), heap.end(), worse);
-        const Cand k = heap.back();
+        std::pop_heap(heap.begin(), heap.end(), later);
+        const long k = heap.back();
         heap.pop_back();
-        if (clear(r, ci, k.i)) return static_cast<long>(k.i);
+        if (clear(c, cands[static_cast<size_t>(k)].o)) return {k, pass};
       }
     }
-    return -1;
+    return {-1, -1};
   }
 
-  bool clear(const Region& r, size_t a, size_t b) const {
-    const Vec2 d = r.v[b].p - r.v[a].p;
-    if (!inWedge(r.v, a, d, eps_angle) || !inWedge(r.v, b, -d, eps_angle)) return false;
-    return edges.clear(r.v[a].p, r.v[b].p);
+  // The "opposite" victim from the vertices near the bisector, when that provably gives what
+  // a scan of the whole region would. The bisector ray from c meets an edge a-b; every vertex
+  // behind it, seen from c between a and b, is hidden by it, so only vertices in or near the
+  // triangle c, a, b compete below the smaller of a's and b's angles from the bisector (and a
+  // hair beyond: a sight line that close to a passes within eps of it, and so is blocked).
+  // The search stands if its winner ranks below that bound, and, when no candidate of the
+  // resolving wedge is clear, the whole wedge lies within it. Otherwise: false (scan).
+  bool nearVictim(int c, const Vec2& u, const Vec2& out, const Vec2& in, int* v) {
+    const Vec2& cp = pos(c);
+    const double m = 1e4 * eps;  // the margin round the triangle: far above every tolerance
+    Vec2 a, b;
+    if (!edges.firstHit(cp, u, m, &a, &b)) return false;
+    auto phiOf = [&](const Vec2& d) { return pseudoAngle(u.dot(d), cross(u, d)); };
+    double pa = phiOf(a - cp), pb = phiOf(b - cp);
+    if (pa < pb) {
+      std::swap(a, b);
+      std::swap(pa, pb);
+    }
+    const double ab = (b - a).norm();
+    // a left of the ray, b right, less than 180 degrees apart; c well off the edge's line and
+    // the ray not grazing it (a sight line near the line then meets it near the segment).
+    if (!(pb <= 0 && pa >= 0 && pa - pb < 2) || ab < m || (a - cp).norm() < m || (b - cp).norm() < m) return false;
+    if (std::fabs(orient(a, b, cp)) < std::max(m, 1e-3 * std::max((a - cp).norm(), (b - cp).norm())) * ab) return false;
+    cands.clear();
+    const double out_n = out.norm(), in_n = in.norm();
+    const int r = occ[static_cast<size_t>(c)].region;
+    points->nearTriangle(cp, a, b, m, [&](int o) {
+      if (occ[static_cast<size_t>(o)].region == r && !excluded(o, c)) cands.push_back(candidate(o, cp, u, out, in, out_n, in_n));
+    });
+    const auto [w, pass] = pick(c);
+    if (w < 0) return false;
+    const double bound = std::min(pa, -pb) + delta / 2;
+    if (cands[static_cast<size_t>(w)].key >= bound) return false;
+    if (pass == 1 && p.resolving_wedge) {
+      // The resolving wedge runs from -in to -out (with the candidates' tolerance).
+      const double wedge = std::max(std::fabs(phiOf(-out)), std::fabs(phiOf(-in))) + 1e-8;
+      if (wedge >= bound) return false;
+    }
+    *v = cands[static_cast<size_t>(w)].o;
+    return true;
   }
 
-  void split(Region r, size_t a, size_t b, std::vector<Region>* stack) {
+  bool clear(int a, int b) const {
+    const Vec2 d = pos(b) - pos(a);
+    if (!inWedgeAt(pos(prv(a)), pos(a), pos(nxt(a)), d, kEpsAngle) || !inWedgeAt(pos(prv(b)), pos(b), pos(nxt(b)), -d, kEpsAngle))
+      return false;
+    return edges.clear(pos(a), pos(b));
+  }
+
+  // Splits region r along a-b: the half a ... b (then the split edge back to a) and the half
+  // b ... a. Each end gets a second occurrence; the smaller half takes a new region number.
+  // Returns the halves' regions in that order.
+  std::pair<int, int> split(int r, int a, int b) {
     const int link = next_link++;
-    edges.add(r.v[a].p, r.v[b].p);
-    const size_t n = r.v.size();
-    Region r1, r2;
-    const size_t n1 = (b + n - a) % n + 1;
-    r1.v.reserve(n1);
-    r1.e.reserve(n1);
-    r2.v.reserve(n + 2 - n1);
-    r2.e.reserve(n + 2 - n1);
-    r1.component = r2.component = r.component;
-    r1.terrain = r2.terrain = r.terrain;
-    for (size_t i = a; i != b; i = (i + 1) % n) {
-      r1.v.push_back(r.v[i]);
-      r1.e.push_back(r.e[i]);
+    edges.add(pos(a), pos(b));
+    const int a2 = static_cast<int>(occ.size()), b2 = a2 + 1;
+    for (int o : {a, b}) {
+      Occ x = occ[static_cast<size_t>(o)];
+      x.e = {EdgeKind::kSplit, link};
+      x.th = 2.0;  // ranked below, once linked
+      x.counted = false;
+      occ.push_back(x);
     }
-    r1.v.push_back(r.v[b]);
-    r1.e.push_back({EdgeKind::kSplit, link});
-    for (size_t i = b; i != a; i = (i + 1) % n) {
-      r2.v.push_back(r.v[i]);
-      r2.e.push_back(r.e[i]);
+    // a ... pb -> b2 -> a (b2 closes the first half), b ... pa -> a2 -> b.
+    const int pa = prv(a), pb = prv(b);
+    occ[static_cast<size_t>(b2)].prev = pb;
+    occ[static_cast<size_t>(b2)].next = a;
+    occ[static_cast<size_t>(pb)].next = b2;
+    occ[static_cast<size_t>(a)].prev = b2;
+    occ[static_cast<size_t>(a2)].prev = pa;
+    occ[static_cast<size_t>(a2)].next = b;
+    occ[static_cast<size_t>(pa)].next = a2;
+    occ[static_cast<size_t>(b)].prev = a2;
+    // Where the halves' scans start: a numbered ring's order runs up from its start, so a half
+    // that wraps past the end holds the parent's start (or the copy of it at the split's end).
+    const int root = regions[static_cast<size_t>(r)].root, start = regions[static_cast<size_t>(r)].start;
+    int start1 = a, start2 = b;
+    if (roots[static_cast<size_t>(root)].numbered) {
+      const long la = occ[static_cast<size_t>(a)].label, lb = occ[static_cast<size_t>(b)].label;
+      if (lb < la) start1 = start == b ? b2 : start;
+      if (la < lb) start2 = start == a ? a2 : start;
     }
-    r2.v.push_back(r.v[a]);
-    r2.e.push_back({EdgeKind::kSplit, link});
-    r1.v.front().th = r1.v.back().th = r2.v.front().th = r2.v.back().th = -1.0;  // new neighbours
-    for (Region* child : {&r1, &r2}) {
-      // Children keep the parent's order, starting from the lowest surviving index (A5).
-      size_t lo = 0;
-      for (size_t i = 1; i < child->v.size(); ++i)
-        if (child->v[i].seq < child->v[lo].seq) lo = i;
-      std::rotate(child->v.begin(), child->v.begin() + static_cast<long>(lo), child->v.end());
-      std::rotate(child->e.begin(), child->e.begin() + static_cast<long>(lo), child->e.end());
-      stack->push_back(std::move(*child));
+    // Walk both halves in step: the one that closes first (after `steps`) is relabelled.
+    int x = nxt(a), y = nxt(b), steps = 1;
+    while (x != a && y != b) {
+      x = nxt(x);
+      y = nxt(y);
+      ++steps;
     }
+    const int fresh = static_cast<int>(regions.size());
+    const int small = x == a ? a : b;
+    RegionInfo& kept = regions[static_cast<size_t>(r)];
+    kept.start = small == a ? start2 : start1;
+    kept.size += 2 - steps;
+    if (kept.heaped && !heapable(root, kept.size)) {
+      kept.heaped = false;
+      std::vector<Ranked>().swap(kept.heap);
+    }
+    regions.push_back({small == a ? start1 : start2, root, steps, heapable(root, steps), {}});
+    // Its reflex occurrences go to the new region's heap; the parent's copies go stale.
+    std::vector<Ranked>& h = regions.back().heap;
+    const bool heaped = regions.back().heaped;
+    int o = small;
+    do {
+      Occ& z = occ[static_cast<size_t>(o)];
+      z.region = fresh;
+      if (heaped && isReflex(z.th)) h.push_back({z.th, z.label, o, z.version});
+      o = z.next;
+    } while (o != small);
+    std::make_heap(h.begin(), h.end(), [&](const Ranked& e, const Ranked& f) { return below(e, f); });
+    for (int e : {a2, b2})
+      if (regions[static_cast<size_t>(occ[static_cast<size_t>(e)].region)].size >= kLarge) points->add(pos(e), e);
+    for (int e : {a, b2, b, a2}) rank(e);  // new neighbours
+    return small == a ? std::make_pair(fresh, r) : std::make_pair(r, fresh);
   }
 };
 
@@ -1242,10 +1660,10 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   out.stats.ms_bridge = msSince(t0);
 
   t0 = Clock::now();
-  Decomposer dec{params, edge_index, next_link, out.stats, 1e-9, {}, {}};
+  Decomposer dec(params, edge_index, next_link, out.stats, eps);
   std::vector<Region> pieces;
   try {
-    pieces = dec.run(std::move(regions));
+    pieces = dec.run(regions);
   } catch (const BuildError& e) {
     throw fail(e.what());
   }
