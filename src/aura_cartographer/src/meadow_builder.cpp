@@ -259,7 +259,7 @@ class EdgeIndex {
   const GridFrame& frame() const { return g_; }
   void add(const Vec2& a, const Vec2& b) {
     const int id = static_cast<int>(segs_.size());
-    segs_.push_back({a, b});
+    segs_.push_back({a, b, (b - a).norm(), a.cwiseMin(b), a.cwiseMax(b)});
     mark_.push_back(0);
     forCells(a, b, [&](size_t c) {
       cells_[c].push_back(id);
@@ -272,13 +272,17 @@ class EdgeIndex {
     const double len = d.norm();
     if (len < eps_) return false;
     nextStamp();
+    // An edge blocks only if it comes within eps of the segment: one whose box is farther
+    // from the segment's box cannot.
+    const Vec2 lo = a.cwiseMin(b) - Vec2(2 * eps_, 2 * eps_), hi = a.cwiseMax(b) + Vec2(2 * eps_, 2 * eps_);
     return forCells(a, b, [&](size_t c) {
       for (int id : cells_[c]) {
         unsigned& m = mark_[static_cast<size_t>(id)];
         if (m == stamp_) continue;
         m = stamp_;
-        const auto& s = segs_[static_cast<size_t>(id)];
-        if (blocks(a, b, d, len, s.first, s.second)) return false;
+        const Seg& s = segs_[static_cast<size_t>(id)];
+        if (s.hi.x() < lo.x() || s.lo.x() > hi.x() || s.hi.y() < lo.y() || s.lo.y() > hi.y()) continue;
+        if (blocks(a, b, d, len, s)) return false;
       }
       return true;
     });
@@ -307,8 +311,8 @@ class EdgeIndex {
         unsigned& m = mark_[static_cast<size_t>(id)];
         if (m == stamp_) continue;
         m = stamp_;
-        const auto& s = segs_[static_cast<size_t>(id)];
-        const Vec2 e = s.second - s.first, w = s.first - o;
+        const Seg& s = segs_[static_cast<size_t>(id)];
+        const Vec2 e = s.q - s.p, w = s.p - o;
         const double den = cross(dir, e);
         if (den == 0) continue;
         const double t = cross(w, e) / den, f = cross(w, dir) / den;
@@ -329,8 +333,8 @@ class EdgeIndex {
       }
     }
     if (hit < 0) return false;
-    *p = segs_[static_cast<size_t>(hit)].first;
-    *q = segs_[static_cast<size_t>(hit)].second;
+    *p = segs_[static_cast<size_t>(hit)].p;
+    *q = segs_[static_cast<size_t>(hit)].q;
     return true;
   }
 
@@ -375,14 +379,19 @@ class EdgeIndex {
     const double t = d.dot(q - a) / (len * len);
     return t > eps_ / len && t < 1 - eps_ / len;
   }
-  bool blocks(const Vec2& a, const Vec2& b, const Vec2& d, double len, const Vec2& p, const Vec2& q) const {
+  struct Seg {
+    Vec2 p, q;
+    double len;
+    Vec2 lo, hi;  // its box
+  };
+  bool blocks(const Vec2& a, const Vec2& b, const Vec2& d, double len, const Seg& s) const {
+    const Vec2 &p = s.p, &q = s.q;
     if (!same(p, a) && !same(p, b) && onOpen(a, d, len, p)) return true;
     if (!same(q, a) && !same(q, b) && onOpen(a, d, len, q)) return true;
     const bool shares = same(p, a) || same(p, b) || same(q, a) || same(q, b);
     if (shares) return false;
     const double o1 = orient(a, b, p), o2 = orient(a, b, q);
-    const Vec2 e = q - p;
-    const double elen = e.norm();
+    const double elen = s.len;
     if (elen < eps_) return false;
     const double o3 = orient(p, q, a), o4 = orient(p, q, b);
     const double t1 = eps_ * len, t2 = eps_ * elen;
@@ -392,7 +401,7 @@ class EdgeIndex {
   double eps_;
   GridFrame g_;
   std::vector<std::vector<int>> cells_;
-  std::vector<std::pair<Vec2, Vec2>> segs_;
+  std::vector<Seg> segs_;
   std::vector<unsigned> mark_;
   unsigned stamp_ = 0;
 };
