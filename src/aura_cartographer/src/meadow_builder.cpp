@@ -1224,6 +1224,22 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
 // Union of two meadows across shared link edge ia (in a) / ib (in b), if it is convex.
 bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Region* out, double eps) {
   const size_t na = a.v.size(), nb = b.v.size();
+  // The union's ring, as built below, judged before it is built (most unions are refused).
+  const size_t n = na + nb - 2;
+  auto at = [&](size_t j) -> const Vec2& { return j < na ? a.v[(ia + 1 + j) % na].p : b.v[(ib + 2 + j - na) % nb].p; };
+  double turning = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 &x = at((i + n - 1) % n), &y = at(i), &z = at((i + 1) % n);
+    // The turn's sine: a scale-free measure, as strict as the decomposition's reflex test.
+    const double o = orient(x, y, z);
+    const double lens = (y - x).norm() * (z - y).norm();
+    if (o < -eps * lens) return false;
+    // A collinear u-turn (the two meadows also share another link) is no convex region.
+    if (std::fabs(o) <= eps * lens && (y - x).dot(z - y) <= 0) return false;
+    turning += std::atan2(o, (y - x).dot(z - y));
+  }
+  // Convex and simple: the exterior angles add up to one full turn.
+  if (std::fabs(turning - 2 * kPi) > 1e-6) return false;
   Region u;
   u.component = a.component;
   u.terrain = a.terrain;
@@ -1240,20 +1256,6 @@ bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Regio
     u.v.push_back(b.v[i]);
     u.e.push_back(b.e[i]);
   }
-  const size_t n = u.v.size();
-  double turning = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 &x = u.v[(i + n - 1) % n].p, &y = u.v[i].p, &z = u.v[(i + 1) % n].p;
-    // The turn's sine: a scale-free measure, as strict as the decomposition's reflex test.
-    const double o = orient(x, y, z);
-    const double lens = (y - x).norm() * (z - y).norm();
-    if (o < -eps * lens) return false;
-    // A collinear u-turn (the two meadows also share another link) is no convex region.
-    if (std::fabs(o) <= eps * lens && (y - x).dot(z - y) <= 0) return false;
-    turning += std::atan2(o, (y - x).dot(z - y));
-  }
-  // Convex and simple: the exterior angles add up to one full turn.
-  if (std::fabs(turning - 2 * kPi) > 1e-6) return false;
   *out = std::move(u);
   return true;
 }
@@ -1682,20 +1684,19 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   t0 = Clock::now();
   std::vector<bool> alive(pieces.size(), true);
   // link -> (piece, edge) for both copies
-  std::unordered_map<int, std::vector<std::pair<size_t, size_t>>> link_owner;
+  std::vector<std::vector<std::pair<size_t, size_t>>> link_owner(static_cast<size_t>(next_link));
   auto index_piece = [&](size_t pi) {
     for (size_t k = 0; k < pieces[pi].e.size(); ++k)
-      if (pieces[pi].e[k].link >= 0) link_owner[pieces[pi].e[k].link].push_back({pi, k});
+      if (pieces[pi].e[k].link >= 0) link_owner[static_cast<size_t>(pieces[pi].e[k].link)].push_back({pi, k});
   };
   for (size_t pi = 0; pi < pieces.size(); ++pi) index_piece(pi);
   bool changed = true;
   while (changed) {
     changed = false;
-    for (int link = 0; link < next_link; ++link) {
-      auto it = link_owner.find(link);
-      if (it == link_owner.end() || it->second.size() != 2) continue;
-      const auto [pa, ea] = it->second[0];
-      const auto [pb, eb] = it->second[1];
+    for (size_t link = 0; link < link_owner.size(); ++link) {
+      if (link_owner[link].size() != 2) continue;
+      const auto [pa, ea] = link_owner[link][0];
+      const auto [pb, eb] = link_owner[link][1];
       if (pa == pb || !alive[pa] || !alive[pb]) continue;
       Region u;
       if (!mergeIfConvex(pieces[pa], ea, pieces[pb], eb, &u, 1e-9)) continue;
@@ -1704,10 +1705,10 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
         for (size_t k = 0; k < pieces[pi].e.size(); ++k) {
           const int l = pieces[pi].e[k].link;
           if (l < 0) continue;
-          auto& owners = link_owner[l];
+          auto& owners = link_owner[static_cast<size_t>(l)];
           owners.erase(std::remove_if(owners.begin(), owners.end(), [&](const auto& o) { return o.first == pi; }), owners.end());
         }
-      link_owner.erase(link);
+      link_owner[link].clear();
       alive[pa] = alive[pb] = false;
       pieces.push_back(std::move(u));
       alive.push_back(true);
@@ -1747,7 +1748,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       be.link_id = e.link;
       be.passable = e.link >= 0;
       if (e.link >= 0) {
-        for (const auto& [oq, ok] : link_owner[e.link])
+        for (const auto& [oq, ok] : link_owner[static_cast<size_t>(e.link)])
           if (oq != pi && alive[oq]) be.neighbor = meadow_of[oq];
         if (be.neighbor < 0) throw fail("internal: a passable link lost its twin");
       }
