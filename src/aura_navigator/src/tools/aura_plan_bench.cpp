@@ -6,6 +6,7 @@
 // visibility graph over the obstacles grown by arcs, computed here).
 //   aura_plan_bench [--sizes 10,30,100,200,300,1000] [--queries 50] [--ompl-queries 10]
 //                   [--ompl-time 0.1] [--corner arc|extend] [--repeat 3] [--seed 7]
+//                   [--methods a1_improved,exact_funnel,...]   (default: all; for profiling one)
 #include "aura_navigator/navigator.h"
 
 #include "aura_cartographer/random_map.h"
@@ -18,6 +19,7 @@
 #include <iostream>
 #include <map>
 #include <random>
+#include <set>
 #include <sstream>
 
 using namespace aura;
@@ -54,6 +56,7 @@ int main(int argc, char** argv) {
   int queries = 50, ompl_queries = 10, repeat = 3;
   double ompl_time = 0.1;
   unsigned seed = 7;
+  std::set<std::string> only;
   ltm::BuildParams bp;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -73,6 +76,10 @@ int main(int argc, char** argv) {
     else if (a == "--ompl-time") ompl_time = std::stod(next());
     else if (a == "--repeat") repeat = std::max(1, std::stoi(next()));
     else if (a == "--seed") seed = static_cast<unsigned>(std::stoul(next()));
+    else if (a == "--methods") {
+      std::stringstream ss(next());
+      for (std::string t; std::getline(ss, t, ',');) only.insert(t);
+    }
     else if (a == "--corner") {
       const auto c = ltm::parseCornerMode(next());
       if (!c) return 2;
@@ -111,6 +118,9 @@ int main(int argc, char** argv) {
     o.planner = "prmstar";
     methods.push_back({"ompl_prmstar", o, true});
   }
+  if (!only.empty())
+    methods.erase(std::remove_if(methods.begin(), methods.end(), [&](const Method& m) { return !only.count(m.name); }),
+                  methods.end());
   std::cout << std::fixed;
   std::cout << "corner mode " << ltm::toString(bp.corner) << "; one core; " << queries << " queries per map (OMPL: "
             << ompl_queries << ", " << ompl_time << " s each); time = fastest of " << repeat << " runs\n";
@@ -146,7 +156,7 @@ int main(int argc, char** argv) {
       qs.push_back({a, b});
       opt_len.push_back(ex.length);
     }
-    std::map<std::string, std::vector<double>> ratio, ms, search_ms, improve_ms, cost;
+    std::map<std::string, std::vector<double>> ratio, ms, search_ms, improve_ms, cost, expanded;
     for (const Method& m : methods) {
       const int nq = m.ompl ? std::min(ompl_queries, queries) : queries;
       for (int q = 0; q < nq; ++q) {
@@ -172,20 +182,22 @@ int main(int argc, char** argv) {
         search_ms[m.name].push_back(ts);
         improve_ms[m.name].push_back(ti);
         cost[m.name].push_back(best.cost);
+        expanded[m.name].push_back(best.nodes_expanded);
       }
     }
     std::cout << "  " << std::left << std::setw(14) << "method" << std::right << std::setw(9) << "median" << std::setw(9)
               << "p90" << std::setw(9) << "worst" << std::setw(12) << "ms/query" << std::setw(11) << "search" << std::setw(11)
-              << "improve" << "   (length / optimum)\n";
+              << "improve" << std::setw(10) << "expanded" << "   (length / optimum)\n";
     for (const Method& m : methods) {
       const auto& r = ratio[m.name];
       if (r.empty()) continue;
       std::cout << "  " << std::left << std::setw(14) << m.name << std::right << std::setprecision(4) << std::setw(9) << median(r)
                 << std::setw(9) << quantile(r, 0.9) << std::setw(9) << *std::max_element(r.begin(), r.end()) << std::setprecision(3)
                 << std::setw(12) << mean(ms[m.name]) << std::setw(11) << mean(search_ms[m.name]) << std::setw(11)
-                << mean(improve_ms[m.name]) << "\n";
+                << mean(improve_ms[m.name]) << std::setprecision(0) << std::setw(10) << mean(expanded[m.name]) << "\n";
     }
     // The text's relative findings (L4312-4355): per-query ratios, averaged.
+    if (search_ms["a1_improved"].empty() || search_ms["a3_improved"].empty()) continue;
     std::vector<double> sr, ir;
     int cheaper = 0, dearer = 0;
     std::vector<double> saving;
