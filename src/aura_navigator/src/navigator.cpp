@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -45,6 +46,99 @@ double outside(const Polygon& p, const Vec2& q) {
     worst = std::max(worst, -cross(e, q - p[i]) / len);
   }
   return worst;
+}
+
+// A*'s per-node state, kept per thread and reused across queries (and navigators): a node's
+// values are current only when its stamp is this query's generation, so a query neither
+// allocates nor clears arrays the size of the map. The open list is a binary heap holding each
+// node once, with its key, and each node knows its place in it: an improved node moves up
+// instead of being queued again. Order: f, ties to the deeper node (larger g), then lower id.
+struct AStarScratch {
+  struct State {
+    uint32_t stamp = 0;
+    int parent = -1;
+    int at = -1;  // place in the heap; -1: not in it (never queued, or closed)
+    bool done = false;
+    double g = 0, h = 0;
+  };
+  struct Entry {
+    double f, g;
+    int v;
+    bool operator<(const Entry& o) const { return f != o.f ? f < o.f : g != o.g ? g > o.g : v < o.v; }
+  };
+  uint32_t gen = 0;
+  std::vector<State> node;
+  std::vector<Entry> heap;
+
+  void begin(size_t n) {
+    if (node.size() < n) node.resize(n);
+    if (++gen == 0) {  // wrapped: old stamps could match again
+      for (State& x : node) x.stamp = 0;
+      gen = 1;
+    }
+    heap.clear();
+  }
+  // v's state, fresh (g infinite, heuristic hv) when this query has not met it yet.
+  bool seen(size_t v) const { return node[v].stamp == gen; }
+  State& touch(size_t v, double hv) {
+    State& x = node[v];
+    x.stamp = gen;
+    x.parent = -1;
+    x.at = -1;
+    x.done = false;
+    x.g = std::numeric_limits<double>::infinity();
+    x.h = hv;
+    return x;
+  }
+  void place(size_t i, const Entry& e) {
+    heap[i] = e;
+    node[static_cast<size_t>(e.v)].at = static_cast<int>(i);
+  }
+  // Queue v with g (and f = g + h), or move it up when it is queued already (its key decreased).
+  void push(int v) {
+    State& x = node[static_cast<size_t>(v)];
+    const Entry e{x.g + x.h, x.g, v};
+    size_t i;
+    if (x.at < 0) {
+      heap.push_back(e);
+      i = heap.size() - 1;
+    } else {
+      i = static_cast<size_t>(x.at);
+    }
+    while (i > 0) {
+      const size_t p = (i - 1) / 2;
+      if (!(e < heap[p])) break;
+      place(i, heap[p]);
+      i = p;
+    }
+    place(i, e);
+  }
+  int pop() {
+    const int top = heap.front().v;
+    node[static_cast<size_t>(top)].at = -1;
+    node[static_cast<size_t>(top)].done = true;
+    const Entry last = heap.back();
+    heap.pop_back();
+    const size_t n = heap.size();
+    if (n > 0) {
+      size_t i = 0;
+      for (;;) {
+        size_t c = 2 * i + 1;
+        if (c >= n) break;
+        if (c + 1 < n && heap[c + 1] < heap[c]) ++c;
+        if (!(heap[c] < last)) break;
+        place(i, heap[c]);
+        i = c;
+      }
+      place(i, last);
+    }
+    return top;
+  }
+};
+
+AStarScratch& astarScratch() {
+  thread_local AStarScratch s;
+  return s;
 }
 
 }  // namespace
@@ -432,34 +526,21 @@ struct Navigator::Impl {
     const SlotSet& sl = *slots;
     const int S = static_cast<int>(sl.p.size()), kStart = S, kGoal = S + 1;
     auto pos = [&](int v) { return v == kStart ? start : v == kGoal ? goal : sl.p[static_cast<size_t>(v)]; };
-    std::vector<double> g(static_cast<size_t>(S + 2), kInf);
-    std::vector<int> parent(static_cast<size_t>(S + 2), -1);
-    std::vector<char> closed(static_cast<size_t>(S + 2), 0);
-    struct Entry {
-      double f, g;
-      int v;
-    };
-    auto worse = [](const Entry& a, const Entry& b) {
-      if (a.f != b.f) return a.f > b.f;
-      if (a.g != b.g) return a.g < b.g;  // ties: deeper first
-      return a.v > b.v;
-    };
-    std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> open(worse);
+    AStarScratch& st = astarScratch();
+    st.begin(static_cast<size_t>(S + 2));
     auto h = [&](const Vec2& x) { return (goal - x).norm() * tau_min; };
-    g[static_cast<size_t>(kStart)] = 0;
-    open.push({h(start), 0, kStart});
-    const std::vector<char> goal_in = [&] {
-      std::vector<char> v(nav.meadows_->meadows.size(), 0);
-      for (int m : goal_m) v[static_cast<size_t>(m)] = 1;
-      return v;
-    }();
+    auto inGoalMeadow = [&](int m) { return std::find(goal_m.begin(), goal_m.end(), m) != goal_m.end(); };
+    st.touch(static_cast<size_t>(kStart), h(start)).g = 0;
+    st.push(kStart);
     *expanded = 0;
     auto relax = [&](int u, int v, double c) {
-      const double ng = g[static_cast<size_t>(u)] + c;
-      if (ng < g[static_cast<size_t>(v)] - 1e-12) {
-        g[static_cast<size_t>(v)] = ng;
-        parent[static_cast<size_t>(v)] = u;
-        open.push({ng + h(pos(v)), ng, v});
+      const size_t uv = static_cast<size_t>(v);
+      const double ng = st.node[static_cast<size_t>(u)].g + c;
+      AStarScratch::State& x = st.seen(uv) ? st.node[uv] : st.touch(uv, h(pos(v)));
+      if (ng < x.g - 1e-12) {
+        x.g = ng;
+        x.parent = u;
+        st.push(v);
       }
     };
     auto expandMeadow = [&](int u, int m, int from_portal) {
@@ -468,39 +549,38 @@ struct Navigator::Impl {
       const Vec2 x = pos(u);
       const bool pair_check = o.search == Search::kA3 && from_portal >= 0 && isTz(m);
       const bool any_blockers = !blockers.empty();
-      const double gu = g[static_cast<size_t>(u)];
+      const double gu = st.node[static_cast<size_t>(u)].g;
       for (int q : nav.meadow_portals_[static_cast<size_t>(m)]) {
         if (q == from_portal) continue;
         for (int v = sl.first[static_cast<size_t>(q)]; v < sl.first[static_cast<size_t>(q) + 1]; ++v) {
-          if (closed[static_cast<size_t>(v)]) continue;
-          const Vec2& y = sl.p[static_cast<size_t>(v)];
+          const size_t uv = static_cast<size_t>(v);
+          const bool seen = st.seen(uv);
+          if (seen && st.node[uv].done) continue;
+          const Vec2& y = sl.p[uv];
           const double c = (y - x).norm() * t;
-          if (gu + c >= g[static_cast<size_t>(v)] - 1e-12) continue;  // no better: skip the checks
+          if (seen && gu + c >= st.node[uv].g - 1e-12) continue;  // no better: skip the checks
           if ((pair_check && !tzPairOk(m, from_portal, x, y)) || (any_blockers && blocked(x, y))) continue;
           relax(u, v, c);
         }
       }
-      if (goal_in[static_cast<size_t>(m)] && !blocked(x, goal)) relax(u, kGoal, (goal - x).norm() * t);
+      if (inGoalMeadow(m) && !blocked(x, goal)) relax(u, kGoal, (goal - x).norm() * t);
     };
-    while (!open.empty()) {
-      const Entry e = open.top();
-      open.pop();
-      if (closed[static_cast<size_t>(e.v)] || e.g > g[static_cast<size_t>(e.v)]) continue;
-      closed[static_cast<size_t>(e.v)] = 1;
+    while (!st.heap.empty()) {
+      const int v = st.pop();
       ++*expanded;
-      if (e.v == kGoal) break;
-      if (e.v == kStart) {
+      if (v == kGoal) break;
+      if (v == kStart) {
         for (int m : start_m) expandMeadow(kStart, m, -1);
       } else {
-        const int pv = sl.portal[static_cast<size_t>(e.v)];
+        const int pv = sl.portal[static_cast<size_t>(v)];
         const Portal& P = portal(pv);
-        expandMeadow(e.v, P.m1, pv);
-        expandMeadow(e.v, P.m2, pv);
+        expandMeadow(v, P.m1, pv);
+        expandMeadow(v, P.m2, pv);
       }
     }
-    if (!std::isfinite(g[static_cast<size_t>(kGoal)])) return false;
+    if (!st.seen(static_cast<size_t>(kGoal)) || !std::isfinite(st.node[static_cast<size_t>(kGoal)].g)) return false;
     std::vector<Node> rev;
-    for (int v = kGoal; v >= 0; v = parent[static_cast<size_t>(v)]) {
+    for (int v = kGoal; v >= 0; v = st.node[static_cast<size_t>(v)].parent) {
       Node nd;
       nd.p = pos(v);
       nd.portal = v < S ? sl.portal[static_cast<size_t>(v)] : -1;
