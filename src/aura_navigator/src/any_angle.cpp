@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <cstdint>
 #include <unordered_map>
 
 namespace aura {
@@ -110,8 +111,28 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     int parent;        // node whose root precedes this root (-1: none)
     int side = 0;      // which way the path bends round its root corner (0 none, 1 right, 2 left)
   };
-  std::vector<Node> nodes;
-  std::vector<Node> succ_buffer;
+  // Per-thread scratch reused across queries: the node store, and the best g per corner and side
+  // (valid where its stamp is this query's generation), so a query allocates and clears nothing
+  // the size of the map.
+  struct Scratch {
+    std::vector<Node> nodes, succ;
+    std::vector<uint32_t> stamp;
+    std::vector<double> best;
+    uint32_t gen = 0;
+  };
+  thread_local Scratch scratch;
+  std::vector<Node>& nodes = scratch.nodes;
+  nodes.clear();
+  const size_t root_slots = 3 * mesh_points_.size();
+  if (scratch.stamp.size() < root_slots) {
+    scratch.stamp.resize(root_slots, 0);
+    scratch.best.resize(root_slots);
+  }
+  if (++scratch.gen == 0) {  // wrapped: old stamps could match again
+    std::fill(scratch.stamp.begin(), scratch.stamp.end(), 0);
+    scratch.gen = 1;
+  }
+  const uint32_t gen = scratch.gen;
   struct Entry {
     double f;
     int id;
@@ -119,12 +140,10 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   // Root-level pruning, per corner and per side the path bends round it.
-  // (sparse: a query touches few of the map's corners)
-  std::unordered_map<size_t, double> best_root_map;
-  best_root_map.reserve(1024);
-  auto best_root = [&](size_t k) {
-    const auto it = best_root_map.find(k);
-    return it == best_root_map.end() ? kInf : it->second;
+  auto best_root = [&](size_t k) { return scratch.stamp[k] == gen ? scratch.best[k] : kInf; };
+  auto set_best_root = [&](size_t k, double g) {
+    scratch.stamp[k] = gen;
+    scratch.best[k] = g;
   };
 
   // h: the shortest way from the root through the interval to the goal (goal reflected when
@@ -142,19 +161,20 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     if (a >= 0 && b >= 0) return (g - r).norm();
     return a < 0 ? (R - r).norm() + (g - R).norm() : (L - r).norm() + (g - L).norm();
   };
-  auto push = [&](Node n) {
-    if (n.meadow == -2) {
-      n.f = n.g;
-    } else {
-      n.f = n.g + heuristic(n.root, n.right, n.left);
-    }
+  auto withF = [&](Node& n) { n.f = n.meadow == -2 ? n.g : n.g + heuristic(n.root, n.right, n.left); };
+  auto queue = [&](const Node& n) {
     nodes.push_back(n);
     open.push({n.f, static_cast<int>(nodes.size() - 1)});
   };
-  // Nodes for every edge of meadow m seen whole from a root inside it or at its vertex rv.
+  auto push = [&](Node n) {
+    withF(n);
+    queue(n);
+  };
+  // Nodes for every edge of meadow m seen from a root inside it or at its vertex rv.
   // turn: 0, or for a corner reached from `from`, the side (-1 right, +1 left) the path must
-  // bend to round it; a taut path bends only that way, so intervals wholly on the other side
-  // of the line from `from` through the corner are left out.
+  // bend to round it; a taut path bends only that way, so of each edge only the part round the
+  // corner (beyond the line from `from` through it, with a hair's margin) becomes an interval:
+  // the rest the earlier root sees itself, more cheaply.
   auto fromRoot = [&](const Vec2& r, int rv, int m, double g, int parent, const Vec2& from, int turn) {
     const auto& poly = ms[static_cast<size_t>(m)].polygon;
     const size_t n = poly.size();
@@ -165,16 +185,23 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       if (!e.passable || !open_meadow(e.neighbor)) continue;
       const Vec2 &p = poly[i], &q = poly[(i + 1) % n];
       if (std::fabs(cross(q - p, r - p)) <= 1e-12 * (q - p).norm() + 1e-15) continue;  // the root is on this edge
+      Vec2 R = p, L = q;  // seen from inside m, p -> q (counter-clockwise) runs right to left
       if (turn != 0) {
         const Vec2 d = r - from;
         const double tol = 1e-9 * d.norm();
         const double cp = cross(d, p - r) * turn, cq = cross(d, q - r) * turn;
         if (cp <= tol && cq <= tol) continue;  // nothing of it round the corner
+        if (cp < -tol || cq < -tol) {
+          // The edge crosses the line: keep where cp + u (cq - cp) >= -tol.
+          const double u = (-tol - cp) / (cq - cp);
+          if (cp < -tol) R = p + u * (q - p);
+          else L = p + u * (q - p);
+          if ((L - R).norm() < 1e-12) continue;
+        }
       }
-      // Seen from inside m, p -> q (counter-clockwise) runs right to left.
       const int back = twin_edge_[static_cast<size_t>(m)][i];
       if (back < 0) continue;
-      push({r, rv, p, q, e.neighbor, back, g, 0, parent, side});
+      push({r, rv, R, L, e.neighbor, back, g, 0, parent, side});
     }
   };
   // A corner becomes a root: every meadow round it, seen from it.
@@ -183,7 +210,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     if ((pv - from).norm() < 1e-12) turn = 0;
     const size_t slot = 3 * static_cast<size_t>(v) + (turn < 0 ? 1 : turn > 0 ? 2 : 0);
     if (g >= best_root(slot) - 1e-12) return;
-    best_root_map[slot] = g;
+    set_best_root(slot, g);
     for (int m : vertex_meadows_[static_cast<size_t>(v)])
       if (open_meadow(m)) fromRoot(pv, v, m, g, parent, from, turn);
   };
@@ -219,7 +246,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     // Expand; while a meadow lets the interval out through one edge only (and holds no goal),
     // go straight on into the next without queueing (Polyanya's intermediate pruning).
     const int self = top.id;
-    std::vector<Node>& succ = succ_buffer;
+    std::vector<Node>& succ = scratch.succ;
     for (Node cur = nd;;) {
     const Node& nd = cur;
     succ.clear();
