@@ -215,6 +215,8 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       if (open_meadow(m)) fromRoot(pv, v, m, g, parent, from, turn);
   };
 
+  // 1% of the straight-line distance: about the best on the benchmark maps (0.5-2% alike).
+  const double slack = 0.01 * (goal - start).norm();
   // Start: in every open meadow that holds it.
   const auto start_in = locateAll(start);
   for (int m : start_in)
@@ -244,7 +246,13 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       return path;
     }
     // Expand; while a meadow lets the interval out through one edge only (and holds no goal),
-    // go straight on into the next without queueing (Polyanya's intermediate pruning).
+    // go straight on into the next without queueing (Polyanya's intermediate pruning), but only
+    // while the node's f (which only grows on the way: the interval narrows) stays within
+    // `slack` of the open list's best; past that it is queued and carried on if it comes up
+    // again. Without the bound, half the meadows swept were swept for nodes dearer than the
+    // optimum (1,000-obstacle maps); with none at all, nodes would bounce in and out of the
+    // queue at every step. Either way the first goal node taken is optimal: going on early only
+    // adds work, and goal nodes are always queued.
     const int self = top.id;
     std::vector<Node>& succ = scratch.succ;
     for (Node cur = nd;;) {
@@ -301,8 +309,13 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       succ.push_back({r, nd.root_vertex, R, L, edge.neighbor, back, nd.g, 0, nd.parent, nd.side});
     }
     if (succ.size() == 1 && !holdsGoal(succ.front().meadow)) {
-      cur = succ.front();
-      continue;
+      withF(succ.front());
+      if (open.empty() || succ.front().f <= open.top().f + slack) {
+        cur = succ.front();
+        continue;
+      }
+      queue(succ.front());
+      break;
     }
     for (const Node& x : succ) push(x);
     break;
