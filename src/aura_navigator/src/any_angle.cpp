@@ -36,9 +36,14 @@ void Navigator::buildMesh() {
   };
   std::unordered_map<Key, int, Hash> ids;
   const auto& ms = meadows_->meadows;
-  mesh_vertex_.assign(ms.size(), {});
+  first_corner_.assign(ms.size() + 1, 0);
+  for (size_t m = 0; m < ms.size(); ++m) first_corner_[m + 1] = first_corner_[m] + static_cast<int>(ms[m].polygon.size());
+  corners_.resize(static_cast<size_t>(first_corner_.back()));
   for (size_t m = 0; m < ms.size(); ++m) {
-    for (const Vec2& v : ms[m].polygon) {
+    Corner* c = &corners_[static_cast<size_t>(first_corner_[m])];
+    const size_t n = ms[m].polygon.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2& v = ms[m].polygon[i];
       const Key k{std::llround(v.x() * 1e6), std::llround(v.y() * 1e6)};
       auto it = ids.find(k);
       int id;
@@ -51,22 +56,21 @@ void Navigator::buildMesh() {
       } else {
         id = it->second;
       }
-      mesh_vertex_[m].push_back(id);
+      c[i].p = v;
+      c[i].vertex = id;
       vertex_meadows_[static_cast<size_t>(id)].push_back(static_cast<int>(m));
     }
-    const size_t n = ms[m].polygon.size();
-    twin_edge_.emplace_back(n, -1);
     for (size_t i = 0; i < n; ++i) {
       const auto& e = ms[m].edges[i];
       if (e.passable && e.neighbor >= 0) {
+        c[i].through = e.neighbor;
         const auto& nb = ms[static_cast<size_t>(e.neighbor)];
         const Vec2& q = ms[m].polygon[(i + 1) % n];
         for (size_t j = 0; j < nb.edges.size(); ++j)
-          if (nb.edges[j].neighbor == static_cast<int>(m) && (nb.polygon[j] - q).norm() < 1e-6) twin_edge_.back()[i] = static_cast<int>(j);
-      }
-      if (!e.passable || e.neighbor < 0) {
-        static_corner_[static_cast<size_t>(mesh_vertex_[m][i])] = 1;
-        static_corner_[static_cast<size_t>(mesh_vertex_[m][(i + 1) % n])] = 1;
+          if (nb.edges[j].neighbor == static_cast<int>(m) && (nb.polygon[j] - q).norm() < 1e-6) c[i].twin = static_cast<int>(j);
+      } else {
+        static_corner_[static_cast<size_t>(c[i].vertex)] = 1;
+        static_corner_[static_cast<size_t>(c[(i + 1) % n].vertex)] = 1;
       }
     }
   }
@@ -84,12 +88,12 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   if (!all_open) closed_corner = static_corner_;
   const std::vector<char>& corner = all_open ? static_corner_ : closed_corner;
   for (size_t m = 0; !all_open && m < ms.size(); ++m) {
-    const size_t n = ms[m].polygon.size();
+    const Corner* c = &corners_[static_cast<size_t>(first_corner_[m])];
+    const size_t n = static_cast<size_t>(first_corner_[m + 1] - first_corner_[m]);
     for (size_t i = 0; i < n; ++i) {
-      const auto& e = ms[m].edges[i];
-      if (e.passable && e.neighbor >= 0 && open_meadow(static_cast<int>(m)) != open_meadow(e.neighbor)) {
-        closed_corner[static_cast<size_t>(mesh_vertex_[m][i])] = 1;
-        closed_corner[static_cast<size_t>(mesh_vertex_[m][(i + 1) % n])] = 1;
+      if (c[i].through >= 0 && open_meadow(static_cast<int>(m)) != open_meadow(c[i].through)) {
+        closed_corner[static_cast<size_t>(c[i].vertex)] = 1;
+        closed_corner[static_cast<size_t>(c[(i + 1) % n].vertex)] = 1;
       }
     }
   }
@@ -176,14 +180,13 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   // corner (beyond the line from `from` through it, with a hair's margin) becomes an interval:
   // the rest the earlier root sees itself, more cheaply.
   auto fromRoot = [&](const Vec2& r, int rv, int m, double g, int parent, const Vec2& from, int turn) {
-    const auto& poly = ms[static_cast<size_t>(m)].polygon;
-    const size_t n = poly.size();
+    const Corner* c = &corners_[static_cast<size_t>(first_corner_[static_cast<size_t>(m)])];
+    const size_t n = static_cast<size_t>(first_corner_[static_cast<size_t>(m) + 1] - first_corner_[static_cast<size_t>(m)]);
     const int side = turn < 0 ? 1 : turn > 0 ? 2 : 0;
     if (holdsGoal(m)) push({r, rv, goal, goal, -2, -1, g + (goal - r).norm(), 0, parent, side});
     for (size_t i = 0; i < n; ++i) {
-      const auto& e = ms[static_cast<size_t>(m)].edges[i];
-      if (!e.passable || !open_meadow(e.neighbor)) continue;
-      const Vec2 &p = poly[i], &q = poly[(i + 1) % n];
+      if (!open_meadow(c[i].through) || c[i].twin < 0) continue;
+      const Vec2 &p = c[i].p, &q = c[(i + 1) % n].p;
       if (std::fabs(cross(q - p, r - p)) <= 1e-12 * (q - p).norm() + 1e-15) continue;  // the root is on this edge
       Vec2 R = p, L = q;  // seen from inside m, p -> q (counter-clockwise) runs right to left
       if (turn != 0) {
@@ -199,9 +202,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
           if ((L - R).norm() < 1e-12) continue;
         }
       }
-      const int back = twin_edge_[static_cast<size_t>(m)][i];
-      if (back < 0) continue;
-      push({r, rv, R, L, e.neighbor, back, g, 0, parent, side});
+      push({r, rv, R, L, c[i].through, c[i].twin, g, 0, parent, side});
     }
   };
   // A corner becomes a root: every meadow round it, seen from it.
@@ -259,19 +260,18 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     const Node& nd = cur;
     succ.clear();
     const int m = nd.meadow;
-    const auto& poly = ms[static_cast<size_t>(m)].polygon;
-    const auto& vid = mesh_vertex_[static_cast<size_t>(m)];
-    const size_t n = poly.size();
+    const Corner* c = &corners_[static_cast<size_t>(first_corner_[static_cast<size_t>(m)])];
+    const size_t n = static_cast<size_t>(first_corner_[static_cast<size_t>(m) + 1] - first_corner_[static_cast<size_t>(m)]);
     const size_t ei = static_cast<size_t>(nd.edge);
-    // In meadow m the interval's edge runs poly[ei] -> poly[ei+1]; the root is outside, so seen
-    // from it poly[ei+1] is on the right and poly[ei] on the left.
+    // In meadow m the interval's edge runs c[ei] -> c[ei+1]; the root is outside, so seen from it
+    // c[ei+1] is on the right and c[ei] on the left.
     const Vec2& r = nd.root;
     // Corners at the interval's ends: the path may bend there into what the root cannot see.
-    const size_t v_right = (ei + 1) % n, v_left = ei;
-    if ((nd.right - poly[v_right]).norm() < 1e-9 && corner[static_cast<size_t>(vid[v_right])])
-      fromCorner(vid[v_right], nd.g + (poly[v_right] - r).norm(), self, r, -1);
-    if ((nd.left - poly[v_left]).norm() < 1e-9 && corner[static_cast<size_t>(vid[v_left])])
-      fromCorner(vid[v_left], nd.g + (poly[v_left] - r).norm(), self, r, +1);
+    const Corner &cr = c[(ei + 1) % n], &cl = c[ei];
+    if ((nd.right - cr.p).norm() < 1e-9 && corner[static_cast<size_t>(cr.vertex)])
+      fromCorner(cr.vertex, nd.g + (cr.p - r).norm(), self, r, -1);
+    if ((nd.left - cl.p).norm() < 1e-9 && corner[static_cast<size_t>(cl.vertex)])
+      fromCorner(cl.vertex, nd.g + (cl.p - r).norm(), self, r, +1);
     // The goal, if it lies in m and the root sees it through the interval.
     if (holdsGoal(m)) {
       const double a = cross(nd.right - r, goal - r), b = cross(goal - r, nd.left - r);
@@ -284,9 +284,8 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     const Vec2 dR = nd.right - r, dL = nd.left - r;
     for (size_t k = 1; k < n; ++k) {
       const size_t e = (ei + k) % n;
-      const auto& edge = ms[static_cast<size_t>(m)].edges[e];
-      if (!edge.passable || !open_meadow(edge.neighbor)) continue;
-      const Vec2 &p = poly[e], &q = poly[(e + 1) % n];
+      if (!open_meadow(c[e].through) || c[e].twin < 0) continue;
+      const Vec2 &p = c[e].p, &q = c[(e + 1) % n].p;
       const Vec2 pq = q - p;
       double lo = 0.0, hi = 1.0;
       // cross(dR, x - r) >= 0 and cross(x - r, dL) >= 0 for x = p + u (q - p).
@@ -304,9 +303,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       if (hi - lo < 1e-12) continue;
       const Vec2 R = p + lo * pq, L = p + hi * pq;
       if ((L - R).norm() < 1e-12) continue;
-      const int back = twin_edge_[static_cast<size_t>(m)][e];
-      if (back < 0) continue;
-      succ.push_back({r, nd.root_vertex, R, L, edge.neighbor, back, nd.g, 0, nd.parent, nd.side});
+      succ.push_back({r, nd.root_vertex, R, L, c[e].through, c[e].twin, nd.g, 0, nd.parent, nd.side});
     }
     if (succ.size() == 1 && !holdsGoal(succ.front().meadow)) {
       withF(succ.front());

@@ -374,16 +374,16 @@ SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<doub
   for (size_t step = 0; step < 4 * ms.size() + 8; ++step) {
     if (!ok(m)) return w;
     if (w.meadows.empty() || w.meadows.back() != m) w.meadows.push_back(m);
-    const auto& poly = ms[static_cast<size_t>(m)].polygon;
-    const size_t k = poly.size();
+    const Corner* poly = &corners_[static_cast<size_t>(first_corner_[static_cast<size_t>(m)])];
+    const size_t k = static_cast<size_t>(first_corner_[static_cast<size_t>(m) + 1] - first_corner_[static_cast<size_t>(m)]);
     double t_exit = kInf;
     int exit_edge = -1;
     for (size_t i = 0; i < k; ++i) {
-      const Vec2 e = poly[(i + 1) % k] - poly[i];
+      const Vec2 e = poly[(i + 1) % k].p - poly[i].p;
       const double cd = cross(e, d);
       const double elen = e.norm();
       if (cd >= -1e-15 * elen * len) continue;  // not leaving through this edge's line
-      const double ti = cross(e, a - poly[i]) / -cd;
+      const double ti = cross(e, a - poly[i].p) / -cd;
       if (ti < t_exit) {
         t_exit = ti;
         exit_edge = static_cast<int>(i);
@@ -399,15 +399,14 @@ SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<doub
     }
     const Vec2 x = a + t_exit * d;
     const size_t ei = static_cast<size_t>(exit_edge);
-    const Vec2 p = poly[ei], q = poly[(ei + 1) % k];
+    const Vec2 p = poly[ei].p, q = poly[(ei + 1) % k].p;
     const double el = (q - p).norm();
     const double s = (x - p).dot(q - p) / (el * el);
     const bool at_vertex = s * el < 10 * kEps || (1 - s) * el < 10 * kEps;
     int next = -1;
-    const auto& edge = ms[static_cast<size_t>(m)].edges[ei];
     if (!at_vertex) {
-      if (!edge.passable || edge.neighbor < 0) return w;  // through a wall, obstacle or terrain border
-      next = edge.neighbor;
+      if (poly[ei].through < 0) return w;  // through a wall, obstacle or terrain border
+      next = poly[ei].through;
     } else {
       // Through a vertex: grazing it is clear if the segment goes on into some meadow.
       const Vec2 beyond = x + d * std::max(t_eps * 10, 1e-9);

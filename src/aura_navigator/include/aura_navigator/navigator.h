@@ -159,11 +159,20 @@ class Navigator {
   void buildMesh();
   std::optional<std::vector<Vec2>> anyAngle(const Vec2& start, const Vec2& goal, const std::vector<double>& tau,
                                             int* expanded) const;
-  std::vector<std::vector<int>> mesh_vertex_;    // per meadow, per polygon vertex: mesh vertex id
+  // The meadows flattened for the exact search and the segment walks: one contiguous run of
+  // corners per meadow, so a step through a meadow reads one block instead of chasing its
+  // polygon, edge, twin and vertex lists (the steps are what both spend their time on).
+  struct Corner {
+    Vec2 p;            // polygon vertex i; edge i runs from it to the next corner
+    int through = -1;  // the meadow beyond edge i when the edge is passable, else -1
+    int twin = -1;     // edge i's index in that meadow, or -1
+    int vertex = -1;   // mesh vertex id of p
+  };
+  std::vector<Corner> corners_;
+  std::vector<int> first_corner_;                 // per meadow, and one past the end
   std::vector<Vec2> mesh_points_;
   std::vector<std::vector<int>> vertex_meadows_;  // per mesh vertex: meadows having it
   std::vector<char> static_corner_;               // per mesh vertex: an end of an impassable edge
-  std::vector<std::vector<int>> twin_edge_;       // per meadow edge: the same edge's index in the neighbour, or -1
   // A* search nodes on the portals, per (variant, set-back), made once and kept.
   struct SlotSet {
     std::vector<Vec2> p;
