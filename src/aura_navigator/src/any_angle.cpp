@@ -186,7 +186,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     if (holdsGoal(m)) push({r, rv, goal, goal, -2, -1, g + (goal - r).norm(), 0, parent, side});
     for (size_t i = 0; i < n; ++i) {
       if (!open_meadow(c[i].through) || c[i].twin < 0) continue;
-      const Vec2 &p = c[i].p, &q = c[(i + 1) % n].p;
+      const Vec2 &p = c[i].p, &q = c[i + 1 < n ? i + 1 : 0].p;
       if (std::fabs(cross(q - p, r - p)) <= 1e-12 * (q - p).norm() + 1e-15) continue;  // the root is on this edge
       Vec2 R = p, L = q;  // seen from inside m, p -> q (counter-clockwise) runs right to left
       if (turn != 0) {
@@ -267,7 +267,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     // c[ei+1] is on the right and c[ei] on the left.
     const Vec2& r = nd.root;
     // Corners at the interval's ends: the path may bend there into what the root cannot see.
-    const Corner &cr = c[(ei + 1) % n], &cl = c[ei];
+    const Corner &cr = c[ei + 1 < n ? ei + 1 : 0], &cl = c[ei];
     if ((nd.right - cr.p).norm() < 1e-9 && corner[static_cast<size_t>(cr.vertex)])
       fromCorner(cr.vertex, nd.g + (cr.p - r).norm(), self, r, -1);
     if ((nd.left - cl.p).norm() < 1e-9 && corner[static_cast<size_t>(cl.vertex)])
@@ -282,10 +282,10 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     // cone from the root through the interval (by orientation tests, clipped conservatively:
     // a point only just outside the cone is reached by bending at the corner instead).
     const Vec2 dR = nd.right - r, dL = nd.left - r;
-    for (size_t k = 1; k < n; ++k) {
-      const size_t e = (ei + k) % n;
+    for (size_t k = 1, e = ei; k < n; ++k) {  // the edges after the interval's, in order
+      e = e + 1 < n ? e + 1 : 0;
       if (!open_meadow(c[e].through) || c[e].twin < 0) continue;
-      const Vec2 &p = c[e].p, &q = c[(e + 1) % n].p;
+      const Vec2 &p = c[e].p, &q = c[e + 1 < n ? e + 1 : 0].p;
       const Vec2 pq = q - p;
       double lo = 0.0, hi = 1.0;
       // cross(dR, x - r) >= 0 and cross(x - r, dL) >= 0 for x = p + u (q - p).

@@ -27,7 +27,7 @@ double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 bool inConvex(const Polygon& p, const Vec2& q, double eps) {
   const size_t n = p.size();
   for (size_t i = 0; i < n; ++i) {
-    const Vec2 e = p[(i + 1) % n] - p[i];
+    const Vec2 e = p[i + 1 < n ? i + 1 : 0] - p[i];
     const double len = e.norm();
     if (len < 1e-15) continue;
     if (cross(e, q - p[i]) < -eps * len) return false;
@@ -379,7 +379,7 @@ SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<doub
     double t_exit = kInf;
     int exit_edge = -1;
     for (size_t i = 0; i < k; ++i) {
-      const Vec2 e = poly[(i + 1) % k].p - poly[i].p;
+      const Vec2 e = poly[i + 1 < k ? i + 1 : 0].p - poly[i].p;
       const double cd = cross(e, d);
       const double elen = e.norm();
       if (cd >= -1e-15 * elen * len) continue;  // not leaving through this edge's line
@@ -399,7 +399,7 @@ SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<doub
     }
     const Vec2 x = a + t_exit * d;
     const size_t ei = static_cast<size_t>(exit_edge);
-    const Vec2 p = poly[ei].p, q = poly[(ei + 1) % k].p;
+    const Vec2 p = poly[ei].p, q = poly[ei + 1 < k ? ei + 1 : 0].p;
     const double el = (q - p).norm();
     const double s = (x - p).dot(q - p) / (el * el);
     const bool at_vertex = s * el < 10 * kEps || (1 - s) * el < 10 * kEps;
