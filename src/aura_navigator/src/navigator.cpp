@@ -141,6 +141,21 @@ AStarScratch& astarScratch() {
   return s;
 }
 
+// Segment a-b leaves free space through wall p-q (a meadow's edge, the meadow on its left, the
+// other side no meadow one may enter from it), for certain: it crosses the wall's line from left
+// to right, well away from the wall's ends and from a and b (farther than a walk's tolerances,
+// so that the walk would stop there too).
+bool crossesWall(const Vec2& a, const Vec2& b, const Vec2& p, const Vec2& q) {
+  constexpr double kMargin = 1e-5;  // m; a walk's own tolerances are 1e-6 and below
+  const Vec2 e = q - p;
+  const double el = e.norm();
+  if (el < 4 * kMargin) return false;
+  const double sa = cross(e, a - p) / el, sb = cross(e, b - p) / el;  // signed distances to the line
+  if (!(sa > kMargin && sb < -kMargin)) return false;
+  const double u = (a + (sa / (sa - sb)) * (b - a) - p).dot(e) / el;  // the crossing, along the wall
+  return u > kMargin && u < el - kMargin;
+}
+
 }  // namespace
 
 std::string Navigator::fmt(const Vec2& q) const {
@@ -335,6 +350,12 @@ std::vector<double> Navigator::traversability(const PlanOptions& o) const {
 
 SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<double>& tau, int from,
                             const std::vector<char>* allowed) const {
+  return walkImpl(a, b, tau, from, allowed, nullptr, true, nullptr);
+}
+
+SegmentWalk Navigator::walkImpl(const Vec2& a, const Vec2& b, const std::vector<double>& tau, int from,
+                                const std::vector<char>* allowed, const std::vector<int>* holding, bool record,
+                                std::optional<std::pair<Vec2, Vec2>>* wall) const {
   SegmentWalk w;
   const Vec2 d = b - a;
   const double len = d.norm();
@@ -346,7 +367,9 @@ SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<doub
   // point a little way along it.
   int m = from;
   if (m < 0) {
-    const auto cands = locateAll(a);
+    std::vector<int> located;
+    if (!holding) located = locateAll(a);
+    const std::vector<int>& cands = holding ? *holding : located;
     if (cands.empty()) return w;
     m = cands.front();
     if (len > 0 && cands.size() > 1) {
@@ -366,14 +389,14 @@ SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<doub
   }
   if (len < 1e-12) {
     w.clear = ok(m);
-    if (w.clear) w.meadows.push_back(m);
+    if (w.clear && record) w.meadows.push_back(m);
     return w;
   }
   double t = 0.0;
   const double t_eps = kEps / len;
   for (size_t step = 0; step < 4 * ms.size() + 8; ++step) {
     if (!ok(m)) return w;
-    if (w.meadows.empty() || w.meadows.back() != m) w.meadows.push_back(m);
+    if (record && (w.meadows.empty() || w.meadows.back() != m)) w.meadows.push_back(m);
     const Corner* poly = &corners_[static_cast<size_t>(first_corner_[static_cast<size_t>(m)])];
     const size_t k = static_cast<size_t>(first_corner_[static_cast<size_t>(m) + 1] - first_corner_[static_cast<size_t>(m)]);
     double t_exit = kInf;
@@ -405,7 +428,10 @@ SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<doub
     const bool at_vertex = s * el < 10 * kEps || (1 - s) * el < 10 * kEps;
     int next = -1;
     if (!at_vertex) {
-      if (poly[ei].through < 0) return w;  // through a wall, obstacle or terrain border
+      if (poly[ei].through < 0) {  // through a wall, obstacle or terrain border
+        if (wall) *wall = {p, q};
+        return w;
+      }
       next = poly[ei].through;
     } else {
       // Through a vertex: grazing it is clear if the segment goes on into some meadow.
@@ -485,6 +511,8 @@ struct Navigator::Impl {
   };
 
   std::vector<std::pair<Vec2, double>> blockers;  // grown discs
+  Vec2 start{0, 0}, goal{0, 0};
+  std::vector<int> start_in, goal_in;  // the meadows holding them (locateAll)
 
   bool blocked(const Vec2& a, const Vec2& b) const {
     for (const auto& [c, r] : blockers) {
@@ -600,9 +628,9 @@ struct Navigator::Impl {
       if (m == Q.m1 || m == Q.m2) return m;
     return -1;
   }
-  SegmentWalk segNodes(const Node& x, const Node& y, const std::vector<char>* mask = nullptr) const {
+  SegmentWalk segNodes(const Node& x, const Node& y, const std::vector<char>* mask = nullptr, bool record = false) const {
     const int v = via(x, y);
-    return seg(x.p, y.p, mask, v >= 0 ? v : side(x.portal, y.p - x.p));
+    return seg(x.p, y.p, mask, v >= 0 ? v : side(x.portal, y.p - x.p), record);
   }
   // The meadow a segment leaving a point of portal pi in direction d enters (-1: along it, or no
   // portal). m1's interior lies left of the portal's a -> b.
@@ -617,8 +645,12 @@ struct Navigator::Impl {
   SegmentWalk segFrom(int pi, const Vec2& a, const Vec2& b, const std::vector<char>* mask = nullptr) const {
     return seg(a, b, mask, side(pi, b - a));
   }
-  SegmentWalk seg(const Vec2& a, const Vec2& b, const std::vector<char>* mask = nullptr, int from = -1) const {
-    SegmentWalk w = nav.walk(a, b, tau, from, mask);
+  // The walk of a-b (its meadows listed only when `record`; `wall` as in walkImpl); the start and
+  // goal, which many segments leave from, are not located again.
+  SegmentWalk seg(const Vec2& a, const Vec2& b, const std::vector<char>* mask = nullptr, int from = -1, bool record = false,
+                  std::optional<std::pair<Vec2, Vec2>>* wall = nullptr) const {
+    const std::vector<int>* holding = from >= 0 ? nullptr : a == start ? &start_in : a == goal ? &goal_in : nullptr;
+    SegmentWalk w = nav.walkImpl(a, b, tau, from, mask, holding, record, wall);
     if (w.clear && !blockers.empty() && blocked(a, b)) w.clear = false;
     return w;
   }
@@ -682,6 +714,11 @@ struct Navigator::Impl {
       const SegmentWalk w = segNodes(path[k], path[k + 1]);
       segc[k] = w.clear ? w.cost : kInf;
     }
+    // Walls the tests ran into lately: a segment crossing one out of its meadow, well inside
+    // it, cannot be clear and needs no walk. Most tests fail (farthest first), and the nodes a
+    // node cannot see mostly hide behind the same few walls.
+    std::vector<std::pair<Vec2, Vec2>> walls;
+    std::vector<double> chain;  // chain[j]: cost cur -> j along the path
     for (size_t cur = lo; cur + 1 < hi; ++cur) {
       size_t limit = hi;
       for (size_t k = cur + 1; k < hi; ++k)
@@ -689,10 +726,18 @@ struct Navigator::Impl {
           limit = k;
           break;
         }
-      std::vector<double> chain(limit + 1, 0.0);  // chain[j]: cost cur -> j along the path
+      chain.assign(limit + 1, 0.0);
       for (size_t j = cur + 1; j <= limit; ++j) chain[j] = chain[j - 1] + segc[j - 1];
       for (size_t j = limit; j >= cur + 2; --j) {
-        const SegmentWalk w = segFrom(path[cur].portal, path[cur].p, path[j].p, mask);
+        const Vec2 &a = path[cur].p, &b = path[j].p;
+        if (std::any_of(walls.rbegin(), walls.rend(), [&](const auto& e) { return crossesWall(a, b, e.first, e.second); }))
+          continue;
+        std::optional<std::pair<Vec2, Vec2>> wall;
+        const SegmentWalk w = seg(a, b, mask, side(path[cur].portal, b - a), false, &wall);
+        if (wall) {
+          if (walls.size() == 16) walls.erase(walls.begin());
+          walls.push_back(*wall);
+        }
         if (w.clear && w.cost <= chain[j] + 1e-9) {
           path.erase(path.begin() + static_cast<long>(cur + 1), path.begin() + static_cast<long>(j));
           segc.erase(segc.begin() + static_cast<long>(cur + 1), segc.begin() + static_cast<long>(j));
@@ -743,7 +788,7 @@ struct Navigator::Impl {
     auto add = [&](size_t a, size_t b) {
       if (b <= a) return;
       Run r{a, b, {}};
-      const SegmentWalk w = seg(path[a].p, path[a + 1].p);
+      const SegmentWalk w = seg(path[a].p, path[a + 1].p, nullptr, -1, true);
       std::string terrain;
       bool tz = false;
       for (int m : w.meadows) {
@@ -878,7 +923,7 @@ struct Navigator::Impl {
     for (size_t i = 1; i + 1 < raw.size(); ++i) {
       const Portal& P = portal(raw[i].portal);
       // The segment into this node lies in the meadow we leave; m1's interior is left of a->b.
-      const SegmentWalk w = seg(raw[i - 1].p, raw[i].p);
+      const SegmentWalk w = seg(raw[i - 1].p, raw[i].p, nullptr, -1, true);
       const int leaving = w.meadows.empty() ? P.m1 : w.meadows.back();
       if (leaving == P.m1) gates.push_back({P.b, P.a});
       else gates.push_back({P.a, P.b});
@@ -967,7 +1012,7 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     }
     r.cost = 0;
     for (size_t i = 0; i + 1 < path.size(); ++i) {
-      const SegmentWalk w = im.segNodes(path[i], path[i + 1]);
+      const SegmentWalk w = im.segNodes(path[i], path[i + 1], nullptr, true);
       r.leg_meadows.push_back(w.meadows);
       r.leg_cost.push_back(w.clear ? w.cost : kInf);
       r.cost += r.leg_cost.back();
@@ -987,7 +1032,11 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
              ms.end());
     return ms;
   };
-  const auto sm = passable(locateAll(start)), gm = passable(locateAll(goal));
+  im.start = start;
+  im.goal = goal;
+  im.start_in = locateAll(start);
+  im.goal_in = locateAll(goal);
+  const auto sm = passable(im.start_in), gm = passable(im.goal_in);
   bool same_component = false;
   for (int a : sm)
     for (int b : gm)

@@ -156,6 +156,13 @@ class Navigator {
   std::string report_unit_ = "m";
   std::string fmt(const Vec2& q) const;
   std::string invalidReason(const Vec2& q, const std::vector<double>& tau) const;
+  // The walk behind walk(). holding: the meadows that hold a, when the caller knows them (else
+  // they are located); record: list the meadows crossed (the improvement's clear-segment tests
+  // need only clear and cost); wall: set to the edge (interior on its left) the segment left free
+  // space through, when it did so through a wall away from the edge's ends.
+  SegmentWalk walkImpl(const Vec2& a, const Vec2& b, const std::vector<double>& tau, int from,
+                       const std::vector<char>* allowed, const std::vector<int>* holding, bool record,
+                       std::optional<std::pair<Vec2, Vec2>>* wall) const;
   void buildMesh();
   std::optional<std::vector<Vec2>> anyAngle(const Vec2& start, const Vec2& goal, const std::vector<double>& tau,
                                             int* expanded) const;
