@@ -77,13 +77,10 @@ void Navigator::buildMesh() {
 }
 
 std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Vec2& goal, const std::vector<double>& tau,
-                                                      int* expanded) const {
+                                                      bool all_open, int* expanded) const {
   const auto& ms = meadows_->meadows;
   auto open_meadow = [&](int m) { return m >= 0 && std::isfinite(tau[static_cast<size_t>(m)]); };
   // Corners: ends of impassable edges, and of edges into meadows closed for this mission.
-  bool all_open = true;
-  for (double t : tau)
-    if (!std::isfinite(t)) all_open = false;
   std::vector<char> closed_corner;
   if (!all_open) closed_corner = static_corner_;
   const std::vector<char>& corner = all_open ? static_corner_ : closed_corner;

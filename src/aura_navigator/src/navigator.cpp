@@ -234,6 +234,7 @@ Navigator::Navigator(std::shared_ptr<const ltm::MeadowMapData> meadows, std::sha
   }
   buildMesh();
   default_tau_ = traversability(PlanOptions());
+  default_tau_stats_ = tauStats(default_tau_);
   // A uniform grid of meadow boxes for point location.
   boxes_.reserve(n);
   Vec2 lo(kInf, kInf), hi(-kInf, -kInf);
@@ -346,6 +347,22 @@ std::vector<double> Navigator::traversability(const PlanOptions& o) const {
     if (!(tau[m] > 0)) tau[m] = kInf;
   }
   return tau;
+}
+
+Navigator::TauStats Navigator::tauStats(const std::vector<double>& tau) {
+  TauStats st;
+  st.min = kInf;
+  st.max = -kInf;
+  for (double t : tau) {
+    if (!std::isfinite(t)) {
+      st.all_open = false;
+      continue;
+    }
+    st.min = std::min(st.min, t);
+    st.max = std::max(st.max, t);
+  }
+  if (!std::isfinite(st.min)) st.min = st.max = 1.0;
+  return st;
 }
 
 SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<double>& tau, int from,
@@ -500,8 +517,9 @@ std::string Navigator::invalidReason(const Vec2& q, const std::vector<double>& t
 struct Navigator::Impl {
   const Navigator& nav;
   const PlanOptions& o;
-  std::vector<double> tau;
-  double tau_min = 1.0;
+  const std::vector<double>& tau;  // the navigator's default, or the mission's own
+  const TauStats stats;
+  const double tau_min;
 
   struct Node {
     Vec2 p;
@@ -524,12 +542,8 @@ struct Navigator::Impl {
     return false;
   }
 
-  Impl(const Navigator& n, const PlanOptions& opt, std::vector<double> t) : nav(n), o(opt), tau(std::move(t)) {
-    tau_min = kInf;
-    for (double t : tau)
-      if (std::isfinite(t)) tau_min = std::min(tau_min, t);
-    if (!std::isfinite(tau_min)) tau_min = 1.0;
-  }
+  Impl(const Navigator& n, const PlanOptions& opt, const std::vector<double>& t, const TauStats& ts)
+      : nav(n), o(opt), tau(t), stats(ts), tau_min(ts.min) {}
 
   const Portal& portal(int i) const { return nav.portals_[static_cast<size_t>(i)]; }
   bool isTz(int m) const { return nav.meadows_->meadows[static_cast<size_t>(m)].transition_zone; }
@@ -775,15 +789,19 @@ struct Navigator::Impl {
     return out;
   }
 
-  // Runs of the path within one terrain: [lo, hi] node ranges between crossings, with the mask
-  // of the meadows a shortcut may use (that terrain's, no zones).
+  // Runs of the path within one terrain: [lo, hi] node ranges between the crossings cs, with
+  // the mask of the meadows a shortcut may use (that terrain's, no zones). With no crossing the
+  // one run needs no mask.
   struct Run {
     size_t lo, hi;
     std::vector<char> mask;
   };
-  std::vector<Run> runs(const std::vector<Node>& path) const {
+  std::vector<Run> runs(const std::vector<Node>& path, const std::vector<size_t>& cs) const {
     std::vector<Run> out;
-    const auto cs = crossings(path);
+    if (cs.empty()) {
+      if (path.size() > 1) out.push_back({0, path.size() - 1, {}});
+      return out;
+    }
     size_t lo = 0;
     auto add = [&](size_t a, size_t b) {
       if (b <= a) return;
@@ -820,7 +838,7 @@ struct Navigator::Impl {
     const auto cs = crossings(path);
     for (Node& n : path) n.fixed = false;
     for (size_t c : cs) path[c].fixed = path[c + 1].fixed = true;
-    auto rs = runs(path);
+    auto rs = runs(path, cs);
     // Back to front, so that dropping nodes in one run leaves the earlier runs' indices valid.
     for (auto it = rs.rbegin(); it != rs.rend(); ++it) {
       size_t hi = it->hi;
@@ -982,7 +1000,12 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     r.reason = "slide_margin must be >= 0 and relax_step > 0";
     return r;
   }
-  std::vector<double> tau = traversability(o);
+  // The default traversability and its figures are the navigator's; a mission's overrides make
+  // their own (no per-query copy or scan of every meadow otherwise).
+  const bool overridden = !o.impassable_terrain.empty() || !o.traversability.empty();
+  std::vector<double> own;
+  if (overridden) own = traversability(o);
+  const std::vector<double>& tau = overridden ? own : default_tau_;
   std::string why = invalidReason(start, tau);
   if (!why.empty()) {
     r.status = Status::kInvalidStart;
@@ -1003,7 +1026,7 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     }
     return planOmpl(start, goal, o, tau);
   }
-  Impl im(*this, o, std::move(tau));
+  Impl im(*this, o, tau, overridden ? tauStats(tau) : default_tau_stats_);
   // The result from the final path: waypoints, legs with their meadows and costs.
   auto finish = [&](const std::vector<Impl::Node>& path, const char* what) {
     for (const auto& n : path) {
@@ -1062,15 +1085,9 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   if (o.funnel && o.channel == "exact") {
     // Uniform traversability over the open meadows: the exact interval search gives the
     // optimum directly (its string-pulled channel).
-    double lo = kInf, hi = -kInf;
-    for (double t : im.tau)
-      if (std::isfinite(t)) {
-        lo = std::min(lo, t);
-        hi = std::max(hi, t);
-      }
-    if (hi - lo <= 1e-12 && im.blockers.empty()) {
+    if (im.stats.max - im.stats.min <= 1e-12 && im.blockers.empty()) {
       const auto t0 = Clock::now();
-      const auto pts = anyAngle(start, goal, im.tau, &r.nodes_expanded);
+      const auto pts = anyAngle(start, goal, im.tau, im.stats.all_open, &r.nodes_expanded);
       r.ms_search = msSince(t0);
       if (!pts) {
         r.status = Status::kNoPath;

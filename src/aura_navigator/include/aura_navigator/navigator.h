@@ -164,8 +164,9 @@ class Navigator {
                        const std::vector<char>* allowed, const std::vector<int>* holding, bool record,
                        std::optional<std::pair<Vec2, Vec2>>* wall) const;
   void buildMesh();
+  // all_open: no meadow is closed under tau (then the corners are the static ones).
   std::optional<std::vector<Vec2>> anyAngle(const Vec2& start, const Vec2& goal, const std::vector<double>& tau,
-                                            int* expanded) const;
+                                            bool all_open, int* expanded) const;
   // The meadows flattened for the exact search and the segment walks: one contiguous run of
   // corners per meadow, so a step through a meadow reads one block instead of chasing its
   // polygon, edge, twin and vertex lists (the steps are what both spend their time on).
@@ -190,6 +191,14 @@ class Navigator {
   mutable std::mutex slot_mu_;
   mutable std::vector<std::pair<std::pair<int, double>, std::shared_ptr<const SlotSet>>> slot_cache_;
   std::vector<double> default_tau_;  // traversability without mission overrides
+  // Figures of a traversability vector the searches need: the least and greatest finite factor
+  // (1 when none is), and whether every meadow is open.
+  struct TauStats {
+    double min = 1.0, max = 1.0;
+    bool all_open = true;
+  };
+  static TauStats tauStats(const std::vector<double>& tau);
+  TauStats default_tau_stats_;
   PathResult planOmpl(const Vec2& start, const Vec2& goal, const PlanOptions& o, const std::vector<double>& tau) const;
 };
 
