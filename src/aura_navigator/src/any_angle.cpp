@@ -79,7 +79,7 @@ void Navigator::buildMesh() {
 std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Vec2& goal, const std::vector<double>& tau,
                                                       bool all_open, int* expanded) const {
   const auto& ms = meadows_->meadows;
-  auto open_meadow = [&](int m) { return m >= 0 && std::isfinite(tau[static_cast<size_t>(m)]); };
+  auto open_meadow = [&](int m) { return m >= 0 && (all_open || std::isfinite(tau[static_cast<size_t>(m)])); };
   // Corners: ends of impassable edges, and of edges into meadows closed for this mission.
   std::vector<char> closed_corner;
   if (!all_open) closed_corner = static_corner_;
@@ -196,7 +196,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
           const double u = (-tol - cp) / (cq - cp);
           if (cp < -tol) R = p + u * (q - p);
           else L = p + u * (q - p);
-          if ((L - R).norm() < 1e-12) continue;
+          if ((L - R).squaredNorm() < 1e-24) continue;
         }
       }
       push({r, rv, R, L, c[i].through, c[i].twin, g, 0, parent, side});
@@ -205,7 +205,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   // A corner becomes a root: every meadow round it, seen from it.
   auto fromCorner = [&](int v, double g, int parent, const Vec2& from, int turn) {
     const Vec2& pv = mesh_points_[static_cast<size_t>(v)];
-    if ((pv - from).norm() < 1e-12) turn = 0;
+    if ((pv - from).squaredNorm() < 1e-24) turn = 0;
     const size_t slot = 3 * static_cast<size_t>(v) + (turn < 0 ? 1 : turn > 0 ? 2 : 0);
     if (g >= best_root(slot) - 1e-12) return;
     set_best_root(slot, g);
@@ -265,9 +265,9 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     const Vec2& r = nd.root;
     // Corners at the interval's ends: the path may bend there into what the root cannot see.
     const Corner &cr = c[ei + 1 < n ? ei + 1 : 0], &cl = c[ei];
-    if ((nd.right - cr.p).norm() < 1e-9 && corner[static_cast<size_t>(cr.vertex)])
+    if ((nd.right - cr.p).squaredNorm() < 1e-18 && corner[static_cast<size_t>(cr.vertex)])
       fromCorner(cr.vertex, nd.g + (cr.p - r).norm(), self, r, -1);
-    if ((nd.left - cl.p).norm() < 1e-9 && corner[static_cast<size_t>(cl.vertex)])
+    if ((nd.left - cl.p).squaredNorm() < 1e-18 && corner[static_cast<size_t>(cl.vertex)])
       fromCorner(cl.vertex, nd.g + (cl.p - r).norm(), self, r, +1);
     // The goal, if it lies in m and the root sees it through the interval.
     if (holdsGoal(m)) {
@@ -299,7 +299,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       clip(cross(p - r, dL), cross(pq, dL));
       if (hi - lo < 1e-12) continue;
       const Vec2 R = p + lo * pq, L = p + hi * pq;
-      if ((L - R).norm() < 1e-12) continue;
+      if ((L - R).squaredNorm() < 1e-24) continue;
       succ.push_back({r, nd.root_vertex, R, L, c[e].through, c[e].twin, nd.g, 0, nd.parent, nd.side});
     }
     if (succ.size() == 1 && !holdsGoal(succ.front().meadow)) {
