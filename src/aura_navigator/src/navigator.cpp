@@ -668,9 +668,10 @@ struct Navigator::Impl {
     if (w.clear && !blockers.empty() && blocked(a, b)) w.clear = false;
     return w;
   }
-  double pathCost(const std::vector<Node>& path) const {
+  double pathCost(const std::vector<Node>& path) const { return path.empty() ? 0.0 : runCost(path, 0, path.size() - 1); }
+  double runCost(const std::vector<Node>& path, size_t lo, size_t hi) const {
     double c = 0;
-    for (size_t i = 0; i + 1 < path.size(); ++i) {
+    for (size_t i = lo; i < hi; ++i) {
       const SegmentWalk w = segNodes(path[i], path[i + 1]);
       c += w.clear ? w.cost : kInf;
     }
@@ -685,6 +686,27 @@ struct Navigator::Impl {
     if (len <= 2 * s + 1e-9) return {};
     const Vec2 u = (P.b - P.a) / len;
     return {P.a + s * u, P.b - s * u};
+  }
+
+  // The continuous slide (beyond the text): the point of portal pi, s short of its ends, where
+  // the straight-line length prev -> x -> next is least. It is convex along the edge, so the
+  // point where the segment to next (or to its mirror image, when both lie on one side of the
+  // edge's line) crosses the line, clamped to the edge, is the least. None on an edge shorter
+  // than 2s (the midpoint is all there is, A13).
+  std::optional<Vec2> shortestOnEdge(int pi, const Vec2& prev, const Vec2& next) const {
+    const Portal& P = portal(pi);
+    const double len = (P.b - P.a).norm(), s = o.slide_margin;
+    if (len <= 2 * s + 1e-9) return std::nullopt;
+    const Vec2 u = (P.b - P.a) / len, nrm(-u.y(), u.x());
+    const double dp = nrm.dot(prev - P.a);
+    double dn = nrm.dot(next - P.a);
+    Vec2 n = next;
+    if (dp * dn > 0) {
+      n -= 2 * dn * nrm;
+      dn = -dn;
+    }
+    const double t = std::fabs(dp - dn) < 1e-15 ? u.dot(prev - P.a) : u.dot(prev + (dp / (dp - dn)) * (n - prev) - P.a);
+    return P.a + std::clamp(t, s, len - s) * u;
   }
 
   // --- Tautness (Fig. 24 top; L1591): one forward pass, three positions per node ------------
@@ -706,6 +728,21 @@ struct Navigator::Impl {
         if (k < best - 1e-12) {
           best = k;
           best_p = c;
+        }
+      }
+      if (o.slide == "continuous") {
+        // A point not clear (or, across terrains, not cheaper) is pulled back halfway towards
+        // the best so far, a few times.
+        if (auto x = shortestOnEdge(nd.portal, prev, next)) {
+          for (int halve = 0; halve < 6 && (*x - best_p).squaredNorm() > 1e-18; ++halve) {
+            const double k = cost(*x);
+            if (k < best - 1e-12) {
+              best = k;
+              best_p = *x;
+              break;
+            }
+            *x = 0.5 * (*x + best_p);
+          }
         }
       }
       if ((best_p - nd.p).norm() > 0) {
@@ -769,6 +806,18 @@ struct Navigator::Impl {
   // L1591), straightness, the clean-up slide of unmoved nodes if anything was dropped, and a
   // last straightening if the clean-up moved a node (so that no node can be dropped).
   void improveRun(std::vector<Node>& path, size_t lo, size_t& hi, const std::vector<char>* mask, bool initial_taut) {
+    if (o.iterate_until_stable) {
+      // A16's option: slides converge by ever smaller steps, so a pass gaining under 1 mm ends it.
+      double before = runCost(path, lo, hi);
+      for (bool taut = initial_taut;; taut = true) {
+        bool changed = taut && tautness(path, lo, hi, false, mask);
+        changed = straighten(path, lo, hi, mask) || changed;
+        const double after = runCost(path, lo, hi);
+        if (!changed || !(after < before - 1e-3)) break;
+        before = after;
+      }
+      return;
+    }
     if (initial_taut) tautness(path, lo, hi, false, mask);
     const bool dropped = straighten(path, lo, hi, mask);
     if (dropped || !initial_taut) {
@@ -998,6 +1047,11 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   if (!(o.slide_margin >= 0) || !(o.relax_step > 0)) {
     r.status = Status::kInvalidMap;
     r.reason = "slide_margin must be >= 0 and relax_step > 0";
+    return r;
+  }
+  if (o.slide != "ends" && o.slide != "continuous") {
+    r.status = Status::kInvalidMap;
+    r.reason = "slide '" + o.slide + "' is neither ends nor continuous";
     return r;
   }
   // The default traversability and its figures are the navigator's; a mission's overrides make

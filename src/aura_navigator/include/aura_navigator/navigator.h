@@ -50,6 +50,13 @@ struct PlanOptions {
   // 10 ft (Fig. 26, L1705). Separate from the growth margin of the C-space (A18).
   double slide_margin = 0.3048;
   double triad_margin = -1.0;    // A*-3 set-back from an edge's ends; negative = slide_margin (A13)
+  // Beyond the text's one pass (both off by default, which is the text and what the scenarios
+  // hold): A16's iterate_until_stable, tautness over every node and straightening again until a
+  // pass changes nothing (or gains under 1 mm); and the slide: "ends" (the text, L1591: the
+  // midpoint or either end s short) or "continuous" (also the best point anywhere between those
+  // ends for the node's two segments).
+  bool iterate_until_stable = false;
+  std::string slide = "ends";
   bool relax = true;             // hill-climbing relaxation of transition-zone crossings (L1872)
   double relax_step = 0.9144;    // 3.0 ft, "about the diameter of the robot" (L4359)
   int max_relax_sweeps = 1000;   // a bound on the hill climb (it terminates anyway: strict descent)

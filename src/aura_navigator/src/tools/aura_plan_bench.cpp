@@ -1,7 +1,8 @@
 // aura_plan_bench: the navigator against the exact Euclidean optimum (bench/plan_bench.sh).
 // Random convex obstacles at the density of the MissionLab case (200 in 1000 x 1000 ft; robot
 // radius 1.5 ft, margin 0.5 ft), maps of growing size, random valid queries; for A*-1 and A*-3,
-// raw and improved, the funnel option and OMPL RRT*/PRM* (fixed budgets): planning time and
+// raw, improved (the text's one pass, and iterated with continuous slides), the funnel option
+// and OMPL RRT*/PRM* (fixed budgets): planning time and
 // path length as a ratio to the shortest path for a disk robot of radius r + m (reduced
 // visibility graph over the obstacles grown by arcs, computed here).
 //   aura_plan_bench [--sizes 10,30,100,200,300,1000] [--queries 50] [--ompl-queries 10]
@@ -96,6 +97,12 @@ int main(int argc, char** argv) {
     methods.push_back({"a1_raw", o});
     o.improve = true;
     methods.push_back({"a1_improved", o});
+    // Beyond the text's one pass: continuous slides, tautness and straightening until stable.
+    o.slide = "continuous";
+    o.iterate_until_stable = true;
+    methods.push_back({"a1_iterated", o});
+    o.slide = "ends";
+    o.iterate_until_stable = false;
     o.funnel = true;
     o.channel = "astar";
     methods.push_back({"a1_funnel", o});
@@ -107,6 +114,11 @@ int main(int argc, char** argv) {
     methods.push_back({"a3_raw", o});
     o.improve = true;
     methods.push_back({"a3_improved", o});
+    o.slide = "continuous";
+    o.iterate_until_stable = true;
+    methods.push_back({"a3_iterated", o});
+    o.slide = "ends";
+    o.iterate_until_stable = false;
     o.funnel = true;
     o.channel = "astar";
     methods.push_back({"a3_funnel", o});
