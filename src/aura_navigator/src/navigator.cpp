@@ -526,6 +526,7 @@ struct Navigator::Impl {
     int portal = -1;   // -1: start or goal
     bool moved = false;
     bool fixed = false;  // a transition-zone crossing point during the per-terrain steps
+    bool settled = false;  // iterate_until_stable: slid since its neighbours last changed
   };
 
   std::vector<std::pair<Vec2, double>> blockers;  // grown discs
@@ -710,11 +711,14 @@ struct Navigator::Impl {
   }
 
   // --- Tautness (Fig. 24 top; L1591): one forward pass, three positions per node ------------
-  bool tautness(std::vector<Node>& path, size_t lo, size_t hi, bool only_unmoved, const std::vector<char>* mask) {
+  // skip_settled: leave out the nodes whose neighbours have not changed since they were slid.
+  bool tautness(std::vector<Node>& path, size_t lo, size_t hi, bool only_unmoved, const std::vector<char>* mask,
+                bool skip_settled = false) {
     bool changed = false;
     for (size_t i = lo + 1; i < hi; ++i) {
       Node& nd = path[i];
-      if (nd.portal < 0 || nd.fixed || (only_unmoved && nd.moved)) continue;
+      if (nd.portal < 0 || nd.fixed || (only_unmoved && nd.moved) || (skip_settled && nd.settled)) continue;
+      nd.settled = true;
       const Vec2 prev = path[i - 1].p, next = path[i + 1].p;
       const int prev_portal = path[i - 1].portal;
       auto cost = [&](const Vec2& x) {
@@ -732,13 +736,15 @@ struct Navigator::Impl {
       }
       if (o.slide == "continuous") {
         // A point not clear (or, across terrains, not cheaper) is pulled back halfway towards
-        // the best so far, a few times.
+        // the best so far, a few times; a node left short of the point may get nearer to it
+        // another time, so it is not settled.
         if (auto x = shortestOnEdge(nd.portal, prev, next)) {
           for (int halve = 0; halve < 6 && (*x - best_p).squaredNorm() > 1e-18; ++halve) {
             const double k = cost(*x);
             if (k < best - 1e-12) {
               best = k;
               best_p = *x;
+              nd.settled = halve == 0;
               break;
             }
             *x = 0.5 * (*x + best_p);
@@ -749,6 +755,7 @@ struct Navigator::Impl {
         nd.p = best_p;
         nd.moved = true;
         changed = true;
+        path[i - 1].settled = path[i + 1].settled = false;
       }
     }
     return changed;
@@ -792,6 +799,7 @@ struct Navigator::Impl {
         if (w.clear && w.cost <= chain[j] + 1e-9) {
           path.erase(path.begin() + static_cast<long>(cur + 1), path.begin() + static_cast<long>(j));
           segc.erase(segc.begin() + static_cast<long>(cur + 1), segc.begin() + static_cast<long>(j));
+          path[cur].settled = path[cur + 1].settled = false;  // both have a new neighbour
           segc[cur] = w.cost;
           hi -= j - cur - 1;
           changed = true;
@@ -808,9 +816,10 @@ struct Navigator::Impl {
   void improveRun(std::vector<Node>& path, size_t lo, size_t& hi, const std::vector<char>* mask, bool initial_taut) {
     if (o.iterate_until_stable) {
       // A16's option: slides converge by ever smaller steps, so a pass gaining under 1 mm ends it.
+      // A node is slid again only once a neighbour has changed.
       double before = runCost(path, lo, hi);
       for (bool taut = initial_taut;; taut = true) {
-        bool changed = taut && tautness(path, lo, hi, false, mask);
+        bool changed = taut && tautness(path, lo, hi, false, mask, true);
         changed = straighten(path, lo, hi, mask) || changed;
         const double after = runCost(path, lo, hi);
         if (!changed || !(after < before - 1e-3)) break;
