@@ -188,7 +188,7 @@ Navigator::Navigator(std::shared_ptr<const ltm::MeadowMapData> meadows, std::sha
   if (!meadows_ || !map_) throw std::invalid_argument("Navigator needs a meadow map and its map file");
   const auto& ms = meadows_->meadows;
   const size_t n = ms.size();
-  meadow_portals_.assign(n, {});
+  std::vector<std::vector<int>> meadow_portals(n);
   tz_of_meadow_.assign(n, -1);
   for (size_t z = 0; z < meadows_->transition_zones.size(); ++z) {
     const int id = meadows_->transition_zones[z].meadow_id;
@@ -228,9 +228,16 @@ Navigator::Navigator(std::shared_ptr<const ltm::MeadowMapData> meadows, std::sha
       p.tz = md.transition_zone || nb.transition_zone;
       const int id = static_cast<int>(portals_.size());
       portals_.push_back(p);
-      meadow_portals_[m].push_back(id);
-      meadow_portals_[static_cast<size_t>(e.neighbor)].push_back(id);
+      meadow_portals[m].push_back(id);
+      meadow_portals[static_cast<size_t>(e.neighbor)].push_back(id);
     }
+  }
+  first_portal_.assign(n + 1, 0);
+  tz_meadow_.assign(n, 0);
+  for (size_t m = 0; m < n; ++m) {
+    first_portal_[m + 1] = first_portal_[m] + static_cast<int>(meadow_portals[m].size());
+    portal_list_.insert(portal_list_.end(), meadow_portals[m].begin(), meadow_portals[m].end());
+    tz_meadow_[m] = ms[m].transition_zone ? 1 : 0;
   }
   buildMesh();
   default_tau_ = traversability(PlanOptions());
@@ -547,7 +554,7 @@ struct Navigator::Impl {
       : nav(n), o(opt), tau(t), stats(ts), tau_min(ts.min) {}
 
   const Portal& portal(int i) const { return nav.portals_[static_cast<size_t>(i)]; }
-  bool isTz(int m) const { return nav.meadows_->meadows[static_cast<size_t>(m)].transition_zone; }
+  bool isTz(int m) const { return nav.tz_meadow_[static_cast<size_t>(m)] != 0; }
 
   // --- A* (Fig. 23) ------------------------------------------------------------------------
   std::shared_ptr<const SlotSet> slots;  // search nodes on portals
@@ -592,7 +599,8 @@ struct Navigator::Impl {
       const bool pair_check = o.search == Search::kA3 && from_portal >= 0 && isTz(m);
       const bool any_blockers = !blockers.empty();
       const double gu = st.node[static_cast<size_t>(u)].g;
-      for (int q : nav.meadow_portals_[static_cast<size_t>(m)]) {
+      for (int k = nav.first_portal_[static_cast<size_t>(m)]; k < nav.first_portal_[static_cast<size_t>(m) + 1]; ++k) {
+        const int q = nav.portal_list_[static_cast<size_t>(k)];
         if (q == from_portal) continue;
         for (int v = sl.first[static_cast<size_t>(q)]; v < sl.first[static_cast<size_t>(q) + 1]; ++v) {
           const size_t uv = static_cast<size_t>(v);

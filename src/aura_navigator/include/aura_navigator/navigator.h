@@ -151,7 +151,10 @@ class Navigator {
   std::shared_ptr<const ltm::MeadowMapData> meadows_;
   std::shared_ptr<const ltm::MapFile> map_;
   std::vector<Portal> portals_;
-  std::vector<std::vector<int>> meadow_portals_;  // per meadow: portal ids on its boundary
+  // Per meadow, the portal ids on its boundary: portal_list_[first_portal_[m] .. first_portal_[m+1]-1]
+  // (one array, so that A* reads a meadow's portals without chasing a list per meadow).
+  std::vector<int> first_portal_, portal_list_;
+  std::vector<char> tz_meadow_;  // per meadow: a transition zone
   std::vector<geom::Box> boxes_;
   // uniform grid of meadow boxes for locate()
   Vec2 grid_lo_{0, 0};
