@@ -181,14 +181,20 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     const size_t n = static_cast<size_t>(first_corner_[static_cast<size_t>(m) + 1] - first_corner_[static_cast<size_t>(m)]);
     const int side = turn < 0 ? 1 : turn > 0 ? 2 : 0;
     if (holdsGoal(m)) push({r, rv, goal, goal, -2, -1, g + (goal - r).norm(), 0, parent, side});
+    const Vec2 d = r - from;
+    const double tol = turn != 0 ? 1e-9 * d.norm() : 0.0;
     for (size_t i = 0; i < n; ++i) {
       if (!open_meadow(c[i].through) || c[i].twin < 0) continue;
-      const Vec2 &p = c[i].p, &q = c[i + 1 < n ? i + 1 : 0].p;
-      if (std::fabs(cross(q - p, r - p)) <= 1e-12 * (q - p).norm() + 1e-15) continue;  // the root is on this edge
+      const size_t i1 = i + 1 < n ? i + 1 : 0;
+      if (rv >= 0 && (c[i].vertex == rv || c[i1].vertex == rv)) continue;  // the root is an end of this edge
+      const Vec2 &p = c[i].p, &q = c[i1].p;
+      // The root on this edge otherwise (collinear corners); the bound by |x| + |y| >= the length
+      // spares the square root where the root is plainly off the edge's line.
+      const Vec2 pq = q - p;
+      const double off = std::fabs(cross(pq, r - p));
+      if (off <= 1e-12 * (std::fabs(pq.x()) + std::fabs(pq.y())) + 1e-15 && off <= 1e-12 * pq.norm() + 1e-15) continue;
       Vec2 R = p, L = q;  // seen from inside m, p -> q (counter-clockwise) runs right to left
       if (turn != 0) {
-        const Vec2 d = r - from;
-        const double tol = 1e-9 * d.norm();
         const double cp = cross(d, p - r) * turn, cq = cross(d, q - r) * turn;
         if (cp <= tol && cq <= tol) continue;  // nothing of it round the corner
         if (cp < -tol || cq < -tol) {
