@@ -1099,7 +1099,9 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   }
   Impl im(*this, o, tau, overridden ? tauStats(tau) : default_tau_stats_);
   // The result from the final path: waypoints, legs with their meadows and costs.
-  auto finish = [&](const std::vector<Impl::Node>& path, const char* what) {
+  // `stage`, when given, names the stage that left the path final: it is recorded with the
+  // final cost, so that the path is walked once for both.
+  auto finish = [&](const std::vector<Impl::Node>& path, const char* what, const char* stage = nullptr) {
     for (const auto& n : path) {
       r.waypoints.push_back(n.p);
       r.waypoint_portal.push_back(n.portal);
@@ -1112,6 +1114,7 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
       r.cost += r.leg_cost.back();
       r.length += (path[i + 1].p - path[i].p).norm();
     }
+    if (stage) r.stages.push_back({stage, r.cost});
     r.stages.push_back({"final", r.cost});
     if (!std::isfinite(r.cost)) {
       r.status = Status::kNoPath;
@@ -1168,10 +1171,10 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
       std::vector<Impl::Node> path;
       for (const Vec2& p : *pts) path.push_back({p, -1, false, false});
       r.raw_waypoints = *pts;
-      r.raw_cost = im.pathCost(path);
-      for (size_t i = 0; i + 1 < path.size(); ++i) r.raw_length += (path[i + 1].p - path[i].p).norm();
-      r.stages.push_back({"exact", r.raw_cost});
-      return finish(path, "exact");
+      finish(path, "exact", "exact");  // the raw path is the final one
+      r.raw_cost = r.cost;
+      r.raw_length = r.length;
+      return r;
     }
   }
   auto t0 = Clock::now();
@@ -1192,6 +1195,7 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   r.stages.push_back({"raw", r.raw_cost});
 
   t0 = Clock::now();
+  bool multi = false;
   if (o.funnel) {
     const auto pts = im.funnel(path, start, goal);
     std::vector<Impl::Node> f;
@@ -1199,14 +1203,14 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     // Keep the funnel only if its segments are clear (they are, inside the channel).
     const double c = im.pathCost(f);
     if (std::isfinite(c)) path = f;
-    r.stages.push_back({"funnel", im.pathCost(path)});
+    r.stages.push_back({"funnel", std::isfinite(c) ? c : r.raw_cost});
   } else if (o.improve) {
     const bool a1 = o.search == Search::kA1;
-    const bool multi = !im.crossings(path).empty();
-    // Fig. 35 step 2 (or the whole of Fig. 24 when no zone is crossed).
+    multi = !im.crossings(path).empty();
+    // Fig. 35 step 2 (or the whole of Fig. 24 when no zone is crossed: the path is final then).
     im.forEachRun(path, [&](size_t lo, size_t& hi, const std::vector<char>* mask) { im.improveRun(path, lo, hi, mask, a1); });
-    r.stages.push_back({"terrain_improvement", im.pathCost(path)});
     if (multi) {
+      r.stages.push_back({"terrain_improvement", im.pathCost(path)});
       im.tandemSlide(path);  // step 3
       r.stages.push_back({"tz_slide", im.pathCost(path)});
       // Step 4: tautness and straightness again on the unmoved vertices.
@@ -1223,7 +1227,7 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   }
   r.ms_improve = msSince(t0);
   r.tz_crossings = static_cast<int>(im.crossings(path).size());
-  return finish(path, "improved");
+  return finish(path, "improved", o.improve && !o.funnel && !multi ? "terrain_improvement" : nullptr);
 }
 
 // ---------------------------------------------------------------------------------------------
