@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <functional>
 #include <cstdint>
 #include <unordered_map>
 
@@ -112,39 +112,43 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     int parent;        // node whose root precedes this root (-1: none)
     int side = 0;      // which way the path bends round its root corner (0 none, 1 right, 2 left)
   };
-  // Per-thread scratch reused across queries: the node store, and the best g per corner and side
-  // (valid where its stamp is this query's generation), so a query allocates and clears nothing
-  // the size of the map.
+  // Per-thread scratch reused across queries: the node store, the open list, and the best g per
+  // corner and side (valid where its stamp is this query's generation), so a query allocates and
+  // clears nothing the size of the map.
+  struct Entry {
+    double f;
+    int id;
+    bool operator>(const Entry& o) const { return f != o.f ? f > o.f : id > o.id; }
+  };
   struct Scratch {
     std::vector<Node> nodes, succ;
-    std::vector<uint32_t> stamp;
-    std::vector<double> best;
+    std::vector<Entry> open;
+    struct Best {
+      double g;
+      uint32_t stamp;
+    };
+    std::vector<Best> best;  // stamp and value side by side: one cache line per look-up
     uint32_t gen = 0;
   };
   thread_local Scratch scratch;
   std::vector<Node>& nodes = scratch.nodes;
   nodes.clear();
   const size_t root_slots = 3 * mesh_points_.size();
-  if (scratch.stamp.size() < root_slots) {
-    scratch.stamp.resize(root_slots, 0);
-    scratch.best.resize(root_slots);
+  if (scratch.best.size() < root_slots) {
+    scratch.best.resize(root_slots, {0.0, 0});
   }
   if (++scratch.gen == 0) {  // wrapped: old stamps could match again
-    std::fill(scratch.stamp.begin(), scratch.stamp.end(), 0);
+    for (auto& b : scratch.best) b.stamp = 0;
     scratch.gen = 1;
   }
   const uint32_t gen = scratch.gen;
-  struct Entry {
-    double f;
-    int id;
-    bool operator>(const Entry& o) const { return f != o.f ? f > o.f : id > o.id; }
-  };
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  // The open list: a binary heap (std::greater: the least f on top) in the scratch's storage.
+  std::vector<Entry>& open = scratch.open;
+  open.clear();
   // Root-level pruning, per corner and per side the path bends round it.
-  auto best_root = [&](size_t k) { return scratch.stamp[k] == gen ? scratch.best[k] : kInf; };
+  auto best_root = [&](size_t k) { return scratch.best[k].stamp == gen ? scratch.best[k].g : kInf; };
   auto set_best_root = [&](size_t k, double g) {
-    scratch.stamp[k] = gen;
-    scratch.best[k] = g;
+    scratch.best[k] = {g, gen};
   };
 
   // h: the shortest way from the root through the interval to the goal (goal reflected when
@@ -165,7 +169,8 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   auto withF = [&](Node& n) { n.f = n.meadow == -2 ? n.g : n.g + heuristic(n.root, n.right, n.left); };
   auto queue = [&](const Node& n) {
     nodes.push_back(n);
-    open.push({n.f, static_cast<int>(nodes.size() - 1)});
+    open.push_back({n.f, static_cast<int>(nodes.size() - 1)});
+    std::push_heap(open.begin(), open.end(), std::greater<Entry>());
   };
   auto push = [&](Node n) {
     withF(n);
@@ -230,8 +235,9 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     }
   if (expanded) *expanded = 0;
   while (!open.empty()) {
-    const Entry top = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), std::greater<Entry>());
+    const Entry top = open.back();
+    open.pop_back();
     const Node nd = nodes[static_cast<size_t>(top.id)];
     // A better way to this node's root was found since it was made (goal nodes carry the whole
     // length in g, interval nodes the root's).
@@ -310,7 +316,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     }
     if (succ.size() == 1 && !holdsGoal(succ.front().meadow)) {
       withF(succ.front());
-      if (open.empty() || succ.front().f <= open.top().f + slack) {
+      if (open.empty() || succ.front().f <= open.front().f + slack) {
         cur = succ.front();
         continue;
       }
