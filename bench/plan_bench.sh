@@ -2,10 +2,11 @@
 # The navigator against the exact Euclidean optimum (issue 5's figures): random convex
 # obstacles at the density of the MissionLab case (200 in 1000 x 1000 ft, robot radius 1.5 ft,
 # margin 0.5 ft), 10 to 1,000 obstacles, random valid queries across each map. For A*-1 and
-# A*-3 (raw, with the 1987 improvement, with the funnel in A*'s channel), the exact funnel
-# (interval search) and OMPL RRT*/PRM* with fixed budgets: path length / optimum (median, p90,
-# worst) and time per query, on one core. Then the text's relative findings (A*-3/A*-1 search
-# and improvement time ratios, L4312-4355).
+# A*-3 (raw, with the 1987 improvement, iterated with continuous slides (beyond the text), with
+# the funnel in A*'s channel), the exact funnel (interval search) and OMPL RRT*/PRM* with fixed
+# budgets: path length / optimum (median, p90, worst), time per query (the whole plan() call:
+# validity, locating start and goal, search, improvement, legs) on one core, nodes expanded.
+# Then the text's relative findings (A*-3/A*-1 search and improvement time ratios, L4312-4355).
 #   bench/plan_bench.sh [QUERIES=50] [OMPL_QUERIES=10] [OMPL_TIME=0.1] [CORNER=arc]
 set -eo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
