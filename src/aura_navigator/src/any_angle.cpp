@@ -130,7 +130,8 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     std::vector<Best> best;  // stamp and value side by side: one cache line per look-up
     uint32_t gen = 0;
   };
-  thread_local Scratch scratch;
+  thread_local Scratch tls_scratch;
+  Scratch& scratch = tls_scratch;  // the thread-local's address once, not at every use
   std::vector<Node>& nodes = scratch.nodes;
   nodes.clear();
   const size_t root_slots = 3 * mesh_points_.size();
