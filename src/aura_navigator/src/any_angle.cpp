@@ -10,9 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <functional>
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <unordered_map>
 
 namespace aura {
@@ -112,14 +112,14 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     int parent;        // node whose root precedes this root (-1: none)
     int side = 0;      // which way the path bends round its root corner (0 none, 1 right, 2 left)
   };
-  // Per-thread scratch reused across queries: the node store, the open list, and the best g per
-  // corner and side (valid where its stamp is this query's generation), so a query allocates and
-  // clears nothing the size of the map.
   struct Entry {
     double f;
     int id;
     bool operator>(const Entry& o) const { return f != o.f ? f > o.f : id > o.id; }
   };
+  // Per-thread scratch reused across queries: the node store, the open list, and the best g per
+  // corner and side (valid where its stamp is this query's generation), so a query allocates and
+  // clears nothing the size of the map.
   struct Scratch {
     std::vector<Node> nodes, succ;
     std::vector<Entry> open;
@@ -135,9 +135,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   std::vector<Node>& nodes = scratch.nodes;
   nodes.clear();
   const size_t root_slots = 3 * mesh_points_.size();
-  if (scratch.best.size() < root_slots) {
-    scratch.best.resize(root_slots, {0.0, 0});
-  }
+  if (scratch.best.size() < root_slots) scratch.best.resize(root_slots, {0.0, 0});
   if (++scratch.gen == 0) {  // wrapped: old stamps could match again
     for (auto& b : scratch.best) b.stamp = 0;
     scratch.gen = 1;
