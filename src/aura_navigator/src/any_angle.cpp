@@ -10,8 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <limits>
-#include <queue>
 #include <unordered_map>
 
 namespace aura {
@@ -35,9 +36,14 @@ void Navigator::buildMesh() {
   };
   std::unordered_map<Key, int, Hash> ids;
   const auto& ms = meadows_->meadows;
-  mesh_vertex_.assign(ms.size(), {});
+  first_corner_.assign(ms.size() + 1, 0);
+  for (size_t m = 0; m < ms.size(); ++m) first_corner_[m + 1] = first_corner_[m] + static_cast<int>(ms[m].polygon.size());
+  corners_.resize(static_cast<size_t>(first_corner_.back()));
   for (size_t m = 0; m < ms.size(); ++m) {
-    for (const Vec2& v : ms[m].polygon) {
+    Corner* c = &corners_[static_cast<size_t>(first_corner_[m])];
+    const size_t n = ms[m].polygon.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2& v = ms[m].polygon[i];
       const Key k{std::llround(v.x() * 1e6), std::llround(v.y() * 1e6)};
       auto it = ids.find(k);
       int id;
@@ -50,45 +56,41 @@ void Navigator::buildMesh() {
       } else {
         id = it->second;
       }
-      mesh_vertex_[m].push_back(id);
+      c[i].p = v;
+      c[i].vertex = id;
       vertex_meadows_[static_cast<size_t>(id)].push_back(static_cast<int>(m));
     }
-    const size_t n = ms[m].polygon.size();
-    twin_edge_.emplace_back(n, -1);
     for (size_t i = 0; i < n; ++i) {
       const auto& e = ms[m].edges[i];
       if (e.passable && e.neighbor >= 0) {
+        c[i].through = e.neighbor;
         const auto& nb = ms[static_cast<size_t>(e.neighbor)];
         const Vec2& q = ms[m].polygon[(i + 1) % n];
         for (size_t j = 0; j < nb.edges.size(); ++j)
-          if (nb.edges[j].neighbor == static_cast<int>(m) && (nb.polygon[j] - q).norm() < 1e-6) twin_edge_.back()[i] = static_cast<int>(j);
-      }
-      if (!e.passable || e.neighbor < 0) {
-        static_corner_[static_cast<size_t>(mesh_vertex_[m][i])] = 1;
-        static_corner_[static_cast<size_t>(mesh_vertex_[m][(i + 1) % n])] = 1;
+          if (nb.edges[j].neighbor == static_cast<int>(m) && (nb.polygon[j] - q).norm() < 1e-6) c[i].twin = static_cast<int>(j);
+      } else {
+        static_corner_[static_cast<size_t>(c[i].vertex)] = 1;
+        static_corner_[static_cast<size_t>(c[(i + 1) % n].vertex)] = 1;
       }
     }
   }
 }
 
 std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Vec2& goal, const std::vector<double>& tau,
-                                                      int* expanded) const {
+                                                      bool all_open, int* expanded) const {
   const auto& ms = meadows_->meadows;
-  auto open_meadow = [&](int m) { return m >= 0 && std::isfinite(tau[static_cast<size_t>(m)]); };
+  auto open_meadow = [&](int m) { return m >= 0 && (all_open || std::isfinite(tau[static_cast<size_t>(m)])); };
   // Corners: ends of impassable edges, and of edges into meadows closed for this mission.
-  bool all_open = true;
-  for (double t : tau)
-    if (!std::isfinite(t)) all_open = false;
   std::vector<char> closed_corner;
   if (!all_open) closed_corner = static_corner_;
   const std::vector<char>& corner = all_open ? static_corner_ : closed_corner;
   for (size_t m = 0; !all_open && m < ms.size(); ++m) {
-    const size_t n = ms[m].polygon.size();
+    const Corner* c = &corners_[static_cast<size_t>(first_corner_[m])];
+    const size_t n = static_cast<size_t>(first_corner_[m + 1] - first_corner_[m]);
     for (size_t i = 0; i < n; ++i) {
-      const auto& e = ms[m].edges[i];
-      if (e.passable && e.neighbor >= 0 && open_meadow(static_cast<int>(m)) != open_meadow(e.neighbor)) {
-        closed_corner[static_cast<size_t>(mesh_vertex_[m][i])] = 1;
-        closed_corner[static_cast<size_t>(mesh_vertex_[m][(i + 1) % n])] = 1;
+      if (c[i].through >= 0 && open_meadow(static_cast<int>(m)) != open_meadow(c[i].through)) {
+        closed_corner[static_cast<size_t>(c[i].vertex)] = 1;
+        closed_corner[static_cast<size_t>(c[(i + 1) % n].vertex)] = 1;
       }
     }
   }
@@ -110,21 +112,42 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     int parent;        // node whose root precedes this root (-1: none)
     int side = 0;      // which way the path bends round its root corner (0 none, 1 right, 2 left)
   };
-  std::vector<Node> nodes;
-  std::vector<Node> succ_buffer;
   struct Entry {
     double f;
     int id;
     bool operator>(const Entry& o) const { return f != o.f ? f > o.f : id > o.id; }
   };
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  // Per-thread scratch reused across queries: the node store, the open list, and the best g per
+  // corner and side (valid where its stamp is this query's generation), so a query allocates and
+  // clears nothing the size of the map.
+  struct Scratch {
+    std::vector<Node> nodes, succ;
+    std::vector<Entry> open;
+    struct Best {
+      double g;
+      uint32_t stamp;
+    };
+    std::vector<Best> best;  // stamp and value side by side: one cache line per look-up
+    uint32_t gen = 0;
+  };
+  thread_local Scratch tls_scratch;
+  Scratch& scratch = tls_scratch;  // the thread-local's address once, not at every use
+  std::vector<Node>& nodes = scratch.nodes;
+  nodes.clear();
+  const size_t root_slots = 3 * mesh_points_.size();
+  if (scratch.best.size() < root_slots) scratch.best.resize(root_slots, {0.0, 0});
+  if (++scratch.gen == 0) {  // wrapped: old stamps could match again
+    for (auto& b : scratch.best) b.stamp = 0;
+    scratch.gen = 1;
+  }
+  const uint32_t gen = scratch.gen;
+  // The open list: a binary heap (std::greater: the least f on top) in the scratch's storage.
+  std::vector<Entry>& open = scratch.open;
+  open.clear();
   // Root-level pruning, per corner and per side the path bends round it.
-  // (sparse: a query touches few of the map's corners)
-  std::unordered_map<size_t, double> best_root_map;
-  best_root_map.reserve(1024);
-  auto best_root = [&](size_t k) {
-    const auto it = best_root_map.find(k);
-    return it == best_root_map.end() ? kInf : it->second;
+  auto best_root = [&](size_t k) { return scratch.best[k].stamp == gen ? scratch.best[k].g : kInf; };
+  auto set_best_root = [&](size_t k, double g) {
+    scratch.best[k] = {g, gen};
   };
 
   // h: the shortest way from the root through the interval to the goal (goal reflected when
@@ -142,52 +165,66 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     if (a >= 0 && b >= 0) return (g - r).norm();
     return a < 0 ? (R - r).norm() + (g - R).norm() : (L - r).norm() + (g - L).norm();
   };
-  auto push = [&](Node n) {
-    if (n.meadow == -2) {
-      n.f = n.g;
-    } else {
-      n.f = n.g + heuristic(n.root, n.right, n.left);
-    }
+  auto withF = [&](Node& n) { n.f = n.meadow == -2 ? n.g : n.g + heuristic(n.root, n.right, n.left); };
+  auto queue = [&](const Node& n) {
     nodes.push_back(n);
-    open.push({n.f, static_cast<int>(nodes.size() - 1)});
+    open.push_back({n.f, static_cast<int>(nodes.size() - 1)});
+    std::push_heap(open.begin(), open.end(), std::greater<Entry>());
   };
-  // Nodes for every edge of meadow m seen whole from a root inside it or at its vertex rv.
+  auto push = [&](Node n) {
+    withF(n);
+    queue(n);
+  };
+  // Nodes for every edge of meadow m seen from a root inside it or at its vertex rv.
   // turn: 0, or for a corner reached from `from`, the side (-1 right, +1 left) the path must
-  // bend to round it; a taut path bends only that way, so intervals wholly on the other side
-  // of the line from `from` through the corner are left out.
+  // bend to round it; a taut path bends only that way, so of each edge only the part round the
+  // corner (beyond the line from `from` through it, with a hair's margin) becomes an interval:
+  // the rest the earlier root sees itself, more cheaply.
   auto fromRoot = [&](const Vec2& r, int rv, int m, double g, int parent, const Vec2& from, int turn) {
-    const auto& poly = ms[static_cast<size_t>(m)].polygon;
-    const size_t n = poly.size();
+    const Corner* c = &corners_[static_cast<size_t>(first_corner_[static_cast<size_t>(m)])];
+    const size_t n = static_cast<size_t>(first_corner_[static_cast<size_t>(m) + 1] - first_corner_[static_cast<size_t>(m)]);
     const int side = turn < 0 ? 1 : turn > 0 ? 2 : 0;
     if (holdsGoal(m)) push({r, rv, goal, goal, -2, -1, g + (goal - r).norm(), 0, parent, side});
+    const Vec2 d = r - from;
+    const double tol = turn != 0 ? 1e-9 * d.norm() : 0.0;
     for (size_t i = 0; i < n; ++i) {
-      const auto& e = ms[static_cast<size_t>(m)].edges[i];
-      if (!e.passable || !open_meadow(e.neighbor)) continue;
-      const Vec2 &p = poly[i], &q = poly[(i + 1) % n];
-      if (std::fabs(cross(q - p, r - p)) <= 1e-12 * (q - p).norm() + 1e-15) continue;  // the root is on this edge
+      if (!open_meadow(c[i].through) || c[i].twin < 0) continue;
+      const size_t i1 = i + 1 < n ? i + 1 : 0;
+      if (rv >= 0 && (c[i].vertex == rv || c[i1].vertex == rv)) continue;  // the root is an end of this edge
+      const Vec2 &p = c[i].p, &q = c[i1].p;
+      // The root on this edge otherwise (collinear corners); the bound by |x| + |y| >= the length
+      // spares the square root where the root is plainly off the edge's line.
+      const Vec2 pq = q - p;
+      const double off = std::fabs(cross(pq, r - p));
+      if (off <= 1e-12 * (std::fabs(pq.x()) + std::fabs(pq.y())) + 1e-15 && off <= 1e-12 * pq.norm() + 1e-15) continue;
+      Vec2 R = p, L = q;  // seen from inside m, p -> q (counter-clockwise) runs right to left
       if (turn != 0) {
-        const Vec2 d = r - from;
-        const double tol = 1e-9 * d.norm();
         const double cp = cross(d, p - r) * turn, cq = cross(d, q - r) * turn;
         if (cp <= tol && cq <= tol) continue;  // nothing of it round the corner
+        if (cp < -tol || cq < -tol) {
+          // The edge crosses the line: keep where cp + u (cq - cp) >= -tol.
+          const double u = (-tol - cp) / (cq - cp);
+          if (cp < -tol) R = p + u * (q - p);
+          else L = p + u * (q - p);
+          if ((L - R).squaredNorm() < 1e-24) continue;
+        }
       }
-      // Seen from inside m, p -> q (counter-clockwise) runs right to left.
-      const int back = twin_edge_[static_cast<size_t>(m)][i];
-      if (back < 0) continue;
-      push({r, rv, p, q, e.neighbor, back, g, 0, parent, side});
+      push({r, rv, R, L, c[i].through, c[i].twin, g, 0, parent, side});
     }
   };
   // A corner becomes a root: every meadow round it, seen from it.
   auto fromCorner = [&](int v, double g, int parent, const Vec2& from, int turn) {
     const Vec2& pv = mesh_points_[static_cast<size_t>(v)];
-    if ((pv - from).norm() < 1e-12) turn = 0;
+    if ((pv - from).squaredNorm() < 1e-24) turn = 0;
     const size_t slot = 3 * static_cast<size_t>(v) + (turn < 0 ? 1 : turn > 0 ? 2 : 0);
     if (g >= best_root(slot) - 1e-12) return;
-    best_root_map[slot] = g;
+    set_best_root(slot, g);
     for (int m : vertex_meadows_[static_cast<size_t>(v)])
       if (open_meadow(m)) fromRoot(pv, v, m, g, parent, from, turn);
   };
 
+  // 1% of the straight-line distance: about the best on the benchmark maps (0.5-2% alike).
+  const double slack = 0.01 * (goal - start).norm();
   // Start: in every open meadow that holds it.
   const auto start_in = locateAll(start);
   for (int m : start_in)
@@ -197,8 +234,9 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     }
   if (expanded) *expanded = 0;
   while (!open.empty()) {
-    const Entry top = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), std::greater<Entry>());
+    const Entry top = open.back();
+    open.pop_back();
     const Node nd = nodes[static_cast<size_t>(top.id)];
     // A better way to this node's root was found since it was made (goal nodes carry the whole
     // length in g, interval nodes the root's).
@@ -217,26 +255,31 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       return path;
     }
     // Expand; while a meadow lets the interval out through one edge only (and holds no goal),
-    // go straight on into the next without queueing (Polyanya's intermediate pruning).
+    // go straight on into the next without queueing (Polyanya's intermediate pruning), but only
+    // while the node's f (which only grows on the way: the interval narrows) stays within
+    // `slack` of the open list's best; past that it is queued and carried on if it comes up
+    // again. Without the bound, half the meadows swept were swept for nodes dearer than the
+    // optimum (1,000-obstacle maps); with none at all, nodes would bounce in and out of the
+    // queue at every step. Either way the first goal node taken is optimal: going on early only
+    // adds work, and goal nodes are always queued.
     const int self = top.id;
-    std::vector<Node>& succ = succ_buffer;
+    std::vector<Node>& succ = scratch.succ;
     for (Node cur = nd;;) {
     const Node& nd = cur;
     succ.clear();
     const int m = nd.meadow;
-    const auto& poly = ms[static_cast<size_t>(m)].polygon;
-    const auto& vid = mesh_vertex_[static_cast<size_t>(m)];
-    const size_t n = poly.size();
+    const Corner* c = &corners_[static_cast<size_t>(first_corner_[static_cast<size_t>(m)])];
+    const size_t n = static_cast<size_t>(first_corner_[static_cast<size_t>(m) + 1] - first_corner_[static_cast<size_t>(m)]);
     const size_t ei = static_cast<size_t>(nd.edge);
-    // In meadow m the interval's edge runs poly[ei] -> poly[ei+1]; the root is outside, so seen
-    // from it poly[ei+1] is on the right and poly[ei] on the left.
+    // In meadow m the interval's edge runs c[ei] -> c[ei+1]; the root is outside, so seen from it
+    // c[ei+1] is on the right and c[ei] on the left.
     const Vec2& r = nd.root;
     // Corners at the interval's ends: the path may bend there into what the root cannot see.
-    const size_t v_right = (ei + 1) % n, v_left = ei;
-    if ((nd.right - poly[v_right]).norm() < 1e-9 && corner[static_cast<size_t>(vid[v_right])])
-      fromCorner(vid[v_right], nd.g + (poly[v_right] - r).norm(), self, r, -1);
-    if ((nd.left - poly[v_left]).norm() < 1e-9 && corner[static_cast<size_t>(vid[v_left])])
-      fromCorner(vid[v_left], nd.g + (poly[v_left] - r).norm(), self, r, +1);
+    const Corner &cr = c[ei + 1 < n ? ei + 1 : 0], &cl = c[ei];
+    if ((nd.right - cr.p).squaredNorm() < 1e-18 && corner[static_cast<size_t>(cr.vertex)])
+      fromCorner(cr.vertex, nd.g + (cr.p - r).norm(), self, r, -1);
+    if ((nd.left - cl.p).squaredNorm() < 1e-18 && corner[static_cast<size_t>(cl.vertex)])
+      fromCorner(cl.vertex, nd.g + (cl.p - r).norm(), self, r, +1);
     // The goal, if it lies in m and the root sees it through the interval.
     if (holdsGoal(m)) {
       const double a = cross(nd.right - r, goal - r), b = cross(goal - r, nd.left - r);
@@ -247,11 +290,10 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     // cone from the root through the interval (by orientation tests, clipped conservatively:
     // a point only just outside the cone is reached by bending at the corner instead).
     const Vec2 dR = nd.right - r, dL = nd.left - r;
-    for (size_t k = 1; k < n; ++k) {
-      const size_t e = (ei + k) % n;
-      const auto& edge = ms[static_cast<size_t>(m)].edges[e];
-      if (!edge.passable || !open_meadow(edge.neighbor)) continue;
-      const Vec2 &p = poly[e], &q = poly[(e + 1) % n];
+    for (size_t k = 1, e = ei; k < n; ++k) {  // the edges after the interval's, in order
+      e = e + 1 < n ? e + 1 : 0;
+      if (!open_meadow(c[e].through) || c[e].twin < 0) continue;
+      const Vec2 &p = c[e].p, &q = c[e + 1 < n ? e + 1 : 0].p;
       const Vec2 pq = q - p;
       double lo = 0.0, hi = 1.0;
       // cross(dR, x - r) >= 0 and cross(x - r, dL) >= 0 for x = p + u (q - p).
@@ -268,14 +310,17 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       clip(cross(p - r, dL), cross(pq, dL));
       if (hi - lo < 1e-12) continue;
       const Vec2 R = p + lo * pq, L = p + hi * pq;
-      if ((L - R).norm() < 1e-12) continue;
-      const int back = twin_edge_[static_cast<size_t>(m)][e];
-      if (back < 0) continue;
-      succ.push_back({r, nd.root_vertex, R, L, edge.neighbor, back, nd.g, 0, nd.parent, nd.side});
+      if ((L - R).squaredNorm() < 1e-24) continue;
+      succ.push_back({r, nd.root_vertex, R, L, c[e].through, c[e].twin, nd.g, 0, nd.parent, nd.side});
     }
     if (succ.size() == 1 && !holdsGoal(succ.front().meadow)) {
-      cur = succ.front();
-      continue;
+      withF(succ.front());
+      if (open.empty() || succ.front().f <= open.front().f + slack) {
+        cur = succ.front();
+        continue;
+      }
+      queue(succ.front());
+      break;
     }
     for (const Node& x : succ) push(x);
     break;

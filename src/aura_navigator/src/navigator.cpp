@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -26,7 +27,7 @@ double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 bool inConvex(const Polygon& p, const Vec2& q, double eps) {
   const size_t n = p.size();
   for (size_t i = 0; i < n; ++i) {
-    const Vec2 e = p[(i + 1) % n] - p[i];
+    const Vec2 e = p[i + 1 < n ? i + 1 : 0] - p[i];
     const double len = e.norm();
     if (len < 1e-15) continue;
     if (cross(e, q - p[i]) < -eps * len) return false;
@@ -45,6 +46,114 @@ double outside(const Polygon& p, const Vec2& q) {
     worst = std::max(worst, -cross(e, q - p[i]) / len);
   }
   return worst;
+}
+
+// A*'s per-node state, kept per thread and reused across queries (and navigators): a node's
+// values are current only when its stamp is this query's generation, so a query neither
+// allocates nor clears arrays the size of the map. The open list is a binary heap holding each
+// node once, with its key, and each node knows its place in it: an improved node moves up
+// instead of being queued again. Order: f, ties to the deeper node (larger g), then lower id.
+struct AStarScratch {
+  struct State {
+    uint32_t stamp = 0;
+    int parent = -1;
+    int at = -1;  // place in the heap; -1: not in it (never queued, or closed)
+    bool done = false;
+    double g = 0, h = 0;
+  };
+  struct Entry {
+    double f, g;
+    int v;
+    bool operator<(const Entry& o) const { return f != o.f ? f < o.f : g != o.g ? g > o.g : v < o.v; }
+  };
+  uint32_t gen = 0;
+  std::vector<State> node;
+  std::vector<Entry> heap;
+
+  void begin(size_t n) {
+    if (node.size() < n) node.resize(n);
+    if (++gen == 0) {  // wrapped: old stamps could match again
+      for (State& x : node) x.stamp = 0;
+      gen = 1;
+    }
+    heap.clear();
+  }
+  // v's state, fresh (g infinite, heuristic hv) when this query has not met it yet.
+  bool seen(size_t v) const { return node[v].stamp == gen; }
+  State& touch(size_t v, double hv) {
+    State& x = node[v];
+    x.stamp = gen;
+    x.parent = -1;
+    x.at = -1;
+    x.done = false;
+    x.g = std::numeric_limits<double>::infinity();
+    x.h = hv;
+    return x;
+  }
+  void place(size_t i, const Entry& e) {
+    heap[i] = e;
+    node[static_cast<size_t>(e.v)].at = static_cast<int>(i);
+  }
+  // Queue v with g (and f = g + h), or move it up when it is queued already (its key decreased).
+  void push(int v) {
+    State& x = node[static_cast<size_t>(v)];
+    const Entry e{x.g + x.h, x.g, v};
+    size_t i;
+    if (x.at < 0) {
+      heap.push_back(e);
+      i = heap.size() - 1;
+    } else {
+      i = static_cast<size_t>(x.at);
+    }
+    while (i > 0) {
+      const size_t p = (i - 1) / 2;
+      if (!(e < heap[p])) break;
+      place(i, heap[p]);
+      i = p;
+    }
+    place(i, e);
+  }
+  int pop() {
+    const int top = heap.front().v;
+    node[static_cast<size_t>(top)].at = -1;
+    node[static_cast<size_t>(top)].done = true;
+    const Entry last = heap.back();
+    heap.pop_back();
+    const size_t n = heap.size();
+    if (n > 0) {
+      size_t i = 0;
+      for (;;) {
+        size_t c = 2 * i + 1;
+        if (c >= n) break;
+        if (c + 1 < n && heap[c + 1] < heap[c]) ++c;
+        if (!(heap[c] < last)) break;
+        place(i, heap[c]);
+        i = c;
+      }
+      place(i, last);
+    }
+    return top;
+  }
+};
+
+AStarScratch& astarScratch() {
+  thread_local AStarScratch s;
+  return s;
+}
+
+// Segment a-b leaves free space through wall p-q (a meadow's edge, the meadow on its left, the
+// other side no meadow one may enter from it), for certain: it crosses the wall's line from left
+// to right, well away from the wall's ends and from a and b (farther than a walk's tolerances,
+// so that the walk would stop there too).
+bool crossesWall(const Vec2& a, const Vec2& b, const Vec2& p, const Vec2& q) {
+  constexpr double kMargin = 1e-5;  // m; a walk's own tolerances are 1e-6 and below
+  const Vec2 e = q - p;
+  const double el = e.norm();
+  if (el < 4 * kMargin) return false;
+  const double sa = cross(e, a - p) / el, sb = cross(e, b - p) / el;  // signed distances to the line
+  if (!(sa > kMargin && sb < -kMargin)) return false;
+  const double u = (a + (sa / (sa - sb)) * (b - a) - p).dot(e) / el;  // the crossing, along the wall
+  return u > kMargin && u < el - kMargin;
 }
 
 }  // namespace
@@ -79,7 +188,7 @@ Navigator::Navigator(std::shared_ptr<const ltm::MeadowMapData> meadows, std::sha
   if (!meadows_ || !map_) throw std::invalid_argument("Navigator needs a meadow map and its map file");
   const auto& ms = meadows_->meadows;
   const size_t n = ms.size();
-  meadow_portals_.assign(n, {});
+  std::vector<std::vector<int>> meadow_portals(n);
   tz_of_meadow_.assign(n, -1);
   for (size_t z = 0; z < meadows_->transition_zones.size(); ++z) {
     const int id = meadows_->transition_zones[z].meadow_id;
@@ -119,12 +228,20 @@ Navigator::Navigator(std::shared_ptr<const ltm::MeadowMapData> meadows, std::sha
       p.tz = md.transition_zone || nb.transition_zone;
       const int id = static_cast<int>(portals_.size());
       portals_.push_back(p);
-      meadow_portals_[m].push_back(id);
-      meadow_portals_[static_cast<size_t>(e.neighbor)].push_back(id);
+      meadow_portals[m].push_back(id);
+      meadow_portals[static_cast<size_t>(e.neighbor)].push_back(id);
     }
+  }
+  first_portal_.assign(n + 1, 0);
+  tz_meadow_.assign(n, 0);
+  for (size_t m = 0; m < n; ++m) {
+    first_portal_[m + 1] = first_portal_[m] + static_cast<int>(meadow_portals[m].size());
+    portal_list_.insert(portal_list_.end(), meadow_portals[m].begin(), meadow_portals[m].end());
+    tz_meadow_[m] = ms[m].transition_zone ? 1 : 0;
   }
   buildMesh();
   default_tau_ = traversability(PlanOptions());
+  default_tau_stats_ = tauStats(default_tau_);
   // A uniform grid of meadow boxes for point location.
   boxes_.reserve(n);
   Vec2 lo(kInf, kInf), hi(-kInf, -kInf);
@@ -239,8 +356,30 @@ std::vector<double> Navigator::traversability(const PlanOptions& o) const {
   return tau;
 }
 
+Navigator::TauStats Navigator::tauStats(const std::vector<double>& tau) {
+  TauStats st;
+  st.min = kInf;
+  st.max = -kInf;
+  for (double t : tau) {
+    if (!std::isfinite(t)) {
+      st.all_open = false;
+      continue;
+    }
+    st.min = std::min(st.min, t);
+    st.max = std::max(st.max, t);
+  }
+  if (!std::isfinite(st.min)) st.min = st.max = 1.0;
+  return st;
+}
+
 SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<double>& tau, int from,
                             const std::vector<char>* allowed) const {
+  return walkImpl(a, b, tau, from, allowed, nullptr, true, nullptr);
+}
+
+SegmentWalk Navigator::walkImpl(const Vec2& a, const Vec2& b, const std::vector<double>& tau, int from,
+                                const std::vector<char>* allowed, const std::vector<int>* holding, bool record,
+                                std::optional<std::pair<Vec2, Vec2>>* wall) const {
   SegmentWalk w;
   const Vec2 d = b - a;
   const double len = d.norm();
@@ -252,7 +391,9 @@ SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<doub
   // point a little way along it.
   int m = from;
   if (m < 0) {
-    const auto cands = locateAll(a);
+    std::vector<int> located;
+    if (!holding) located = locateAll(a);
+    const std::vector<int>& cands = holding ? *holding : located;
     if (cands.empty()) return w;
     m = cands.front();
     if (len > 0 && cands.size() > 1) {
@@ -272,24 +413,24 @@ SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<doub
   }
   if (len < 1e-12) {
     w.clear = ok(m);
-    if (w.clear) w.meadows.push_back(m);
+    if (w.clear && record) w.meadows.push_back(m);
     return w;
   }
   double t = 0.0;
   const double t_eps = kEps / len;
   for (size_t step = 0; step < 4 * ms.size() + 8; ++step) {
     if (!ok(m)) return w;
-    if (w.meadows.empty() || w.meadows.back() != m) w.meadows.push_back(m);
-    const auto& poly = ms[static_cast<size_t>(m)].polygon;
-    const size_t k = poly.size();
+    if (record && (w.meadows.empty() || w.meadows.back() != m)) w.meadows.push_back(m);
+    const Corner* poly = &corners_[static_cast<size_t>(first_corner_[static_cast<size_t>(m)])];
+    const size_t k = static_cast<size_t>(first_corner_[static_cast<size_t>(m) + 1] - first_corner_[static_cast<size_t>(m)]);
     double t_exit = kInf;
     int exit_edge = -1;
     for (size_t i = 0; i < k; ++i) {
-      const Vec2 e = poly[(i + 1) % k] - poly[i];
+      const Vec2 e = poly[i + 1 < k ? i + 1 : 0].p - poly[i].p;
       const double cd = cross(e, d);
       const double elen = e.norm();
       if (cd >= -1e-15 * elen * len) continue;  // not leaving through this edge's line
-      const double ti = cross(e, a - poly[i]) / -cd;
+      const double ti = cross(e, a - poly[i].p) / -cd;
       if (ti < t_exit) {
         t_exit = ti;
         exit_edge = static_cast<int>(i);
@@ -305,15 +446,17 @@ SegmentWalk Navigator::walk(const Vec2& a, const Vec2& b, const std::vector<doub
     }
     const Vec2 x = a + t_exit * d;
     const size_t ei = static_cast<size_t>(exit_edge);
-    const Vec2 p = poly[ei], q = poly[(ei + 1) % k];
+    const Vec2 p = poly[ei].p, q = poly[ei + 1 < k ? ei + 1 : 0].p;
     const double el = (q - p).norm();
     const double s = (x - p).dot(q - p) / (el * el);
     const bool at_vertex = s * el < 10 * kEps || (1 - s) * el < 10 * kEps;
     int next = -1;
-    const auto& edge = ms[static_cast<size_t>(m)].edges[ei];
     if (!at_vertex) {
-      if (!edge.passable || edge.neighbor < 0) return w;  // through a wall, obstacle or terrain border
-      next = edge.neighbor;
+      if (poly[ei].through < 0) {  // through a wall, obstacle or terrain border
+        if (wall) *wall = {p, q};
+        return w;
+      }
+      next = poly[ei].through;
     } else {
       // Through a vertex: grazing it is clear if the segment goes on into some meadow.
       const Vec2 beyond = x + d * std::max(t_eps * 10, 1e-9);
@@ -381,17 +524,21 @@ std::string Navigator::invalidReason(const Vec2& q, const std::vector<double>& t
 struct Navigator::Impl {
   const Navigator& nav;
   const PlanOptions& o;
-  std::vector<double> tau;
-  double tau_min = 1.0;
+  const std::vector<double>& tau;  // the navigator's default, or the mission's own
+  const TauStats stats;
+  const double tau_min;
 
   struct Node {
     Vec2 p;
     int portal = -1;   // -1: start or goal
     bool moved = false;
     bool fixed = false;  // a transition-zone crossing point during the per-terrain steps
+    bool settled = false;  // iterate_until_stable: slid since its neighbours last changed
   };
 
   std::vector<std::pair<Vec2, double>> blockers;  // grown discs
+  Vec2 start{0, 0}, goal{0, 0};
+  std::vector<int> start_in, goal_in;  // the meadows holding them (locateAll)
 
   bool blocked(const Vec2& a, const Vec2& b) const {
     for (const auto& [c, r] : blockers) {
@@ -403,15 +550,11 @@ struct Navigator::Impl {
     return false;
   }
 
-  Impl(const Navigator& n, const PlanOptions& opt, std::vector<double> t) : nav(n), o(opt), tau(std::move(t)) {
-    tau_min = kInf;
-    for (double t : tau)
-      if (std::isfinite(t)) tau_min = std::min(tau_min, t);
-    if (!std::isfinite(tau_min)) tau_min = 1.0;
-  }
+  Impl(const Navigator& n, const PlanOptions& opt, const std::vector<double>& t, const TauStats& ts)
+      : nav(n), o(opt), tau(t), stats(ts), tau_min(ts.min) {}
 
   const Portal& portal(int i) const { return nav.portals_[static_cast<size_t>(i)]; }
-  bool isTz(int m) const { return nav.meadows_->meadows[static_cast<size_t>(m)].transition_zone; }
+  bool isTz(int m) const { return nav.tz_meadow_[static_cast<size_t>(m)] != 0; }
 
   // --- A* (Fig. 23) ------------------------------------------------------------------------
   std::shared_ptr<const SlotSet> slots;  // search nodes on portals
@@ -432,34 +575,21 @@ struct Navigator::Impl {
     const SlotSet& sl = *slots;
     const int S = static_cast<int>(sl.p.size()), kStart = S, kGoal = S + 1;
     auto pos = [&](int v) { return v == kStart ? start : v == kGoal ? goal : sl.p[static_cast<size_t>(v)]; };
-    std::vector<double> g(static_cast<size_t>(S + 2), kInf);
-    std::vector<int> parent(static_cast<size_t>(S + 2), -1);
-    std::vector<char> closed(static_cast<size_t>(S + 2), 0);
-    struct Entry {
-      double f, g;
-      int v;
-    };
-    auto worse = [](const Entry& a, const Entry& b) {
-      if (a.f != b.f) return a.f > b.f;
-      if (a.g != b.g) return a.g < b.g;  // ties: deeper first
-      return a.v > b.v;
-    };
-    std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> open(worse);
+    AStarScratch& st = astarScratch();
+    st.begin(static_cast<size_t>(S + 2));
     auto h = [&](const Vec2& x) { return (goal - x).norm() * tau_min; };
-    g[static_cast<size_t>(kStart)] = 0;
-    open.push({h(start), 0, kStart});
-    const std::vector<char> goal_in = [&] {
-      std::vector<char> v(nav.meadows_->meadows.size(), 0);
-      for (int m : goal_m) v[static_cast<size_t>(m)] = 1;
-      return v;
-    }();
+    auto inGoalMeadow = [&](int m) { return std::find(goal_m.begin(), goal_m.end(), m) != goal_m.end(); };
+    st.touch(static_cast<size_t>(kStart), h(start)).g = 0;
+    st.push(kStart);
     *expanded = 0;
     auto relax = [&](int u, int v, double c) {
-      const double ng = g[static_cast<size_t>(u)] + c;
-      if (ng < g[static_cast<size_t>(v)] - 1e-12) {
-        g[static_cast<size_t>(v)] = ng;
-        parent[static_cast<size_t>(v)] = u;
-        open.push({ng + h(pos(v)), ng, v});
+      const size_t uv = static_cast<size_t>(v);
+      const double ng = st.node[static_cast<size_t>(u)].g + c;
+      AStarScratch::State& x = st.seen(uv) ? st.node[uv] : st.touch(uv, h(pos(v)));
+      if (ng < x.g - 1e-12) {
+        x.g = ng;
+        x.parent = u;
+        st.push(v);
       }
     };
     auto expandMeadow = [&](int u, int m, int from_portal) {
@@ -468,39 +598,39 @@ struct Navigator::Impl {
       const Vec2 x = pos(u);
       const bool pair_check = o.search == Search::kA3 && from_portal >= 0 && isTz(m);
       const bool any_blockers = !blockers.empty();
-      const double gu = g[static_cast<size_t>(u)];
-      for (int q : nav.meadow_portals_[static_cast<size_t>(m)]) {
+      const double gu = st.node[static_cast<size_t>(u)].g;
+      for (int k = nav.first_portal_[static_cast<size_t>(m)]; k < nav.first_portal_[static_cast<size_t>(m) + 1]; ++k) {
+        const int q = nav.portal_list_[static_cast<size_t>(k)];
         if (q == from_portal) continue;
         for (int v = sl.first[static_cast<size_t>(q)]; v < sl.first[static_cast<size_t>(q) + 1]; ++v) {
-          if (closed[static_cast<size_t>(v)]) continue;
-          const Vec2& y = sl.p[static_cast<size_t>(v)];
+          const size_t uv = static_cast<size_t>(v);
+          const bool seen = st.seen(uv);
+          if (seen && st.node[uv].done) continue;
+          const Vec2& y = sl.p[uv];
           const double c = (y - x).norm() * t;
-          if (gu + c >= g[static_cast<size_t>(v)] - 1e-12) continue;  // no better: skip the checks
+          if (seen && gu + c >= st.node[uv].g - 1e-12) continue;  // no better: skip the checks
           if ((pair_check && !tzPairOk(m, from_portal, x, y)) || (any_blockers && blocked(x, y))) continue;
           relax(u, v, c);
         }
       }
-      if (goal_in[static_cast<size_t>(m)] && !blocked(x, goal)) relax(u, kGoal, (goal - x).norm() * t);
+      if (inGoalMeadow(m) && !blocked(x, goal)) relax(u, kGoal, (goal - x).norm() * t);
     };
-    while (!open.empty()) {
-      const Entry e = open.top();
-      open.pop();
-      if (closed[static_cast<size_t>(e.v)] || e.g > g[static_cast<size_t>(e.v)]) continue;
-      closed[static_cast<size_t>(e.v)] = 1;
+    while (!st.heap.empty()) {
+      const int v = st.pop();
       ++*expanded;
-      if (e.v == kGoal) break;
-      if (e.v == kStart) {
+      if (v == kGoal) break;
+      if (v == kStart) {
         for (int m : start_m) expandMeadow(kStart, m, -1);
       } else {
-        const int pv = sl.portal[static_cast<size_t>(e.v)];
+        const int pv = sl.portal[static_cast<size_t>(v)];
         const Portal& P = portal(pv);
-        expandMeadow(e.v, P.m1, pv);
-        expandMeadow(e.v, P.m2, pv);
+        expandMeadow(v, P.m1, pv);
+        expandMeadow(v, P.m2, pv);
       }
     }
-    if (!std::isfinite(g[static_cast<size_t>(kGoal)])) return false;
+    if (!st.seen(static_cast<size_t>(kGoal)) || !std::isfinite(st.node[static_cast<size_t>(kGoal)].g)) return false;
     std::vector<Node> rev;
-    for (int v = kGoal; v >= 0; v = parent[static_cast<size_t>(v)]) {
+    for (int v = kGoal; v >= 0; v = st.node[static_cast<size_t>(v)].parent) {
       Node nd;
       nd.p = pos(v);
       nd.portal = v < S ? sl.portal[static_cast<size_t>(v)] : -1;
@@ -521,9 +651,9 @@ struct Navigator::Impl {
       if (m == Q.m1 || m == Q.m2) return m;
     return -1;
   }
-  SegmentWalk segNodes(const Node& x, const Node& y, const std::vector<char>* mask = nullptr) const {
+  SegmentWalk segNodes(const Node& x, const Node& y, const std::vector<char>* mask = nullptr, bool record = false) const {
     const int v = via(x, y);
-    return seg(x.p, y.p, mask, v >= 0 ? v : side(x.portal, y.p - x.p));
+    return seg(x.p, y.p, mask, v >= 0 ? v : side(x.portal, y.p - x.p), record);
   }
   // The meadow a segment leaving a point of portal pi in direction d enters (-1: along it, or no
   // portal). m1's interior lies left of the portal's a -> b.
@@ -538,14 +668,19 @@ struct Navigator::Impl {
   SegmentWalk segFrom(int pi, const Vec2& a, const Vec2& b, const std::vector<char>* mask = nullptr) const {
     return seg(a, b, mask, side(pi, b - a));
   }
-  SegmentWalk seg(const Vec2& a, const Vec2& b, const std::vector<char>* mask = nullptr, int from = -1) const {
-    SegmentWalk w = nav.walk(a, b, tau, from, mask);
+  // The walk of a-b (its meadows listed only when `record`; `wall` as in walkImpl); the start and
+  // goal, which many segments leave from, are not located again.
+  SegmentWalk seg(const Vec2& a, const Vec2& b, const std::vector<char>* mask = nullptr, int from = -1, bool record = false,
+                  std::optional<std::pair<Vec2, Vec2>>* wall = nullptr) const {
+    const std::vector<int>* holding = from >= 0 ? nullptr : a == start ? &start_in : a == goal ? &goal_in : nullptr;
+    SegmentWalk w = nav.walkImpl(a, b, tau, from, mask, holding, record, wall);
     if (w.clear && !blockers.empty() && blocked(a, b)) w.clear = false;
     return w;
   }
-  double pathCost(const std::vector<Node>& path) const {
+  double pathCost(const std::vector<Node>& path) const { return path.empty() ? 0.0 : runCost(path, 0, path.size() - 1); }
+  double runCost(const std::vector<Node>& path, size_t lo, size_t hi) const {
     double c = 0;
-    for (size_t i = 0; i + 1 < path.size(); ++i) {
+    for (size_t i = lo; i < hi; ++i) {
       const SegmentWalk w = segNodes(path[i], path[i + 1]);
       c += w.clear ? w.cost : kInf;
     }
@@ -562,12 +697,36 @@ struct Navigator::Impl {
     return {P.a + s * u, P.b - s * u};
   }
 
+  // The continuous slide (beyond the text): the point of portal pi, s short of its ends, where
+  // the straight-line length prev -> x -> next is least. It is convex along the edge, so the
+  // point where the segment to next (or to its mirror image, when both lie on one side of the
+  // edge's line) crosses the line, clamped to the edge, is the least. None on an edge shorter
+  // than 2s (the midpoint is all there is, A13).
+  std::optional<Vec2> shortestOnEdge(int pi, const Vec2& prev, const Vec2& next) const {
+    const Portal& P = portal(pi);
+    const double len = (P.b - P.a).norm(), s = o.slide_margin;
+    if (len <= 2 * s + 1e-9) return std::nullopt;
+    const Vec2 u = (P.b - P.a) / len, nrm(-u.y(), u.x());
+    const double dp = nrm.dot(prev - P.a);
+    double dn = nrm.dot(next - P.a);
+    Vec2 n = next;
+    if (dp * dn > 0) {
+      n -= 2 * dn * nrm;
+      dn = -dn;
+    }
+    const double t = std::fabs(dp - dn) < 1e-15 ? u.dot(prev - P.a) : u.dot(prev + (dp / (dp - dn)) * (n - prev) - P.a);
+    return P.a + std::clamp(t, s, len - s) * u;
+  }
+
   // --- Tautness (Fig. 24 top; L1591): one forward pass, three positions per node ------------
-  bool tautness(std::vector<Node>& path, size_t lo, size_t hi, bool only_unmoved, const std::vector<char>* mask) {
+  // skip_settled: leave out the nodes whose neighbours have not changed since they were slid.
+  bool tautness(std::vector<Node>& path, size_t lo, size_t hi, bool only_unmoved, const std::vector<char>* mask,
+                bool skip_settled = false) {
     bool changed = false;
     for (size_t i = lo + 1; i < hi; ++i) {
       Node& nd = path[i];
-      if (nd.portal < 0 || nd.fixed || (only_unmoved && nd.moved)) continue;
+      if (nd.portal < 0 || nd.fixed || (only_unmoved && nd.moved) || (skip_settled && nd.settled)) continue;
+      nd.settled = true;
       const Vec2 prev = path[i - 1].p, next = path[i + 1].p;
       const int prev_portal = path[i - 1].portal;
       auto cost = [&](const Vec2& x) {
@@ -583,10 +742,28 @@ struct Navigator::Impl {
           best_p = c;
         }
       }
+      if (o.slide == "continuous") {
+        // A point not clear (or, across terrains, not cheaper) is pulled back halfway towards
+        // the best so far, a few times; a node left short of the point may get nearer to it
+        // another time, so it is not settled.
+        if (auto x = shortestOnEdge(nd.portal, prev, next)) {
+          for (int halve = 0; halve < 6 && (*x - best_p).squaredNorm() > 1e-18; ++halve) {
+            const double k = cost(*x);
+            if (k < best - 1e-12) {
+              best = k;
+              best_p = *x;
+              nd.settled = halve == 0;
+              break;
+            }
+            *x = 0.5 * (*x + best_p);
+          }
+        }
+      }
       if ((best_p - nd.p).norm() > 0) {
         nd.p = best_p;
         nd.moved = true;
         changed = true;
+        path[i - 1].settled = path[i + 1].settled = false;
       }
     }
     return changed;
@@ -603,6 +780,11 @@ struct Navigator::Impl {
       const SegmentWalk w = segNodes(path[k], path[k + 1]);
       segc[k] = w.clear ? w.cost : kInf;
     }
+    // Walls the tests ran into lately: a segment crossing one out of its meadow, well inside
+    // it, cannot be clear and needs no walk. Most tests fail (farthest first), and the nodes a
+    // node cannot see mostly hide behind the same few walls.
+    std::vector<std::pair<Vec2, Vec2>> walls;
+    std::vector<double> chain;  // chain[j]: cost cur -> j along the path
     for (size_t cur = lo; cur + 1 < hi; ++cur) {
       size_t limit = hi;
       for (size_t k = cur + 1; k < hi; ++k)
@@ -610,13 +792,22 @@ struct Navigator::Impl {
           limit = k;
           break;
         }
-      std::vector<double> chain(limit + 1, 0.0);  // chain[j]: cost cur -> j along the path
+      chain.assign(limit + 1, 0.0);
       for (size_t j = cur + 1; j <= limit; ++j) chain[j] = chain[j - 1] + segc[j - 1];
       for (size_t j = limit; j >= cur + 2; --j) {
-        const SegmentWalk w = segFrom(path[cur].portal, path[cur].p, path[j].p, mask);
+        const Vec2 &a = path[cur].p, &b = path[j].p;
+        if (std::any_of(walls.rbegin(), walls.rend(), [&](const auto& e) { return crossesWall(a, b, e.first, e.second); }))
+          continue;
+        std::optional<std::pair<Vec2, Vec2>> wall;
+        const SegmentWalk w = seg(a, b, mask, side(path[cur].portal, b - a), false, &wall);
+        if (wall) {
+          if (walls.size() == 16) walls.erase(walls.begin());
+          walls.push_back(*wall);
+        }
         if (w.clear && w.cost <= chain[j] + 1e-9) {
           path.erase(path.begin() + static_cast<long>(cur + 1), path.begin() + static_cast<long>(j));
           segc.erase(segc.begin() + static_cast<long>(cur + 1), segc.begin() + static_cast<long>(j));
+          path[cur].settled = path[cur + 1].settled = false;  // both have a new neighbour
           segc[cur] = w.cost;
           hi -= j - cur - 1;
           changed = true;
@@ -631,6 +822,19 @@ struct Navigator::Impl {
   // L1591), straightness, the clean-up slide of unmoved nodes if anything was dropped, and a
   // last straightening if the clean-up moved a node (so that no node can be dropped).
   void improveRun(std::vector<Node>& path, size_t lo, size_t& hi, const std::vector<char>* mask, bool initial_taut) {
+    if (o.iterate_until_stable) {
+      // A16's option: slides converge by ever smaller steps, so a pass gaining under 1 mm ends it.
+      // A node is slid again only once a neighbour has changed.
+      double before = runCost(path, lo, hi);
+      for (bool taut = initial_taut;; taut = true) {
+        bool changed = taut && tautness(path, lo, hi, false, mask, true);
+        changed = straighten(path, lo, hi, mask) || changed;
+        const double after = runCost(path, lo, hi);
+        if (!changed || !(after < before - 1e-3)) break;
+        before = after;
+      }
+      return;
+    }
     if (initial_taut) tautness(path, lo, hi, false, mask);
     const bool dropped = straighten(path, lo, hi, mask);
     if (dropped || !initial_taut) {
@@ -651,20 +855,24 @@ struct Navigator::Impl {
     return out;
   }
 
-  // Runs of the path within one terrain: [lo, hi] node ranges between crossings, with the mask
-  // of the meadows a shortcut may use (that terrain's, no zones).
+  // Runs of the path within one terrain: [lo, hi] node ranges between the crossings cs, with
+  // the mask of the meadows a shortcut may use (that terrain's, no zones). With no crossing the
+  // one run needs no mask.
   struct Run {
     size_t lo, hi;
     std::vector<char> mask;
   };
-  std::vector<Run> runs(const std::vector<Node>& path) const {
+  std::vector<Run> runs(const std::vector<Node>& path, const std::vector<size_t>& cs) const {
     std::vector<Run> out;
-    const auto cs = crossings(path);
+    if (cs.empty()) {
+      if (path.size() > 1) out.push_back({0, path.size() - 1, {}});
+      return out;
+    }
     size_t lo = 0;
     auto add = [&](size_t a, size_t b) {
       if (b <= a) return;
       Run r{a, b, {}};
-      const SegmentWalk w = seg(path[a].p, path[a + 1].p);
+      const SegmentWalk w = seg(path[a].p, path[a + 1].p, nullptr, -1, true);
       std::string terrain;
       bool tz = false;
       for (int m : w.meadows) {
@@ -696,7 +904,7 @@ struct Navigator::Impl {
     const auto cs = crossings(path);
     for (Node& n : path) n.fixed = false;
     for (size_t c : cs) path[c].fixed = path[c + 1].fixed = true;
-    auto rs = runs(path);
+    auto rs = runs(path, cs);
     // Back to front, so that dropping nodes in one run leaves the earlier runs' indices valid.
     for (auto it = rs.rbegin(); it != rs.rend(); ++it) {
       size_t hi = it->hi;
@@ -799,7 +1007,7 @@ struct Navigator::Impl {
     for (size_t i = 1; i + 1 < raw.size(); ++i) {
       const Portal& P = portal(raw[i].portal);
       // The segment into this node lies in the meadow we leave; m1's interior is left of a->b.
-      const SegmentWalk w = seg(raw[i - 1].p, raw[i].p);
+      const SegmentWalk w = seg(raw[i - 1].p, raw[i].p, nullptr, -1, true);
       const int leaving = w.meadows.empty() ? P.m1 : w.meadows.back();
       if (leaving == P.m1) gates.push_back({P.b, P.a});
       else gates.push_back({P.a, P.b});
@@ -858,7 +1066,17 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     r.reason = "slide_margin must be >= 0 and relax_step > 0";
     return r;
   }
-  std::vector<double> tau = traversability(o);
+  if (o.slide != "ends" && o.slide != "continuous") {
+    r.status = Status::kInvalidMap;
+    r.reason = "slide '" + o.slide + "' is neither ends nor continuous";
+    return r;
+  }
+  // The default traversability and its figures are the navigator's; a mission's overrides make
+  // their own (no per-query copy or scan of every meadow otherwise).
+  const bool overridden = !o.impassable_terrain.empty() || !o.traversability.empty();
+  std::vector<double> own;
+  if (overridden) own = traversability(o);
+  const std::vector<double>& tau = overridden ? own : default_tau_;
   std::string why = invalidReason(start, tau);
   if (!why.empty()) {
     r.status = Status::kInvalidStart;
@@ -879,21 +1097,24 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     }
     return planOmpl(start, goal, o, tau);
   }
-  Impl im(*this, o, std::move(tau));
+  Impl im(*this, o, tau, overridden ? tauStats(tau) : default_tau_stats_);
   // The result from the final path: waypoints, legs with their meadows and costs.
-  auto finish = [&](const std::vector<Impl::Node>& path, const char* what) {
+  // `stage`, when given, names the stage that left the path final: it is recorded with the
+  // final cost, so that the path is walked once for both.
+  auto finish = [&](const std::vector<Impl::Node>& path, const char* what, const char* stage = nullptr) {
     for (const auto& n : path) {
       r.waypoints.push_back(n.p);
       r.waypoint_portal.push_back(n.portal);
     }
     r.cost = 0;
     for (size_t i = 0; i + 1 < path.size(); ++i) {
-      const SegmentWalk w = im.segNodes(path[i], path[i + 1]);
+      const SegmentWalk w = im.segNodes(path[i], path[i + 1], nullptr, true);
       r.leg_meadows.push_back(w.meadows);
       r.leg_cost.push_back(w.clear ? w.cost : kInf);
       r.cost += r.leg_cost.back();
       r.length += (path[i + 1].p - path[i].p).norm();
     }
+    if (stage) r.stages.push_back({stage, r.cost});
     r.stages.push_back({"final", r.cost});
     if (!std::isfinite(r.cost)) {
       r.status = Status::kNoPath;
@@ -908,7 +1129,11 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
              ms.end());
     return ms;
   };
-  const auto sm = passable(locateAll(start)), gm = passable(locateAll(goal));
+  im.start = start;
+  im.goal = goal;
+  im.start_in = locateAll(start);
+  im.goal_in = locateAll(goal);
+  const auto sm = passable(im.start_in), gm = passable(im.goal_in);
   bool same_component = false;
   for (int a : sm)
     for (int b : gm)
@@ -934,15 +1159,9 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   if (o.funnel && o.channel == "exact") {
     // Uniform traversability over the open meadows: the exact interval search gives the
     // optimum directly (its string-pulled channel).
-    double lo = kInf, hi = -kInf;
-    for (double t : im.tau)
-      if (std::isfinite(t)) {
-        lo = std::min(lo, t);
-        hi = std::max(hi, t);
-      }
-    if (hi - lo <= 1e-12 && im.blockers.empty()) {
+    if (im.stats.max - im.stats.min <= 1e-12 && im.blockers.empty()) {
       const auto t0 = Clock::now();
-      const auto pts = anyAngle(start, goal, im.tau, &r.nodes_expanded);
+      const auto pts = anyAngle(start, goal, im.tau, im.stats.all_open, &r.nodes_expanded);
       r.ms_search = msSince(t0);
       if (!pts) {
         r.status = Status::kNoPath;
@@ -952,10 +1171,10 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
       std::vector<Impl::Node> path;
       for (const Vec2& p : *pts) path.push_back({p, -1, false, false});
       r.raw_waypoints = *pts;
-      r.raw_cost = im.pathCost(path);
-      for (size_t i = 0; i + 1 < path.size(); ++i) r.raw_length += (path[i + 1].p - path[i].p).norm();
-      r.stages.push_back({"exact", r.raw_cost});
-      return finish(path, "exact");
+      finish(path, "exact", "exact");  // the raw path is the final one
+      r.raw_cost = r.cost;
+      r.raw_length = r.length;
+      return r;
     }
   }
   auto t0 = Clock::now();
@@ -976,6 +1195,7 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   r.stages.push_back({"raw", r.raw_cost});
 
   t0 = Clock::now();
+  bool multi = false;
   if (o.funnel) {
     const auto pts = im.funnel(path, start, goal);
     std::vector<Impl::Node> f;
@@ -983,14 +1203,14 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     // Keep the funnel only if its segments are clear (they are, inside the channel).
     const double c = im.pathCost(f);
     if (std::isfinite(c)) path = f;
-    r.stages.push_back({"funnel", im.pathCost(path)});
+    r.stages.push_back({"funnel", std::isfinite(c) ? c : r.raw_cost});
   } else if (o.improve) {
     const bool a1 = o.search == Search::kA1;
-    const bool multi = !im.crossings(path).empty();
-    // Fig. 35 step 2 (or the whole of Fig. 24 when no zone is crossed).
+    multi = !im.crossings(path).empty();
+    // Fig. 35 step 2 (or the whole of Fig. 24 when no zone is crossed: the path is final then).
     im.forEachRun(path, [&](size_t lo, size_t& hi, const std::vector<char>* mask) { im.improveRun(path, lo, hi, mask, a1); });
-    r.stages.push_back({"terrain_improvement", im.pathCost(path)});
     if (multi) {
+      r.stages.push_back({"terrain_improvement", im.pathCost(path)});
       im.tandemSlide(path);  // step 3
       r.stages.push_back({"tz_slide", im.pathCost(path)});
       // Step 4: tautness and straightness again on the unmoved vertices.
@@ -1007,7 +1227,7 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   }
   r.ms_improve = msSince(t0);
   r.tz_crossings = static_cast<int>(im.crossings(path).size());
-  return finish(path, "improved");
+  return finish(path, "improved", o.improve && !o.funnel && !multi ? "terrain_improvement" : nullptr);
 }
 
 // ---------------------------------------------------------------------------------------------

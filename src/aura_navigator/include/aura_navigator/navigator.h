@@ -50,6 +50,13 @@ struct PlanOptions {
   // 10 ft (Fig. 26, L1705). Separate from the growth margin of the C-space (A18).
   double slide_margin = 0.3048;
   double triad_margin = -1.0;    // A*-3 set-back from an edge's ends; negative = slide_margin (A13)
+  // Beyond the text's one pass (both off by default, which is the text and what the scenarios
+  // hold): A16's iterate_until_stable, tautness over every node and straightening again until a
+  // pass changes nothing (or gains under 1 mm); and the slide: "ends" (the text, L1591: the
+  // midpoint or either end s short) or "continuous" (also the best point anywhere between those
+  // ends for the node's two segments).
+  bool iterate_until_stable = false;
+  std::string slide = "ends";
   bool relax = true;             // hill-climbing relaxation of transition-zone crossings (L1872)
   double relax_step = 0.9144;    // 3.0 ft, "about the diameter of the robot" (L4359)
   int max_relax_sweeps = 1000;   // a bound on the hill climb (it terminates anyway: strict descent)
@@ -144,7 +151,10 @@ class Navigator {
   std::shared_ptr<const ltm::MeadowMapData> meadows_;
   std::shared_ptr<const ltm::MapFile> map_;
   std::vector<Portal> portals_;
-  std::vector<std::vector<int>> meadow_portals_;  // per meadow: portal ids on its boundary
+  // Per meadow, the portal ids on its boundary: portal_list_[first_portal_[m] .. first_portal_[m+1]-1]
+  // (one array, so that A* reads a meadow's portals without chasing a list per meadow).
+  std::vector<int> first_portal_, portal_list_;
+  std::vector<char> tz_meadow_;  // per meadow: a transition zone
   std::vector<geom::Box> boxes_;
   // uniform grid of meadow boxes for locate()
   Vec2 grid_lo_{0, 0};
@@ -156,14 +166,31 @@ class Navigator {
   std::string report_unit_ = "m";
   std::string fmt(const Vec2& q) const;
   std::string invalidReason(const Vec2& q, const std::vector<double>& tau) const;
+  // The walk behind walk(). holding: the meadows that hold a, when the caller knows them (else
+  // they are located); record: list the meadows crossed (the improvement's clear-segment tests
+  // need only clear and cost); wall: set to the edge (interior on its left) the segment left free
+  // space through, when it did so through a wall away from the edge's ends.
+  SegmentWalk walkImpl(const Vec2& a, const Vec2& b, const std::vector<double>& tau, int from,
+                       const std::vector<char>* allowed, const std::vector<int>* holding, bool record,
+                       std::optional<std::pair<Vec2, Vec2>>* wall) const;
   void buildMesh();
+  // all_open: no meadow is closed under tau (then the corners are the static ones).
   std::optional<std::vector<Vec2>> anyAngle(const Vec2& start, const Vec2& goal, const std::vector<double>& tau,
-                                            int* expanded) const;
-  std::vector<std::vector<int>> mesh_vertex_;    // per meadow, per polygon vertex: mesh vertex id
+                                            bool all_open, int* expanded) const;
+  // The meadows flattened for the exact search and the segment walks: one contiguous run of
+  // corners per meadow, so a step through a meadow reads one block instead of chasing its
+  // polygon, edge, twin and vertex lists (the steps are what both spend their time on).
+  struct Corner {
+    Vec2 p;            // polygon vertex i; edge i runs from it to the next corner
+    int through = -1;  // the meadow beyond edge i when the edge is passable, else -1
+    int twin = -1;     // edge i's index in that meadow, or -1
+    int vertex = -1;   // mesh vertex id of p
+  };
+  std::vector<Corner> corners_;
+  std::vector<int> first_corner_;                 // per meadow, and one past the end
   std::vector<Vec2> mesh_points_;
   std::vector<std::vector<int>> vertex_meadows_;  // per mesh vertex: meadows having it
   std::vector<char> static_corner_;               // per mesh vertex: an end of an impassable edge
-  std::vector<std::vector<int>> twin_edge_;       // per meadow edge: the same edge's index in the neighbour, or -1
   // A* search nodes on the portals, per (variant, set-back), made once and kept.
   struct SlotSet {
     std::vector<Vec2> p;
@@ -174,6 +201,14 @@ class Navigator {
   mutable std::mutex slot_mu_;
   mutable std::vector<std::pair<std::pair<int, double>, std::shared_ptr<const SlotSet>>> slot_cache_;
   std::vector<double> default_tau_;  // traversability without mission overrides
+  // Figures of a traversability vector the searches need: the least and greatest finite factor
+  // (1 when none is), and whether every meadow is open.
+  struct TauStats {
+    double min = 1.0, max = 1.0;
+    bool all_open = true;
+  };
+  static TauStats tauStats(const std::vector<double>& tau);
+  TauStats default_tau_stats_;
   PathResult planOmpl(const Vec2& start, const Vec2& goal, const PlanOptions& o, const std::vector<double>& tau) const;
 };
 
