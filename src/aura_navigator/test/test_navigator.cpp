@@ -324,11 +324,17 @@ TEST(Navigator, ThousandRandomQueriesStayFreeAndNeverBeatTheOptimum) {
       const Vec2 a(ux(rng), uy(rng)), b(ux(rng), uy(rng));
       if (!f.nav->invalidReason(a, PlanOptions()).empty() || !f.nav->invalidReason(b, PlanOptions()).empty()) continue;
       const auto ex = nav::exactShortestPath(f.meadows->free_space, a, b);
-      for (int variant = 0; variant < 3; ++variant) {
+      for (int variant = 0; variant < 5; ++variant) {
         PlanOptions o;
-        o.search = variant == 1 ? Search::kA3 : Search::kA1;
+        o.search = variant == 1 || variant == 4 ? Search::kA3 : Search::kA1;
         o.funnel = variant == 2;
+        // 3, 4: the improvement beyond the text's one pass (A16's iterate_until_stable and the
+        // continuous slide), for A*-1 and A*-3.
+        o.iterate_until_stable = variant >= 3;
+        o.slide = variant >= 3 ? "continuous" : "ends";
         const auto r = f.nav->plan(a, b, o);
+        // (Not asserted: that they are never dearer than one pass; they are hill climbs and, on
+        // some queries, settle on a dearer chain. They are better on the median: plan_bench.sh.)
         if (!ex.found) {
           EXPECT_NE(r.status, Status::kOk) << "seed " << seed << ": a path where the exact search finds none";
           continue;
