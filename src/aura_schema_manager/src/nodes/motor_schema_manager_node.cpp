@@ -309,7 +309,9 @@ class MotorSchemaManager {
     std::vector<std::string> expired;
     const double dt = last_cycle_.isZero() ? 0.0 : std::max(0.0, (now - last_cycle_).toSec());
     last_cycle_ = now;
-    const std::vector<Percept> seen = percepts(now);
+    // find-obstacle's tracks, in the map frame, only when some SI is bound to them.
+    const bool bound = std::any_of(sis_.begin(), sis_.end(), [](const auto& kv) { return kv.second->binding != nullptr; });
+    const std::vector<Percept> seen = bound ? percepts(now) : std::vector<Percept>();
     std::vector<std::pair<std::string, Vec2>> drawn;
     // The avoid SIs' push, for the yield protocol's restore test.
     Vec2 avoid_push = Vec2::Zero();
