@@ -68,6 +68,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/sim_rates.test DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins)
   add_rostest(test/vehicle.test DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins)
+  add_rostest(test/vehicle_10hz.test DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins)
   catkin_add_nosetests(test/test_determinism.py DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins)
 endif()
 

@@ -39,6 +39,12 @@ class VehicleTest(unittest.TestCase):
         cls.lock = LockstepClient()
         while (cls.truth is None or cls.odom is None) and not rospy.is_shutdown():
             cls.lock.sleep(0.05)
+        # Commands published before the vehicle interface has connected are lost, and simulated
+        # time runs far faster than a connection is made on a loaded machine: wait (wall time,
+        # the simulation held) until both inputs are connected.
+        deadline = time.monotonic() + 30.0
+        while (cls.motor.get_num_connections() == 0 or cls.panic.get_num_connections() == 0) and time.monotonic() < deadline:
+            time.sleep(0.01)
 
     @classmethod
     def _on_truth(cls, m):
@@ -117,7 +123,7 @@ class VehicleTest(unittest.TestCase):
         try:
             after = [(tm.header.stamp.to_sec() - t0, math.hypot(tm.twist.twist.linear.x, tm.twist.twist.linear.y))
                      for tm in self.truths if tm.header.stamp.to_sec() > t0]
-            self.assertGreater(len(after), 50)
+            self.assertGreater(len(after), 0.5 * 2.0 * rospy.get_param('drv_sim/odom_rate', 50.0))  # half of 2 s of truth
             # A killdrive applied in the next physics step (2 ms): every true state sampled
             # after the panic (50 Hz) shows the robot standing, motor commands notwithstanding.
             moving = [(round(dt, 3), round(v, 3)) for dt, v in after if v >= 0.01]

@@ -230,8 +230,11 @@ class VehicleInterface {
   };
 
   // A trapezoid toward `left` (signed) at most `vmax`, braking at `a`.
-  static double profile(double left, double vmax, double a) {
-    const double v = std::min(std::fabs(vmax), std::sqrt(2.0 * a * std::fabs(left)));
+  // The rate toward a target `left` away: the speed limit, the braking curve, and never more
+  // than what covers `left` in one control period (at a coarse rate the braking curve alone
+  // steps past the target and hunts round it for ever, so a primitive never ends).
+  double profile(double left, double vmax, double a) const {
+    const double v = std::min({std::fabs(vmax), std::sqrt(2.0 * a * std::fabs(left)), std::fabs(left) / period_});
     return left >= 0 ? v : -v;
   }
 
