@@ -7,4 +7,4 @@ string terrain                        # terrain of the leg (of its first meadow)
 bool crosses_transition_zone          # true when the leg crosses a transition zone
 float64 length                        # m
 float64 cost                          # length x traversability, m
-float64 width                         # m, narrowest meadow crossing of the leg (hall / sidewalk width)
+float64 width                         # m, the width of the way the leg runs along (hall / sidewalk / path): narrowest free extent across the leg within its terrain, walls to walls (C-space width + 2(r+m)), at most 1000

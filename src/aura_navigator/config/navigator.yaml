@@ -11,3 +11,5 @@ ompl_time: 0.5        # s: the OMPL planners' fixed budget
 max_replans: 5        # global replans after failed legs before the mission fails (not in the text)
 robot_frame: base_footprint   # the robot's pose for replanning: tf map -> this frame
 tf_timeout: 0.2       # s
+replan_start_snap: 1.0  # m: a replan whose start (the believed pose) drifted out of free space starts at the nearest free point within this (beyond the text; 0 = refuse)
+blocker_known_tolerance: 0.3  # m: an obstacle reported from STM this close to a mapped obstacle or the border is that one seen again: not a blocker

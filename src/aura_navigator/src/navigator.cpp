@@ -321,6 +321,81 @@ int Navigator::locate(const Vec2& q) const {
   return all.empty() ? -1 : all.front();
 }
 
+bool Navigator::nearMapped(const Vec2& c, double d) const {
+  auto near = [&](const Polygon& p, bool solid) {
+    for (size_t i = 0; i < p.size(); ++i) {
+      const Vec2 &a = p[i], &b = p[(i + 1) % p.size()];
+      const Vec2 e = b - a;
+      const double l2 = e.squaredNorm();
+      const double t = l2 > 0 ? std::clamp((c - a).dot(e) / l2, 0.0, 1.0) : 0.0;
+      if ((a + t * e - c).norm() <= d) return true;
+    }
+    return solid && geom::coveredBy(c, p);
+  };
+  if (near(map_->border, false) || !geom::coveredBy(c, map_->border)) return true;
+  for (const auto& ob : map_->obstacles)
+    if (near(ob.polygon, true)) return true;
+  return false;
+}
+
+double Navigator::wayWidth(const Vec2& a, const Vec2& b, double step, double cap) const {
+  const auto& ms = meadows_->meadows;
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  const Vec2 n = len > 0 ? Vec2(-d.y() / len, d.x() / len) : Vec2(0, 1);
+  const double grow = meadows_->robot_radius + meadows_->safety_margin;
+  // The border of one terrain's free space: meadow edges of that terrain that do not lead to
+  // another meadow of it (walls, obstacles, impassable edges, terrain borders, zone sides).
+  std::map<std::string, std::vector<std::pair<Vec2, Vec2>>> borders;
+  auto border = [&](const std::string& terrain) -> const std::vector<std::pair<Vec2, Vec2>>& {
+    auto it = borders.find(terrain);
+    if (it != borders.end()) return it->second;
+    auto& out = borders[terrain];
+    for (const auto& m : ms) {
+      if (m.transition_zone || m.terrain != terrain) continue;
+      const size_t k = m.polygon.size();
+      for (size_t i = 0; i < k; ++i) {
+        const auto& e = m.edges[i];
+        const bool inner = e.passable && e.neighbor >= 0 && static_cast<size_t>(e.neighbor) < ms.size() &&
+                           !ms[static_cast<size_t>(e.neighbor)].transition_zone && ms[static_cast<size_t>(e.neighbor)].terrain == terrain;
+        if (!inner) out.emplace_back(m.polygon[i], m.polygon[(i + 1) % k]);
+      }
+    }
+    return out;
+  };
+  // Distance from p along the unit ray u to the first border segment (cap when none).
+  auto cast = [&](const Vec2& p, const Vec2& u, const std::vector<std::pair<Vec2, Vec2>>& segs) {
+    double best = cap;
+    for (const auto& [c, e] : segs) {
+      const Vec2 s = e - c;
+      const double den = u.x() * s.y() - u.y() * s.x();
+      const Vec2 w = c - p;
+      if (std::abs(den) < 1e-12) {
+        // Parallel: only a segment through p counts (p on the border).
+        const double ss = s.squaredNorm();
+        const double f = ss > 0 ? -w.dot(s) / ss : 0.0;
+        if (std::abs(w.x() * u.y() - w.y() * u.x()) < 1e-9 && f >= -1e-9 && f <= 1 + 1e-9) best = 0;
+        continue;
+      }
+      const double t = (w.x() * s.y() - w.y() * s.x()) / den;
+      const double v = (w.x() * u.y() - w.y() * u.x()) / den;
+      if (t >= -1e-9 && v >= -1e-9 && v <= 1 + 1e-9) best = std::min(best, std::max(0.0, t));
+    }
+    return best;
+  };
+  const int samples = std::max(1, static_cast<int>(std::ceil(len / std::max(1e-3, step))));
+  double width = -1;
+  for (int i = 0; i <= samples; ++i) {
+    const Vec2 p = a + d * (static_cast<double>(i) / samples);
+    const int m = locate(p);
+    if (m < 0 || ms[static_cast<size_t>(m)].transition_zone) continue;
+    const auto& segs = border(ms[static_cast<size_t>(m)].terrain);
+    const double w = std::min(cap, cast(p, n, segs) + cast(p, -n, segs) + 2 * grow);
+    width = width < 0 ? w : std::min(width, w);
+  }
+  return std::max(0.0, width);
+}
+
 std::vector<double> Navigator::traversability(const PlanOptions& o) const {
   if (o.impassable_terrain.empty() && o.traversability.empty() && !default_tau_.empty()) return default_tau_;
   const auto& ms = meadows_->meadows;
@@ -1078,6 +1153,47 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   if (overridden) own = traversability(o);
   const std::vector<double>& tau = overridden ? own : default_tau_;
   std::string why = invalidReason(start, tau);
+  if (!why.empty() && o.start_snap > 0) {
+    // The nearest point of a passable meadow, nudged 1 mm towards its centroid (inside, as the
+    // meadow is convex).
+    double best = o.start_snap;
+    Vec2 moved = start;
+    for (size_t m = 0; m < meadows_->meadows.size(); ++m) {
+      if (!std::isfinite(tau[m])) continue;
+      const Polygon& poly = meadows_->meadows[m].polygon;
+      const geom::Box& bx = boxes_[m];
+      if (start.x() < bx.min.x() - best || start.x() > bx.max.x() + best || start.y() < bx.min.y() - best ||
+          start.y() > bx.max.y() + best)
+        continue;
+      Vec2 c = Vec2::Zero();
+      for (const Vec2& v : poly) c += v;
+      c /= static_cast<double>(poly.size());
+      for (size_t i = 0; i < poly.size(); ++i) {
+        const Vec2 &a = poly[i], &b = poly[(i + 1) % poly.size()];
+        const Vec2 d = b - a;
+        const double l2 = d.squaredNorm();
+        const double t = l2 > 0 ? std::clamp((start - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+        Vec2 q = a + t * d;
+        const double dist = (q - start).norm();
+        if (dist >= best) continue;
+        const Vec2 in = c - q;
+        if (in.norm() > 1e-9) q += in * std::min(1.0, 1e-3 / in.norm());
+        if (!invalidReason(q, tau).empty()) continue;
+        best = dist;
+        moved = q;
+      }
+    }
+    if (moved != start) {
+      PlanOptions again = o;
+      again.start_snap = 0.0;
+      PathResult p = plan(moved, goal, again);
+      std::ostringstream os;
+      os << "start moved " << (moved - start).norm() << " m to the nearest free point (it was " << why << ")";
+      p.start_note = os.str();
+      p.start_moved = (moved - start).norm();
+      return p;
+    }
+  }
   if (!why.empty()) {
     r.status = Status::kInvalidStart;
     r.reason = "start " + why;
@@ -1149,6 +1265,7 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     const double r_grown = rad + grow;
     if (!std::isfinite(c.x()) || !std::isfinite(c.y()) || !(rad >= 0)) continue;
     if ((start - c).norm() < r_grown) continue;  // the robot stands there: drop it
+    if (o.known_tolerance > 0 && nearMapped(c, rad + o.known_tolerance)) continue;  // the map has it
     if ((goal - c).norm() < r_grown) {
       r.status = Status::kNoPath;
       r.reason = "goal is blocked by an obstacle seen at " + fmt(c);

@@ -457,3 +457,93 @@ TEST(Navigator, ReducedVisibilityGraphMatchesTheExactOptimum) {
   }
   EXPECT_GT(compared, 200);
 }
+
+// The width of the way a leg runs along (the pilot's leg_width fact): walls to walls across
+// the leg within the leg's terrain, not the chord of whichever meadow the decomposition made.
+TEST(Navigator, WayWidthIsWallToWallWithinTheTerrain) {
+  const std::string yaml =
+      "name: way_width\nunits: feet\nframe_id: map\n"
+      "border: [[0, 0], [100, 0], [100, 30], [0, 30]]\n"
+      "obstacles:\n  - {name: block, polygon: [[20, 8], [80, 8], [80, 30], [20, 30]], height: 10}\n"
+      "terrain:\n  default: tile\n  regions:\n    - {name: lawn, type: grass, polygon: [[85, 0], [100, 0], [100, 30], [85, 30]]}\n"
+      "robot: {radius: 1.5, margin: 0.5}\n";
+  for (const auto corner : {ltm::CornerMode::kArc, ltm::CornerMode::kExtend}) {
+    ltm::BuildParams bp;
+    bp.corner = corner;
+    Fixture f = load(ltm::parseMap(yaml, "way_width.yaml"), bp);
+    const double tol = 0.02;
+    // The 8 ft hall between the wall and the block, whichever way the hall was cut up.
+    EXPECT_NEAR(f.nav->wayWidth(ft(25, 4), ft(75, 4)), 8 * kFt, tol);
+    EXPECT_NEAR(f.nav->wayWidth(ft(30, 3), ft(70, 5)), 8 * kFt, 0.01 * 8 * kFt + tol) << "a slanted leg: nearly 8 ft";
+    // The 30 ft room west of the block, across a leg running east.
+    EXPECT_NEAR(f.nav->wayWidth(ft(5, 15), ft(10, 15)), 30 * kFt, tol);
+    // A leg from the room into the hall: the narrowest sample is in the hall, seen obliquely
+    // (at most 8 ft / cos of the leg's slant; less near the block's corner, never under 8 ft).
+    const double oblique = f.nav->wayWidth(ft(5, 15), ft(40, 4));
+    EXPECT_GE(oblique, 8 * kFt - tol);
+    EXPECT_LE(oblique, 8 * kFt / std::cos(std::atan2(11.0, 35.0)) + tol);
+    // North-south in the 5 ft strip of tile between the block and the lawn: the terrain border counts.
+    EXPECT_NEAR(f.nav->wayWidth(ft(82.5, 12), ft(82.5, 26)), 5 * kFt, tol);
+    // A very long way: capped.
+    EXPECT_NEAR(f.nav->wayWidth(ft(5, 15), ft(10, 15), 0.5, 2.0), 2.0, 1e-9);
+  }
+}
+
+// Beyond the text: a replan from a believed pose that drift has put just outside free space
+// starts at the nearest free point (start_snap); off by default, and never further than asked.
+TEST(Navigator, StartSnapMovesADriftedStartIntoFreeSpace) {
+  Fixture f = loadFile("umass_grc_outdoor.yaml");
+  PlanOptions o;
+  const Vec2 goal = ft(270, 100);
+  // Find a start just outside free space: a point 0.3 m off the end of a meadow edge, outside every meadow.
+  Vec2 drifted;
+  bool found = false;
+  for (const auto& m : f.meadows->meadows) {
+    for (size_t i = 0; i < m.polygon.size() && !found; ++i) {
+      if (m.edges[i].passable) continue;
+      const Vec2 a = m.polygon[i], b = m.polygon[(i + 1) % m.polygon.size()];
+      const Vec2 mid = 0.5 * (a + b), out = Vec2((b - a).y(), -(b - a).x()).normalized();  // outward (CCW ring)
+      const Vec2 q = mid + 0.3 * out;
+      if (f.nav->locate(q) < 0 && !f.nav->invalidReason(q, o).empty()) {
+        drifted = q;
+        found = true;
+      }
+    }
+    if (found) break;
+  }
+  ASSERT_TRUE(found);
+  EXPECT_EQ(f.nav->plan(drifted, goal, o).status, Status::kInvalidStart) << "off by default (scenario 13)";
+  o.start_snap = 0.1;
+  EXPECT_EQ(f.nav->plan(drifted, goal, o).status, Status::kInvalidStart) << "0.3 m off is further than 0.1 m";
+  o.start_snap = 1.0;
+  const auto r = f.nav->plan(drifted, goal, o);
+  ASSERT_EQ(r.status, Status::kOk) << r.reason;
+  EXPECT_GT(r.start_moved, 0.0);
+  EXPECT_LE(r.start_moved, 0.3 + 1.1e-3) << "the nearest point, nudged 1 mm inside";
+  EXPECT_NE(r.start_note.find("start moved"), std::string::npos);
+  EXPECT_TRUE(f.nav->invalidReason(r.waypoints.front(), o).empty()) << "the path starts in free space";
+  EXPECT_LE((r.waypoints.front() - drifted).norm(), 0.3 + 1.1e-3);
+}
+
+// An obstacle STM reports on a mapped wall or building is that one seen again: with
+// known_tolerance it is dropped, so it cannot close a passage the map knows to be open.
+TEST(Navigator, BlockersOnMappedObstaclesAreKnown) {
+  Fixture f = loadFile("umass_grc_outdoor.yaml");
+  PlanOptions o;
+  const auto plain = f.nav->plan(ft(20, 10), ft(270, 100), o);
+  ASSERT_EQ(plain.status, Status::kOk) << plain.reason;
+  // A disc on the first vertex of every mapped obstacle, and one on the border.
+  for (const auto& ob : f.map->obstacles) o.blockers.push_back({ob.polygon.front(), 0.3});
+  o.blockers.push_back({f.map->border.front(), 0.3});
+  const auto crowded = f.nav->plan(ft(20, 10), ft(270, 100), o);
+  o.known_tolerance = 0.3;
+  const auto known = f.nav->plan(ft(20, 10), ft(270, 100), o);
+  ASSERT_EQ(known.status, Status::kOk) << known.reason;
+  ASSERT_EQ(known.waypoints.size(), plain.waypoints.size());
+  for (size_t i = 0; i < known.waypoints.size(); ++i) EXPECT_LT((known.waypoints[i] - plain.waypoints[i]).norm(), 1e-9);
+  (void)crowded;
+  EXPECT_TRUE(f.nav->nearMapped(f.map->obstacles.front().polygon.front(), 0.3));
+  EXPECT_TRUE(f.nav->nearMapped(Vec2(-5, -5), 0.3)) << "outside the border";
+  // An obstacle in the open is kept whatever the tolerance.
+  EXPECT_FALSE(f.nav->nearMapped(ft(5, 60), 0.3)) << "the open concrete west of the GRC";
+}

@@ -71,7 +71,16 @@ struct PlanOptions {
   // map's: no arc or improved segment may come closer. One that holds the start is dropped (the
   // robot stands there); one that holds the goal makes the goal unreachable.
   std::vector<std::pair<Vec2, double>> blockers;
+  // A blocker whose disc comes within this many metres of a mapped obstacle or the border is
+  // taken for that obstacle or wall seen again by the sonar (long-term memory has it already)
+  // and dropped; 0 = keep every blocker (the default).
+  double known_tolerance = 0.0;
   std::map<std::string, double> traversability;  // per-terrain overrides of the map's factors
+  // Beyond the text (0 = off, the text): a start in no passable meadow but within this many
+  // metres of one is moved to the nearest point of free space first (a replan from a believed
+  // pose that dead-reckoning drift has put outside the border or inside a grown margin). The
+  // move is reported in PathResult::start_moved / start_note.
+  double start_snap = 0.0;
 };
 
 // One stage of the improvement and the cost it left (scenario 8's monotone chain).
@@ -95,6 +104,8 @@ struct PathResult {
   int nodes_expanded = 0;
   int tz_crossings = 0;
   double ms_search = 0.0, ms_improve = 0.0;
+  double start_moved = 0.0;  // m the start was moved by PlanOptions::start_snap (0: not moved)
+  std::string start_note;    // why it was moved, in words
 };
 
 // Meadows crossed by a straight segment, and its cost, if it stays in passable free space.
@@ -124,6 +135,16 @@ class Navigator {
   // Meadow containing q (boundary counts), or -1; several on shared edges: the lowest id.
   int locate(const Vec2& q) const;
   std::vector<int> locateAll(const Vec2& q) const;
+  // Within d of a mapped obstacle or the border, inside an obstacle, or outside the border.
+  bool nearMapped(const Vec2& c, double d) const;
+
+  // Width of the way the straight leg a-b runs along (the hall, sidewalk or path of the
+  // L1066-1145 fact base): at samples every `step` m along the leg (both ends included), the
+  // extent perpendicular to the leg of the free configuration space of the sample's own
+  // terrain (meadows of that terrain, transition zones excluded), plus 2(r + m) to give the
+  // physical width between walls, obstacles and terrain borders again; the narrowest sample,
+  // at most `cap` m. Samples inside a transition zone are skipped; 0 when every one is.
+  double wayWidth(const Vec2& a, const Vec2& b, double step = 0.5, double cap = 1000.0) const;
 
   // Per-meadow traversability under the options (infinite = impassable).
   std::vector<double> traversability(const PlanOptions& options) const;

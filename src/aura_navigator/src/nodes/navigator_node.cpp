@@ -54,6 +54,8 @@ class NavigatorNode {
     pnh.param("planner", defaults_.planner, defaults_.planner);
     pnh.param("ompl_time", defaults_.ompl_time, defaults_.ompl_time);
     pnh.param("max_replans", max_replans_, max_replans_);
+    pnh.param("replan_start_snap", replan_start_snap_, replan_start_snap_);
+    pnh.param("blocker_known_tolerance", defaults_.known_tolerance, 0.3);
     pnh.param("robot_frame", robot_frame_, robot_frame_);
     pnh.param("tf_timeout", tf_timeout_, tf_timeout_);
     route_pub_ = nh.advertise<aura_msgs::Route>("aura/route", 1, true);
@@ -212,7 +214,10 @@ class NavigatorNode {
       const auto& leg = mission_.route.legs.at(std::min<size_t>(msg->leg_index, mission_.route.legs.size() - 1));
       start = Vec2(leg.start.x, leg.start.y);
     }
-    const nav::PathResult r = nav_->plan(start, mission_.goal, mission_.options);
+    nav::PlanOptions o = mission_.options;
+    o.start_snap = replan_start_snap_;
+    const nav::PathResult r = nav_->plan(start, mission_.goal, o);
+    if (!r.start_note.empty()) ROS_WARN("navigator: replan: %s", r.start_note.c_str());
     if (r.status != nav::Status::kOk) {
       mission_.active = false;
       publishStatus(aura_msgs::NavigatorStatus::FAILED, "no new route after the failure of leg " +
@@ -278,20 +283,11 @@ class NavigatorNode {
       const Vec2 d = r.waypoints[i + 1] - r.waypoints[i];
       leg.length = d.norm();
       leg.cost = i < r.leg_cost.size() ? r.leg_cost[i] : leg.length;
-      const Vec2 nrm = leg.length > 0 ? Vec2(-d.y(), d.x()) / leg.length : Vec2(0, 1);
-      leg.width = std::numeric_limits<double>::infinity();
+      leg.width = nav_->wayWidth(r.waypoints[i], r.waypoints[i + 1]);
       for (int m : r.leg_meadows[i]) {
         leg.meadows.push_back(m);
-        const auto& md = ms[static_cast<size_t>(m)];
-        if (md.transition_zone) leg.crosses_transition_zone = true;
-        double lo = 1e300, hi = -1e300;
-        for (const Vec2& v : md.polygon) {
-          lo = std::min(lo, v.dot(nrm));
-          hi = std::max(hi, v.dot(nrm));
-        }
-        leg.width = std::min(leg.width, hi - lo);
+        if (ms[static_cast<size_t>(m)].transition_zone) leg.crosses_transition_zone = true;
       }
-      if (!std::isfinite(leg.width)) leg.width = 0;
       if (!r.leg_meadows[i].empty()) leg.terrain = ms[static_cast<size_t>(r.leg_meadows[i].front())].terrain;
       for (int m : r.leg_meadows[i])
         if (ms[static_cast<size_t>(m)].transition_zone) leg.terrain = ms[static_cast<size_t>(m)].terrain;
@@ -400,6 +396,7 @@ class NavigatorNode {
   std::string robot_frame_ = "base_footprint";
   double tf_timeout_ = 0.2;
   int max_replans_ = 5;
+  double replan_start_snap_ = 1.0;  // m: a replan from a drifted believed pose starts at the nearest free point
   nav::PlanOptions defaults_;
   Mission mission_;
   uint32_t next_route_id_ = 1;
