@@ -19,6 +19,10 @@
   <!-- With lockstep: names of lockstep clients (aura_drv_sim.lockstep) that hold the simulation
        at t = 0 until they join, comma-separated. -->
   <arg name="lockstep_clients" default=""/>
+  <!-- odometry: the robot knows its start pose and its encoders only (map -> odom fixed; Table 3
+       drift accumulates); ground_truth: map -> odom follows the true pose (a stand-in for the
+       landmark-based spatial uncertainty management of Ch. VII, like fake_localization). -->
+  <arg name="localization" default="odometry"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -36,6 +40,7 @@
       <param name="max_sim_time" value="$(arg max_sim_time)"/>
       <param name="trajectory_log" value="$(arg trajectory_log)"/>
       <param name="lockstep_clients" value="$(arg lockstep_clients)"/>
+      <param name="localization" value="$(arg localization)"/>
       <param name="odom_rate" value="$(arg control_rate)"/>
       <param name="tf_prefix" value="$(eval (arg('ns') + '/') if arg('ns') else '')"/>
     </node>

@@ -169,7 +169,16 @@ class DrvSim {
     map_odom.transform.rotation = yawQuaternion(world_file_.robot_start.yaw);
     bool publish_map_odom = true;
     pnh.param("publish_map_to_odom", publish_map_odom, true);
-    if (publish_map_odom) static_tf_.sendTransform(map_odom);
+    // Localization: "odometry" (the robot knows only its start pose and its encoders: map -> odom
+    // is the start pose, fixed; Table 3's drift accumulates, as on HARV without landmarks) or
+    // "ground_truth" (map -> odom follows the true pose every cycle, so that map -> base_footprint
+    // is where the robot really is: a stand-in for the spatial uncertainty management of Ch. VII
+    // until it lands, like ROS's fake_localization; beyond the text).
+    pnh.param<std::string>("localization", localization_, "odometry");
+    if (localization_ != "odometry" && localization_ != "ground_truth")
+      throw std::runtime_error("drv_sim: ~localization is odometry or ground_truth, not '" + localization_ + "'");
+    if (publish_map_odom && localization_ == "odometry") static_tf_.sendTransform(map_odom);
+    localize_ = publish_map_odom && localization_ == "ground_truth";
   }
 
   void run() {
@@ -484,6 +493,19 @@ class DrvSim {
     tf.transform.translation.y = e.y;
     tf.transform.rotation = odom.pose.pose.orientation;
     tf_.sendTransform(tf);
+    if (localize_) {
+      // map -> odom = truth * (odom -> base)^-1, stamped like the odometry it corrects.
+      const double yaw = std::remainder(p.yaw - e.heading, 2.0 * M_PI);
+      const double cy = std::cos(yaw), sy = std::sin(yaw);
+      geometry_msgs::TransformStamped mo;
+      mo.header.stamp = stamp;
+      mo.header.frame_id = "map";
+      mo.child_frame_id = prefix_ + "odom";
+      mo.transform.translation.x = p.x - (cy * e.x - sy * e.y);
+      mo.transform.translation.y = p.y - (sy * e.x + cy * e.y);
+      mo.transform.rotation = yawQuaternion(yaw);
+      tf_.sendTransform(mo);
+    }
 
     aura_msgs::ShaftEncoders enc;
     enc.header = odom.header;
@@ -544,6 +566,8 @@ class DrvSim {
   ros::ServiceServer setxy_srv_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
+  std::string localization_ = "odometry";
+  bool localize_ = false;
 };
 
 }  // namespace drv
