@@ -9,7 +9,7 @@ import unittest
 
 import rospy
 import rostest
-from aura_msgs.msg import InstantiatedMeadow, Leg, MeadowMap, Route
+from aura_msgs.msg import InstantiatedMeadow, InstantiatedMeadows, Leg, LegStatus, MeadowMap, Route
 from aura_msgs.srv import GetMeadowAt, GetMeadowMap, GetMeadowsAlongRoute
 from geometry_msgs.msg import Point, PointStamped
 from visualization_msgs.msg import MarkerArray
@@ -103,6 +103,49 @@ class CartographerTest(unittest.TestCase):
         self.assertEqual(tags[b.id], InstantiatedMeadow.TAG_END)
         self.assertIn(InstantiatedMeadow.TAG_ADJACENT, tags.values())
         self.assertEqual(r.meadows.route_id, 3)
+
+    def test_the_meadow_instantiator_follows_route_and_leg_events(self):
+        # Route deposited -> the first leg's meadows; leg complete -> the next leg's, the old ones
+        # kept but inactive (L1996-1998, scenario 14).
+        a = self.map.meadows[10]
+        b = self.map.meadows[a.edges[[e.passable for e in a.edges].index(True)].neighbor]
+        (ax, ay), (bx, by) = centroid(a.polygon), centroid(b.polygon)
+        # The second leg lies far from the first (the instantiator does not need legs to join).
+        c = max(self.map.meadows, key=lambda m: math.hypot(centroid(m.polygon)[0] - ax, centroid(m.polygon)[1] - ay))
+        d = self.map.meadows[c.edges[[e.passable for e in c.edges].index(True)].neighbor]
+        (cx, cy), (dx, dy) = centroid(c.polygon), centroid(d.polygon)
+        got = []
+        sub = rospy.Subscriber('aura/stm/meadows', InstantiatedMeadows, got.append)
+        route_pub = rospy.Publisher('aura/route', Route, queue_size=1, latch=True)
+        leg_pub = rospy.Publisher('aura/leg_status', LegStatus, queue_size=1, latch=True)
+        route = Route(id=77, legs=[Leg(index=0, start=Point(ax, ay, 0), end=Point(bx, by, 0)),
+                                   Leg(index=1, start=Point(cx, cy, 0), end=Point(dx, dy, 0))])
+        route.header.frame_id = 'map'
+
+        def wait(pred):
+            end = rospy.get_time() + 30
+            while not rospy.is_shutdown() and rospy.get_time() < end:
+                if got and pred(got[-1]):
+                    return got[-1]
+                rospy.sleep(0.05)
+            self.fail('no aura/stm/meadows as expected; last: %s' % (got[-1].route_id, got[-1].leg_index) if got else 'none')
+
+        route_pub.publish(route)
+        first = wait(lambda m: m.route_id == 77 and m.leg_index == 0)
+        tags = {im.ltm_meadow: im for im in first.meadows}
+        self.assertEqual(tags[a.id].tag, InstantiatedMeadow.TAG_START)
+        self.assertEqual(tags[b.id].tag, InstantiatedMeadow.TAG_END)
+        self.assertTrue(all(im.active for im in first.meadows))
+        leg_pub.publish(LegStatus(route_id=77, leg_index=0, status=LegStatus.COMPLETE, reason='test'))
+        second = wait(lambda m: m.route_id == 77 and m.leg_index == 1)
+        tags = {im.ltm_meadow: im for im in second.meadows}
+        self.assertEqual(tags[c.id].tag, InstantiatedMeadow.TAG_START)
+        self.assertTrue(tags[c.id].active and tags[d.id].active)
+        active = {im.ltm_meadow for im in second.meadows if im.active}
+        gone = {im.ltm_meadow for im in first.meadows} - active
+        self.assertTrue(gone, 'the first leg had meadows the second does not need')
+        self.assertEqual({im.ltm_meadow for im in second.meadows if not im.active}, gone, 'they stay cached, inactive')
+        sub.unregister()
 
     def test_a_bad_map_is_refused_whole_with_its_reason(self):
         with tempfile.NamedTemporaryFile('w', suffix='.yaml', delete=False) as f:

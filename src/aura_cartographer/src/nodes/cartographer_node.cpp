@@ -4,6 +4,8 @@
 //   aura/meadows      visualization_msgs/MarkerArray (latched): meadows coloured by terrain,
 //                     passable and impassable edges, transition zones, landmarks and places
 //   aura/get_meadow_map, aura/get_meadow_at, aura/get_meadows_along_route   services
+//   aura/stm/meadows  aura_msgs/InstantiatedMeadows (latched): the STM base level, per leg, from
+//                     aura/route (route deposited) and aura/leg_status (leg complete), L1996-1998
 // A map that cannot be loaded or decomposed is refused whole: the node says why and exits 1.
 #include "stm_manager.h"
 
@@ -13,6 +15,9 @@
 #include <aura_msgs/GetMeadowAt.h>
 #include <aura_msgs/GetMeadowMap.h>
 #include <aura_msgs/GetMeadowsAlongRoute.h>
+#include <aura_msgs/InstantiatedMeadows.h>
+#include <aura_msgs/LegStatus.h>
+#include <aura_msgs/Route.h>
 #include <aura_msgs/MeadowMap.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
@@ -87,6 +92,9 @@ class Cartographer {
     srv_at_ = nh.advertiseService("aura/get_meadow_at", &Cartographer::onGetAt, this);
     srv_route_ = nh.advertiseService("aura/get_meadows_along_route", &Cartographer::onAlongRoute, this);
     srv_reload_ = nh.advertiseService("aura/reload_map", &Cartographer::onReload, this);
+    stm_meadows_pub_ = nh.advertise<aura_msgs::InstantiatedMeadows>("aura/stm/meadows", 1, true);
+    route_sub_ = nh.subscribe("aura/route", 5, &Cartographer::onRoute, this);
+    leg_sub_ = nh.subscribe("aura/leg_status", 20, &Cartographer::onLegStatus, this);
   }
 
  private:
@@ -320,13 +328,69 @@ class Cartographer {
   // those sharing an edge or a vertex with them (adjacent), and those within nearby_distance
   // of the leg (other).
   bool onAlongRoute(aura_msgs::GetMeadowsAlongRoute::Request& req, aura_msgs::GetMeadowsAlongRoute::Response& res) {
-    res.meadows.header.frame_id = "map";
-    res.meadows.header.stamp = ros::Time::now();
-    res.meadows.route_id = req.route.id;
-    res.meadows.leg_index = req.leg_index < 0 ? 0 : static_cast<uint32_t>(req.leg_index);
+    res.meadows = instantiate(req.route, req.leg_index);
+    return true;
+  }
+
+  // The meadow instantiator (M6c, L1996-1998), driven by events: a deposited route instantiates
+  // its first leg's meadows; the pilot's leg-complete deactivates them (kept, cached, inactive)
+  // and instantiates the next leg's. Published latched on aura/stm/meadows.
+  void onRoute(const aura_msgs::Route::ConstPtr& r) {
+    route_ = *r;
+    cached_.clear();
+    if (r->legs.empty()) {
+      aura_msgs::InstantiatedMeadows none;
+      none.header.frame_id = "map";
+      none.header.stamp = ros::Time::now();
+      none.route_id = r->id;
+      stm_meadows_pub_.publish(none);
+      return;
+    }
+    instantiateLeg(0);
+  }
+  void onLegStatus(const aura_msgs::LegStatus::ConstPtr& s) {
+    if (s->route_id != route_.id || s->status != aura_msgs::LegStatus::COMPLETE) return;
+    if (s->leg_index + 1 < route_.legs.size()) instantiateLeg(static_cast<int>(s->leg_index) + 1);
+    else {
+      for (auto& m : cached_) m.active = false;  // route complete: everything inactive
+      publishStm(static_cast<int>(s->leg_index));
+    }
+  }
+  void instantiateLeg(int i) {
+    const auto now = instantiate(route_, i);
+    std::set<int> fresh;
+    for (const auto& m : now.meadows) fresh.insert(m.ltm_meadow);
+    std::vector<aura_msgs::InstantiatedMeadow> keep;
+    for (auto m : cached_)
+      if (!fresh.count(m.ltm_meadow)) {
+        m.active = false;
+        keep.push_back(m);
+      }
+    cached_ = now.meadows;
+    cached_.insert(cached_.end(), keep.begin(), keep.end());
+    publishStm(i);
+    ROS_INFO("cartographer: STM: leg %d of route %u: %zu meadows instantiated, %zu cached inactive", i, route_.id,
+             now.meadows.size(), keep.size());
+  }
+  void publishStm(int leg) {
+    aura_msgs::InstantiatedMeadows out;
+    out.header.frame_id = "map";
+    out.header.stamp = ros::Time::now();
+    out.route_id = route_.id;
+    out.leg_index = static_cast<uint32_t>(std::max(0, leg));
+    out.meadows = cached_;
+    stm_meadows_pub_.publish(out);
+  }
+
+  aura_msgs::InstantiatedMeadows instantiate(const aura_msgs::Route& route, int leg_index) {
+    aura_msgs::InstantiatedMeadows out;
+    out.header.frame_id = "map";
+    out.header.stamp = ros::Time::now();
+    out.route_id = route.id;
+    out.leg_index = leg_index < 0 ? 0 : static_cast<uint32_t>(leg_index);
     std::map<int, uint8_t> tags;
-    for (const auto& leg : req.route.legs) {
-      if (req.leg_index >= 0 && static_cast<int>(leg.index) != req.leg_index) continue;
+    for (const auto& leg : route.legs) {
+      if (leg_index >= 0 && static_cast<int>(leg.index) != leg_index) continue;
       const Vec2 a(leg.start.x, leg.start.y), b(leg.end.x, leg.end.y);
       const int s = ltm::meadowAt(data_, a), e = ltm::meadowAt(data_, b);
       for (const BuiltMeadow& md : data_.meadows) {
@@ -347,8 +411,8 @@ class Cartographer {
         if (sharesVertexOrEdge(md, other)) tags.emplace(other.id, aura_msgs::InstantiatedMeadow::TAG_ADJACENT);
       }
     }
-    for (const auto& leg : req.route.legs) {
-      if (req.leg_index >= 0 && static_cast<int>(leg.index) != req.leg_index) continue;
+    for (const auto& leg : route.legs) {
+      if (leg_index >= 0 && static_cast<int>(leg.index) != leg_index) continue;
       const Vec2 a(leg.start.x, leg.start.y), b(leg.end.x, leg.end.y);
       for (const BuiltMeadow& md : data_.meadows)
         if (!tags.count(md.id) && segmentToPolygon(a, b, md.polygon) <= nearby_)
@@ -360,9 +424,9 @@ class Cartographer {
       im.ltm_meadow = id;
       im.active = true;
       im.meadow = msg_.meadows[static_cast<size_t>(id)];
-      res.meadows.meadows.push_back(im);
+      out.meadows.push_back(im);
     }
-    return true;
+    return out;
   }
 
   static bool sharesVertexOrEdge(const BuiltMeadow& a, const BuiltMeadow& b) {
@@ -405,6 +469,10 @@ class Cartographer {
   double nearby_ = 3.048;
   ros::Publisher map_pub_, marker_pub_;
   ros::ServiceServer srv_map_, srv_at_, srv_route_, srv_reload_;
+  ros::Publisher stm_meadows_pub_;
+  ros::Subscriber route_sub_, leg_sub_;
+  aura_msgs::Route route_;
+  std::vector<aura_msgs::InstantiatedMeadow> cached_;
 };
 
 }  // namespace carto
