@@ -414,7 +414,10 @@ class DrvSim {
     scan_pub_.publish(m);
   }
 
-  // Paths grow by a pose every 5 cm or 3 degrees; the moving obstacles at 5 Hz (simulated).
+  // Paths grow by a pose every 5 cm or 3 degrees, keep the last 5,000 to 10,000 and go out at
+  // most twice a second (simulated): they are latched, so every publication is serialized even
+  // with nobody listening, and a long run's path at the odometry rate once slowed the simulator
+  // to a crawl. The moving obstacles at 5 Hz (simulated).
   void publishViz() {
     const ros::Time stamp(world_->time());
     const Pose2D p = world_->robotPose();
@@ -427,7 +430,7 @@ class DrvSim {
             std::fabs(std::remainder(yaw - last_yaw, 2 * M_PI)) < 0.05)
           return;
       }
-      if (path->poses.size() >= 20000) path->poses.erase(path->poses.begin(), path->poses.begin() + 10000);
+      if (path->poses.size() >= 10000) path->poses.erase(path->poses.begin(), path->poses.begin() + 5000);
       geometry_msgs::PoseStamped ps;
       ps.header.stamp = stamp;
       ps.header.frame_id = path->header.frame_id;
@@ -435,6 +438,7 @@ class DrvSim {
       ps.pose.position.y = y;
       ps.pose.orientation = yawQuaternion(yaw);
       path->poses.push_back(ps);
+      if (!path->header.stamp.isZero() && stamp - path->header.stamp < ros::Duration(0.5) && path->poses.size() > 1) return;
       path->header.stamp = stamp;
       pub.publish(*path);
     };
