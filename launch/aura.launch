@@ -40,6 +40,7 @@
     </node>
     <node if="$(arg pilot)" pkg="aura_pilot" type="pilot.py" name="pilot" output="screen" respawn="true">
       <param name="rules" value="$(arg pilot_rules)"/>
+      <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>
     </node>
     <node pkg="aura_perception" type="sonar_processor" name="sonar_processor" output="screen" respawn="true">
       <rosparam file="$(find aura_perception)/config/sonar_processor.yaml" command="load"/>

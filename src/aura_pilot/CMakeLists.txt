@@ -12,7 +12,6 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_rules.py)
-  # test/pilot_mission.test (the whole system on one mission, in lockstep) is not in the suite
-  # yet: the second leg misses its deadline on some runs (see issue 7's note). Run it by hand:
-  #   rostest aura_pilot pilot_mission.test
+  # The whole system through tools/scenario.py (its own ROS master per mission, lockstep).
+  catkin_add_nosetests(test/test_scenario.py)
 endif()

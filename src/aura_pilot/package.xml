@@ -10,6 +10,7 @@
   <depend>aura_msgs</depend>
   <depend>rospy</depend>
   <depend>std_msgs</depend>
+  <exec_depend>tf2_ros</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>actionlib</test_depend>

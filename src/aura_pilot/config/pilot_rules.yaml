@@ -1,7 +1,9 @@
 # The pilot's rule base (Ch. IV §6.2, L2053; the leg-3 example of L1066-1145; digest ch5
 # §1.2-1.4). Every rule whose `if` holds fires, in order; a later SI replaces an earlier one of
 # the same id; `remove` drops ids. Facts: terrain, kind, leg_width, leg_length, leg_heading,
-# crosses_transition_zone, first_leg, last_leg, obstacles_seen, leg_index. SI units (m, rad).
+# crosses_transition_zone, first_leg, last_leg, obstacles_seen, leg_index, local_detour. SI units (m, rad).
+# leg_width is the width of the way the leg runs along, walls to walls within the leg's terrain
+# (the navigator's Leg.width); a way wider than 15 ft is open ground whatever its surface.
 terrain_kinds:
   tile: hall          # indoors: walls on both sides (Ch. VIII §2.3)
   concrete: sidewalk  # the GRC sidewalks
@@ -21,13 +23,17 @@ rules:
     if: {kind: [open, road]}
     add:
       - {id: noise, schema: noise, params: {gain: 0.2, persistence: 25}}
+  - name: "a way wider than 15 ft is open ground - no stay-on-path, a little noise (Fig. 50)"
+    if: {leg_width_above: 4.572}
+    add:
+      - {id: noise, schema: noise, params: {gain: 0.2, persistence: 25}}
   - name: "sidewalk or path - stay on it and yield when blocked (Fig. 49, L2225-2229; leg 3 A)"
-    if: {kind: [sidewalk, path], crosses_transition_zone: false, leg_width_above: 0.9144}
+    if: {kind: [sidewalk, path], crosses_transition_zone: false, leg_width_above: 0.9144, leg_width_below: 4.572}
     add:
       - {id: path, schema: stay_on_path, params: {width: $leg_width, gain: 1.0, off_path_gain: 2.0, yield: 1}}
       - {id: noise, schema: noise, params: {gain: 0.2, persistence: 25}}
   - name: "hall - stay in it, never yield, report the blockage (L2200-2210)"
-    if: {kind: [hall], crosses_transition_zone: false, leg_width_above: 0.9144}
+    if: {kind: [hall], crosses_transition_zone: false, leg_width_above: 0.9144, leg_width_below: 4.572}
     add:
       - {id: path, schema: stay_on_path, params: {width: $leg_width, gain: 1.0, off_path_gain: 2.0, yield: 0}}
   - name: "narrow way or doorway - the door-entry avoid (sphere 2.5 ft, gain 0.7, L3611)"
@@ -39,6 +45,12 @@ rules:
     remove: [path]
   - name: "obstacles already seen on the leg - bind avoid to the tracked obstacles too (Fig. 51, 70%)"
     if: {obstacles_seen_above: 0}
+    add:
+      - {id: avoid_tracked, schema: avoid_static_obstacle, perceptual_schema: find_obstacle, certainty_threshold: 0.7,
+         params: {sphere_of_influence: 0.9144, gain: 1.0}}
+  - name: "local detour round a blockage (L2057-2063) - leaves the way on purpose: no stay-on-path, tracked obstacles avoided"
+    if: {local_detour: true}
+    remove: [path]
     add:
       - {id: avoid_tracked, schema: avoid_static_obstacle, perceptual_schema: find_obstacle, certainty_threshold: 0.7,
          params: {sphere_of_influence: 0.9144, gain: 1.0}}

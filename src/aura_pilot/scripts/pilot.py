@@ -6,23 +6,32 @@ aura_pilot.rules) and hands the resulting schema instantiations to the motor sch
 it watches: goal reached (the leg is complete: the next leg, or the route is done), a hall that
 reports a blockage, the robot stopped short of the goal for too long (L2043: "cessation of
 motion"), or the leg's hard deadline passed (L2051: from the leg's length and the blackboard's
-velocity). A failed leg is reported on aura/leg_status with the obstacles STM holds near it; the
-navigator replans globally from there (local path reorientation by meadow fracturing, L2057-2063,
-is not done yet).
+velocity), or no progress toward the leg's end for a while (a potential-field trap the stall
+monitor does not see because noise keeps the robot twitching). Then local path reorientation
+first (L2057-2063): a path from where the robot is to the end of the failed leg around the
+obstacles STM holds (the navigator's planner with them as blockers, not the text's re-decomposed
+instantiated meadows), driven as detour legs; when there is none, or the detour fails too, the
+leg is reported FAILED on aura/leg_status with the obstacles STM holds near it and the navigator
+replans globally. A hall that reports a blockage (non-yielding stay-on-path) goes straight to the
+global replan (L2200-2210).
   subscribes aura/route            aura_msgs/Route (the route-deposited flag, L1994)
              aura/schema_status    aura_msgs/SchemaStatus
              aura/stm/obstacles    aura_msgs/PerceivedObstacles (the cartographer's STM)
              aura/mission_params   aura_msgs/MissionParams (the blackboard: velocity)
+             tf map -> base_footprint  (where the robot believes it is)
+  calls      aura/plan_path        aura_msgs/PlanPath (local path reorientation, deposit false)
   publishes  aura/schema_command   aura_msgs/SchemaCommand (the SIs of each leg)
-             aura/leg_status       aura_msgs/LegStatus (STARTED, COMPLETE, FAILED: F9, F11)
+             aura/leg_status       aura_msgs/LegStatus (STARTED, COMPLETE, REPLANNING_LOCALLY, FAILED: F9, F11)
              aura/pilot/decisions  std_msgs/String (every decision in words: rostopic echo it)
 """
 import math
 import threading
 
 import rospy
+import tf2_ros
 from aura_msgs.msg import (LegStatus, MissionParams, PerceivedObstacle, PerceivedObstacles, Route, SchemaCommand,
                            SchemaInstantiation, SchemaParameter, SchemaStatus)
+from aura_msgs.srv import PlanPath, PlanPathRequest
 from std_msgs.msg import String
 
 from aura_pilot import rules
@@ -47,6 +56,14 @@ def near_segment(p, a, b, d):
     return math.hypot(p.x - (ax + t * vx), p.y - (ay + t * vy)) <= d
 
 
+class Item:
+    """One leg the pilot drives: a leg of the global route, or a detour leg of a local path
+    reorientation standing in for the rest of one (route_leg: its index in the route)."""
+
+    def __init__(self, leg, route_leg, local=False):
+        self.leg, self.route_leg, self.local = leg, route_leg, local
+
+
 class Pilot:
     def __init__(self):
         path = rospy.get_param('~rules')
@@ -56,10 +73,21 @@ class Pilot:
         self.speed_fraction = rospy.get_param('~speed_fraction', 0.5)
         self.stop_patience = rospy.get_param('~stop_patience', 30.0)
         self.corridor = rospy.get_param('~obstacle_corridor', 1.5)
+        # No progress: the distance to the leg's end has not shrunk by progress_distance for
+        # progress_window seconds (beyond the text's cessation of motion, L2043).
+        self.progress_distance = rospy.get_param('~progress_distance', 0.3)
+        self.progress_window = rospy.get_param('~progress_window', 60.0)
+        self.local_attempts = rospy.get_param('~local_attempts', 2)  # local reorientations per route leg
+        self.map_frame = rospy.get_param('~map_frame', 'map')
+        self.robot_frame = rospy.get_param('~robot_frame', 'base_footprint')
         self.velocity = 0.12192  # m/s until the blackboard says otherwise (L3589)
-        self.lock = threading.Lock()
-        self.route, self.leg, self.leg_start, self.deadline = None, -1, None, None
+        self.lock = threading.RLock()
+        self.route, self.items, self.cur, self.leg_start, self.deadline = None, [], -1, None, None
         self.stalled_since, self.obstacles, self.running_seen = None, [], False
+        self.best, self.best_time, self.attempts = None, None, {}
+        self.tf = tf2_ros.Buffer(rospy.Duration(10.0))
+        tf2_ros.TransformListener(self.tf)
+        self.plan = rospy.ServiceProxy('aura/plan_path', PlanPath)
         self.cmd_pub = rospy.Publisher('aura/schema_command', SchemaCommand, queue_size=5, latch=True)
         self.leg_pub = rospy.Publisher('aura/leg_status', LegStatus, queue_size=20)
         self.say_pub = rospy.Publisher('aura/pilot/decisions', String, queue_size=20, latch=True)
@@ -82,70 +110,142 @@ class Pilot:
         with self.lock:
             self.obstacles = list(m.obstacles)
 
+    def pose(self):
+        try:
+            t = self.tf.lookup_transform(self.map_frame, self.robot_frame, rospy.Time(0))
+            return t.transform.translation.x, t.transform.translation.y
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
+            return None
+
     def on_route(self, r):
         with self.lock:
             if self.route is not None and r.id == self.route.id:
                 return
             self.route = r
+            self.attempts = {}
             if not r.legs:
-                self.leg = -1
+                self.cur = -1
+                self.items = []
                 self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL))
                 self.say('route %d withdrawn: every SI removed' % r.id)
                 return
+            self.items = [Item(l, i) for i, l in enumerate(r.legs)]
             self.say('route %d deposited: %d legs, %.1f m' % (r.id, len(r.legs), r.length))
-            self.start_leg(0)
+            self.start_item(0)
 
-    def start_leg(self, i):
-        r = self.route
-        leg = r.legs[i]
-        seen = [o for o in self.obstacles if near_segment(o.position, leg.start, leg.end, self.corridor + o.radius)]
+    def near(self, leg):
+        return [o for o in self.obstacles if near_segment(o.position, leg.start, leg.end, self.corridor + o.radius)]
+
+    def start_item(self, k):
+        it = self.items[k]
+        leg = it.leg
         facts = self.rules.facts({'start': (leg.start.x, leg.start.y), 'end': (leg.end.x, leg.end.y), 'terrain': leg.terrain,
                                   'width': leg.width, 'length': leg.length,
-                                  'crosses_transition_zone': leg.crosses_transition_zone}, i, len(r.legs), len(seen))
+                                  'crosses_transition_zone': leg.crosses_transition_zone}, k, len(self.items),
+                                 len(self.near(leg)), it.local)
         sis, fired = self.rules.choose(facts)
-        self.leg, self.leg_start = i, rospy.Time.now()
+        self.cur, self.leg_start = k, rospy.Time.now()
         budget = leg.length / max(1e-3, self.speed_fraction * self.velocity)
         self.deadline = self.leg_start + rospy.Duration(self.deadline_factor * budget + self.deadline_slack)
-        self.stalled_since = None
+        self.stalled_since, self.best, self.best_time = None, None, self.leg_start
         self.running_seen = False  # a goal-reached from the leg before may still be on its way
         self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL, instantiations=[to_si(t, leg) for t in sis]))
-        self.send(LegStatus.STARTED, 'schemas: ' + ', '.join('%s (%s)' % (t['id'], t['schema']) for t in sis))
-        self.say('leg %d of route %d: %s, %s, %.1f m long, %.1f m wide%s; rules: %s; schemas: %s; deadline %.0f s' % (
-            i, r.id, facts['terrain'] or '?', facts['kind'], facts['leg_length'], facts['leg_width'],
+        what = 'detour leg %d for leg %d' % (k, it.route_leg) if it.local else 'leg %d' % it.route_leg
+        if not it.local:
+            self.send(it.route_leg, LegStatus.STARTED, 'schemas: ' + ', '.join('%s (%s)' % (t['id'], t['schema']) for t in sis))
+        self.say('%s of route %d: %s, %s, %.1f m long, %.1f m wide%s; rules: %s; schemas: %s; deadline %.0f s' % (
+            what, self.route.id, facts['terrain'] or '?', facts['kind'], facts['leg_length'], facts['leg_width'],
             ', crosses a transition zone' if facts['crosses_transition_zone'] else '', '; '.join(fired),
             ', '.join(t['id'] for t in sis), (self.deadline - self.leg_start).to_sec()))
 
-    def send(self, status, reason, blocking=()):
-        m = LegStatus(route_id=self.route.id, leg_index=self.leg, status=status, reason=reason)
+    def send(self, route_leg, status, reason, blocking=()):
+        m = LegStatus(route_id=self.route.id, leg_index=route_leg, status=status, reason=reason)
         m.header.stamp = rospy.Time.now()
         m.header.frame_id = 'map'
         m.blocking_obstacles = list(blocking)
         self.leg_pub.publish(m)
 
+    def item_done(self):
+        it = self.items[self.cur]
+        last_of_leg = self.cur + 1 >= len(self.items) or self.items[self.cur + 1].route_leg != it.route_leg
+        if last_of_leg:
+            self.send(it.route_leg, LegStatus.COMPLETE, 'goal of the leg reached' + (' (after a local detour)' if it.local else ''))
+        else:
+            self.say('detour leg %d for leg %d done' % (self.cur, it.route_leg))
+        if self.cur + 1 < len(self.items):
+            self.start_item(self.cur + 1)
+        else:
+            self.say('route %d done: the goal is reached' % self.route.id)
+            self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL))
+            self.cur = -1
+
+    def trouble(self, reason, local_first=True):
+        """The leg cannot go on as it is: local path reorientation first, else fail it upward."""
+        it = self.items[self.cur]
+        n = self.attempts.get(it.route_leg, 0)
+        if local_first and n < self.local_attempts:
+            self.attempts[it.route_leg] = n + 1
+            detour, why = self.reorient(it)
+            if detour:
+                self.send(it.route_leg, LegStatus.REPLANNING_LOCALLY, '%s: local path reorientation %d: %d detour legs, %.1f m'
+                          % (reason, n + 1, len(detour), sum(l.length for l in detour)))
+                self.say('leg %d: %s; local path reorientation %d round %d obstacles from STM: %d detour legs to the end of the leg'
+                         % (it.route_leg, reason, n + 1, len(self.near(it.leg)), len(detour)))
+                # The detour stands in for the rest of this route leg (its other detour legs too).
+                k = self.cur
+                while k + 1 < len(self.items) and self.items[k + 1].route_leg == it.route_leg:
+                    k += 1
+                self.items[self.cur:k + 1] = [Item(l, it.route_leg, True) for l in detour]
+                self.start_item(self.cur)
+                return
+            self.say('leg %d: %s; no local path reorientation: %s' % (it.route_leg, reason, why))
+            reason = '%s; no local route (%s)' % (reason, why)
+        self.fail(reason)
+
+    def reorient(self, it):
+        """A local route from the robot to the end of the route leg round the STM obstacles near it."""
+        p = self.pose()
+        if p is None:
+            return None, 'no pose of the robot (tf %s -> %s)' % (self.map_frame, self.robot_frame)
+        end = self.route.legs[it.route_leg].end
+        req = PlanPathRequest()
+        req.start.header.frame_id = req.goal.header.frame_id = self.map_frame
+        req.start.pose.position.x, req.start.pose.position.y = p
+        req.start.pose.orientation.w = req.goal.pose.orientation.w = 1.0
+        req.goal.pose.position = end
+        req.search = self.route.search
+        req.blocking_obstacles = [o for o in self.obstacles
+                                  if math.hypot(o.position.x - end.x, o.position.y - end.y) > o.radius + 0.5 and
+                                  math.hypot(o.position.x - p[0], o.position.y - p[1]) < 10.0]
+        req.deposit = False
+        try:
+            self.plan.wait_for_service(2.0)
+            res = self.plan(req)
+        except (rospy.ServiceException, rospy.ROSException) as e:
+            return None, 'the navigator does not answer (%s)' % e
+        if res.status != res.OK or not res.route.legs:
+            return None, res.reason or 'no path'
+        return list(res.route.legs), ''
+
     def fail(self, reason):
-        leg = self.route.legs[self.leg]
-        blocking = [o for o in self.obstacles if near_segment(o.position, leg.start, leg.end, self.corridor + o.radius)]
-        self.send(LegStatus.FAILED, reason, blocking)
-        self.say('leg %d failed: %s; %d obstacles from STM reported; the navigator replans' % (self.leg, reason, len(blocking)))
+        it = self.items[self.cur]
+        leg = self.route.legs[it.route_leg]
+        blocking = self.near(leg)
+        self.send(it.route_leg, LegStatus.FAILED, reason, blocking)
+        self.say('leg %d failed: %s; %d obstacles from STM reported; the navigator replans' % (it.route_leg, reason, len(blocking)))
         self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL))
-        self.leg = -1
+        self.cur = -1
 
     def on_status(self, s):
         with self.lock:
-            if self.leg < 0 or self.leg_start is None or s.header.stamp <= self.leg_start:
+            if self.cur < 0 or self.leg_start is None or s.header.stamp <= self.leg_start:
                 return
             if s.status == SchemaStatus.RUNNING:
                 self.running_seen = True
             if s.status == SchemaStatus.GOAL_REACHED and (self.running_seen or (s.header.stamp - self.leg_start).to_sec() > 1.0):
-                self.send(LegStatus.COMPLETE, 'goal of the leg reached')
-                if self.leg + 1 < len(self.route.legs):
-                    self.start_leg(self.leg + 1)
-                else:
-                    self.say('route %d done: the goal is reached' % self.route.id)
-                    self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL))
-                    self.leg = -1
+                self.item_done()
             elif s.status == SchemaStatus.BLOCKED:
-                self.fail('blocked: ' + s.reason)
+                self.trouble('blocked: ' + s.reason, local_first=False)
             elif s.status == SchemaStatus.STALLED:
                 if self.stalled_since is None:
                     self.stalled_since = s.header.stamp
@@ -154,13 +254,21 @@ class Pilot:
 
     def on_timer(self, _):
         with self.lock:
-            if self.leg < 0:
+            if self.cur < 0:
                 return
             now = rospy.Time.now()
+            leg = self.items[self.cur].leg
+            p = self.pose()
+            if p is not None:
+                d = math.hypot(leg.end.x - p[0], leg.end.y - p[1])
+                if self.best is None or d < self.best - self.progress_distance:
+                    self.best, self.best_time = d, now
             if self.stalled_since is not None and (now - self.stalled_since).to_sec() > self.stop_patience:
-                self.fail('the robot stopped short of the goal for %.0f s (a potential-field minimum)' % self.stop_patience)
+                self.trouble('the robot stopped short of the goal for %.0f s (a potential-field minimum)' % self.stop_patience)
+            elif (now - self.best_time).to_sec() > self.progress_window:
+                self.trouble('no progress toward the end of the leg for %.0f s (%.1f m from it)' % (self.progress_window, self.best or -1))
             elif self.deadline is not None and now > self.deadline:
-                self.fail('the hard deadline of the leg passed (%.0f s)' % (self.deadline - self.leg_start).to_sec())
+                self.trouble('the hard deadline of the leg passed (%.0f s)' % (self.deadline - self.leg_start).to_sec())
 
 
 def main():

@@ -45,6 +45,13 @@ class ShippedRules(unittest.TestCase):
         self.assertIn('noise', sis)
         self.assertNotIn('path', sis)
 
+    def test_a_wide_way_is_open_ground(self):
+        for t in ('concrete', 'tile', 'gravel'):
+            sis, fired = self.choose(leg(t, width=9.0))
+            self.assertNotIn('path', sis, t)
+            self.assertIn('noise', sis, t)
+            self.assertTrue(any('open ground' in f for f in fired), fired)
+
     def test_transition_zone_goes_straight_across(self):
         sis, fired = self.choose(leg('concrete|gravel', tz=True))
         self.assertNotIn('path', sis)

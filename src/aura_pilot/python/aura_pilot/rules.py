@@ -30,7 +30,7 @@ SCHEMAS = ('move_ahead', 'move_to_goal', 'avoid_static_obstacle', 'avoid_moving_
            'follow_the_leader', 'temporal_delay')
 PERCEPTS = ('', 'sonar', 'encoder', 'odometry', 'find_obstacle')
 FACTS = ('terrain', 'kind', 'leg_width', 'leg_length', 'leg_heading', 'crosses_transition_zone', 'first_leg',
-         'last_leg', 'obstacles_seen', 'leg_index')
+         'last_leg', 'obstacles_seen', 'leg_index', 'local_detour')
 NUMERIC = ('leg_width', 'leg_length', 'leg_heading', 'obstacles_seen', 'leg_index')
 
 
@@ -45,9 +45,10 @@ class RuleBase:
         self.source = source
 
     # --- facts ---------------------------------------------------------------------------
-    def facts(self, leg, index, count, obstacles_seen=0):
+    def facts(self, leg, index, count, obstacles_seen=0, local_detour=False):
         """The fact base of one leg. leg: dict with start, end (x, y in m), terrain, width,
-        length, crosses_transition_zone."""
+        length, crosses_transition_zone. local_detour: the leg is part of a local path
+        reorientation round what blocked a leg of the global route (L2057-2063)."""
         terrain = leg.get('terrain', '')
         first = terrain.split('|')[0]
         kind = self.terrain_kinds.get(first, 'open')
@@ -63,6 +64,7 @@ class RuleBase:
             'last_leg': index == count - 1,
             'obstacles_seen': int(obstacles_seen),
             'leg_index': index,
+            'local_detour': bool(local_detour),
         }
 
     # --- inference -----------------------------------------------------------------------

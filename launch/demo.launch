@@ -1,0 +1,46 @@
+<!-- The whole system (interfaces.md section 4): the simulated DRV (sim.launch) and the AuRA nodes
+     (aura.launch) on one world, plus rviz unless rviz:=false. A goal clicked in rviz ("2D Nav
+     Goal", move_base_simple/goal), sent to the aura/navigate action or to move_base is planned
+     over the meadow map and driven leg by leg.
+       roslaunch launch/demo.launch                      the L1066 GRC mission world, real time
+       roslaunch launch/demo.launch rviz:=false real_time_factor:=0 lockstep:=true
+       roslaunch launch/demo.launch record:=/tmp/run.bag  also records the run with rosbag -->
+<launch>
+  <arg name="world" default="$(find aura_drv_sim)/worlds/grc_mission.yaml"/>
+  <!-- The map the robot knows: give the world's own `map:` with another world. -->
+  <arg name="map" default="$(dirname)/../maps/umass_grc_outdoor.yaml"/>
+  <arg name="rviz" default="true"/>
+  <arg name="ns" default=""/>
+  <arg name="real_time_factor" default="1"/>  <!-- 0 = as fast as possible -->
+  <arg name="lockstep" default="false"/>      <!-- the simulation waits for the schema manager each 0.1 s -->
+  <arg name="lockstep_clients" default=""/>   <!-- scripts holding the simulation at t = 0 until they join -->
+  <arg name="seed" default="0"/>
+  <arg name="search" default="a1"/>
+  <arg name="pilot" default="true"/>
+  <arg name="record" default=""/>
+  <arg name="localization" default="odometry"/>  <!-- odometry | ground_truth (see sim.launch) -->             <!-- a bag file path: rosbag records the run there -->
+
+  <include file="$(dirname)/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="lockstep_motor_period" value="$(eval 0.1 if arg('lockstep') else 0)"/>
+    <arg name="control_rate" value="$(eval 10 if arg('lockstep') else 50)"/>
+    <arg name="lockstep_clients" value="$(arg lockstep_clients)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="localization" value="$(arg localization)"/>
+  </include>
+  <include file="$(dirname)/aura.launch">
+    <arg name="map" value="$(arg map)"/>
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="search" value="$(arg search)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="pilot" value="$(arg pilot)"/>
+  </include>
+  <node if="$(eval bool(arg('record')))" pkg="rosbag" type="record" name="record"
+        args="-O $(arg record) /clock /tf /tf_static /drv_sim/ground_truth /drv_sim/collisions /odom /sonar/scan
+              /aura/route /aura/leg_status /aura/schema_command /aura/schema_status /aura/pilot/decisions
+              /aura/motor_command /aura/panic /aura/perceived_obstacles /aura/stm/meadows /aura/navigate/result"/>
+</launch>

@@ -1,0 +1,386 @@
+#!/usr/bin/env python3
+"""The scenario runner (interfaces.md section 3): the whole system on one world, headless, in
+simulated time as fast as the machine allows (the simulator in lockstep with the schema manager
+and with this script, so the run does not depend on the machine's load), until the goal is
+reached, the mission fails, or the timeout (simulated seconds) passes. Writes OUT/result.json and
+OUT/trajectory.png and exits 0 only on success.
+
+  tools/scenario.py WORLD [--goal X Y] [--timeout S] [--out DIR] [--rviz] [--seed N]
+                    [--impassable TYPE ...] [--search a1|a3] [--record BAG] [--quiet]
+                    [--localization ground_truth|odometry]
+
+Localization: the robot's belief of where it is. `odometry` is HARV without landmarks: the start
+pose and the encoders, with Table 3's drift (0.30 deg/ft on concrete) accumulating, metres off
+after a few tens of metres. `ground_truth` (the default until the landmark-based spatial
+uncertainty management of Ch. VII lands) corrects map -> odom from the simulator's true pose,
+like ROS's fake_localization; the encoders, the sonar and everything else are unchanged.
+
+Coordinates are in the world file's units. Run through `./aura scenario`, which builds first."""
+import argparse
+import json
+import math
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+FT = 0.3048
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(('localhost', 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def dump_world(world):
+    tool = os.path.join(ROOT, 'devel', 'lib', 'aura_cartographer', 'aura_map_tool')
+    out = subprocess.run([tool, 'dump', world], capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.stderr.write(out.stdout + out.stderr)
+        raise SystemExit('scenario: %s is refused (see above)' % world)
+    return json.loads(out.stdout)
+
+
+# ---- geometry for the clearance figure (static world: map obstacles, walls, unmodeled obstacles)
+
+def seg_dist(p, a, b):
+    vx, vy = b[0] - a[0], b[1] - a[1]
+    l2 = vx * vx + vy * vy
+    t = 0.0 if l2 == 0 else max(0.0, min(1.0, ((p[0] - a[0]) * vx + (p[1] - a[1]) * vy) / l2))
+    return math.hypot(p[0] - a[0] - t * vx, p[1] - a[1] - t * vy)
+
+
+def inside(p, poly):
+    c = False
+    n = len(poly)
+    for i in range(n):
+        a, b = poly[i], poly[(i + 1) % n]
+        if (a[1] > p[1]) != (b[1] > p[1]) and p[0] < a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]):
+            c = not c
+    return c
+
+
+def poly_dist(p, poly):
+    d = min(seg_dist(p, poly[i], poly[(i + 1) % len(poly)]) for i in range(len(poly)))
+    return -d if inside(p, poly) else d
+
+
+def static_shapes(w):
+    """(kind, shape) pairs: ('poly', ring), ('circle', (cx, cy, r)), ('wall', ring)."""
+    shapes = [('poly', o['polygon']) for o in w['map'].get('obstacles', [])]
+    for o in w.get('unmodeled_obstacles', []):
+        if o.get('shape') == 'circle':
+            shapes.append(('circle', (o['center'][0], o['center'][1], o['radius'])))
+        else:
+            shapes.append(('poly', o['polygon']))
+    if w.get('border') == 'wall':
+        shapes.append(('wall', w['map']['border']))
+    return shapes
+
+
+def clearance(p, shapes, radius):
+    best = float('inf')
+    for kind, s in shapes:
+        if kind == 'circle':
+            d = math.hypot(p[0] - s[0], p[1] - s[1]) - s[2]
+        elif kind == 'wall':
+            d = min(seg_dist(p, s[i], s[(i + 1) % len(s)]) for i in range(len(s)))
+        else:
+            d = poly_dist(p, s)
+        best = min(best, d - radius)
+    return best
+
+
+# ---- the picture
+
+def draw(path, w, meadows, truth, routes, failures, collisions, goal, result):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    sys.path.insert(0, os.path.join(ROOT, 'tools'))
+    from plot_meadows import COLOURS
+    fig, ax = plt.subplots(figsize=(12, 8))
+    for m in meadows.get('meadows', []):
+        poly = m['polygon']
+        colour = '#ffbf1a' if m.get('transition_zone') else COLOURS.get(m['terrain'], '#9966b3')
+        ax.fill([p[0] for p in poly], [p[1] for p in poly], color=colour, alpha=0.35, lw=0)
+        ax.plot([p[0] for p in poly + poly[:1]], [p[1] for p in poly + poly[:1]], color='#888888', lw=0.2)
+    b = w['map']['border']
+    ax.plot([p[0] for p in b + b[:1]], [p[1] for p in b + b[:1]], color='black', lw=1.5 if w.get('border') == 'wall' else 0.6,
+            ls='-' if w.get('border') == 'wall' else ':')
+    for o in w['map'].get('obstacles', []):
+        ax.fill([p[0] for p in o['polygon']], [p[1] for p in o['polygon']], color='#444444')
+    for i, o in enumerate(w.get('unmodeled_obstacles', [])):
+        lab = 'unmodeled obstacles' if i == 0 else None
+        if o.get('shape') == 'circle':
+            ax.add_patch(plt.Circle(o['center'], o['radius'], color='#d62728', label=lab))
+        else:
+            ax.fill([p[0] for p in o['polygon']], [p[1] for p in o['polygon']], color='#d62728', label=lab)
+    for o in w.get('moving_obstacles', []):
+        wp = o.get('waypoints', [])
+        if wp:
+            ax.plot([p[0] for p in wp], [p[1] for p in wp], color='#9467bd', ls=':', lw=1)
+    colours = ['#1f77b4', '#ff7f0e', '#2ca02c', '#8c564b', '#e377c2', '#17becf']
+    for i, r in enumerate(routes):
+        pts = [(r.legs[0].start.x, r.legs[0].start.y)] + [(l.end.x, l.end.y) for l in r.legs] if r.legs else []
+        if pts:
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], color=colours[i % len(colours)], ls='--', lw=1.2,
+                    marker='o', ms=3, label='route %d%s' % (i, ' (replan)' if i else ''))
+    if truth:
+        ax.plot([p[0] for p in truth], [p[1] for p in truth], color='black', lw=1.6, label='true path')
+        ax.plot(truth[0][0], truth[0][1], 'ks', ms=7)
+    for i, (p, why) in enumerate(failures):
+        ax.plot(p[0], p[1], 'rx', ms=12, mew=2.5, label='leg failed: replan' if i == 0 else None)
+    for i, c in enumerate(collisions):
+        ax.plot(c.position.x, c.position.y, 'm*', ms=14, label='collision' if i == 0 else None)
+    ax.plot(goal[0], goal[1], marker='*', color='gold', mec='black', ms=16, ls='', label='goal')
+    ax.set_aspect('equal')
+    ax.set_xlabel('x (m)')
+    ax.set_ylabel('y (m)')
+    ax.set_title('%s: %s - %s; %.0f s simulated, %.1f m, %d replans, %d collisions' % (
+        os.path.basename(w['source_file']), 'success' if result['success'] else 'FAILED', result['reason'],
+        result['sim_time_s'], result['path_length_m'], result['replans'], result['collisions']), fontsize=9)
+    ax.legend(loc='best', fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser(prog='aura scenario', description=__doc__.split('\n\n')[0])
+    ap.add_argument('world')
+    ap.add_argument('--goal', nargs=2, type=float, metavar=('X', 'Y'), help="in the world file's units (default: its goal)")
+    ap.add_argument('--timeout', type=float, default=3000.0, help='simulated seconds (default 3000)')
+    ap.add_argument('--out', default='scenario_out')
+    ap.add_argument('--rviz', action='store_true', help='watch it in rviz (real time)')
+    ap.add_argument('--seed', type=int, default=0, help="the simulator's noise seed")
+    ap.add_argument('--impassable', nargs='+', default=[], metavar='TYPE', help='terrain types made impassable')
+    ap.add_argument('--search', default='', choices=['', 'a1', 'a3'])
+    ap.add_argument('--record', default='', metavar='BAG', help='record the run with rosbag')
+    ap.add_argument('--quiet', action='store_true', help='no progress lines')
+    ap.add_argument('--localization', default='ground_truth', choices=['ground_truth', 'odometry'])
+    ap.add_argument('--wall-limit', type=float, default=3600.0, help='wall-clock guard, s (default 3600)')
+    a = ap.parse_args()
+
+    world = os.path.abspath(a.world)
+    w = dump_world(world)
+    k = FT if w.get('file_units') == 'feet' else 1.0
+    if a.goal:
+        goal = (a.goal[0] * k, a.goal[1] * k)
+    elif w.get('goal'):
+        goal = tuple(w['goal'])
+    else:
+        raise SystemExit('scenario: %s has no goal: give --goal X Y' % world)
+    map_path = os.path.abspath(w['map_path'])
+    out = os.path.abspath(a.out)
+    os.makedirs(out, exist_ok=True)
+    say = (lambda *_: None) if a.quiet else (lambda s: print('[scenario] ' + s, flush=True))
+
+    port = free_port()
+    env = dict(os.environ)
+    env['ROS_MASTER_URI'] = 'http://localhost:%d' % port
+    env.setdefault('ROS_HOME', os.path.join(out, 'ros_home'))
+    env['ROS_LOG_DIR'] = os.path.join(out, 'ros_log')
+    os.environ.update({k2: env[k2] for k2 in ('ROS_MASTER_URI', 'ROS_HOME', 'ROS_LOG_DIR')})
+    log = open(os.path.join(out, 'ros.log'), 'w')
+    procs = []
+
+    def stop_all():
+        for p in reversed(procs):
+            if p.poll() is None:
+                try:
+                    os.killpg(p.pid, signal.SIGINT)
+                except ProcessLookupError:
+                    pass
+        for p in reversed(procs):
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.wait()
+
+    wall0 = time.monotonic()
+    try:
+        procs.append(subprocess.Popen(['roscore', '-p', str(port)], stdout=log, stderr=subprocess.STDOUT, env=env,
+                                      start_new_session=True))
+        args = ['roslaunch', '--wait', os.path.join(ROOT, 'launch', 'demo.launch'), 'world:=' + world, 'map:=' + map_path,
+                'rviz:=%s' % ('true' if a.rviz else 'false'), 'real_time_factor:=%s' % ('1' if a.rviz else '0'),
+                'lockstep:=true', 'lockstep_clients:=scenario_runner', 'seed:=%d' % a.seed,
+                'localization:=' + a.localization]
+        if a.search:
+            args.append('search:=' + a.search)
+        if a.record:
+            args.append('record:=' + os.path.abspath(a.record))
+        procs.append(subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True))
+        result = run(a, w, goal, map_path, out, say, wall0, procs)
+    finally:
+        stop_all()
+        log.close()
+    result['wall_time_s'] = round(time.monotonic() - wall0, 1)
+    with open(os.path.join(out, 'result.json'), 'w') as f:
+        json.dump(result, f, indent=1)
+        f.write('\n')
+    say('%s: %s (%.0f s simulated, %.1f s wall); wrote %s/result.json and trajectory.png' % (
+        'SUCCESS' if result['success'] else 'FAILURE', result['reason'], result['sim_time_s'], result['wall_time_s'], out))
+    return 0 if result['success'] else 1
+
+
+def run(a, w, goal, map_path, out, say, wall0, procs):
+    import actionlib
+    import rospy
+    from actionlib_msgs.msg import GoalStatus
+    from aura_drv_sim.lockstep import LockstepClient
+    from aura_msgs.msg import Collision, LegStatus, NavigateAction, NavigateGoal, Route
+    from nav_msgs.msg import Odometry
+    from std_msgs.msg import String
+
+    def alive():
+        return all(p.poll() is None for p in procs)
+
+    # The master first (wall time: nothing simulated runs yet).
+    import rosgraph
+    end = time.monotonic() + 60
+    while not rosgraph.is_master_online():
+        if time.monotonic() > end or not alive():
+            raise SystemExit('scenario: the ROS master did not start (see %s/ros.log)' % out)
+        time.sleep(0.2)
+    # Simulated time: /use_sim_time must be set (by the launch) before this node starts.
+    master = rosgraph.Master('/scenario_runner')
+    while True:
+        try:
+            if master.getParam('/use_sim_time'):
+                break
+        except rosgraph.MasterError:
+            pass
+        if time.monotonic() > end or not alive():
+            raise SystemExit('scenario: the launch did not set /use_sim_time (see %s/ros.log)' % out)
+        time.sleep(0.2)
+    rospy.init_node('scenario_runner', disable_signals=True)
+    truth, collisions, routes, failures, legs, decisions = [], [], [], [], [], []
+
+    def on_truth(m):
+        truth.append((m.pose.pose.position.x, m.pose.pose.position.y))
+
+    def on_leg(m):
+        legs.append(m)
+        if m.status == LegStatus.FAILED:
+            failures.append((truth[-1] if truth else (0, 0), m.reason))
+            say('leg %d failed: %s' % (m.leg_index, m.reason))
+        elif m.status == LegStatus.COMPLETE:
+            say('leg %d complete' % m.leg_index)
+
+    def on_route(r):
+        if not routes or routes[-1].id != r.id:
+            routes.append(r)
+            if r.legs:
+                say('route %d: %d legs, %.1f m' % (len(routes) - 1, len(r.legs), r.length))
+
+    def on_decision(m):
+        decisions.append(m.data)
+        if '; rules: ' in m.data:
+            say('pilot: ' + m.data.split('; rules:')[0] + '; schemas:' + m.data.split('; schemas:')[-1])
+        elif 'reorientation' in m.data:
+            say('pilot: ' + m.data)
+
+    rospy.Subscriber('drv_sim/ground_truth', Odometry, on_truth)
+    rospy.Subscriber('drv_sim/collisions', Collision, collisions.append)
+    rospy.Subscriber('aura/leg_status', LegStatus, on_leg)
+    rospy.Subscriber('aura/route', Route, on_route)
+    rospy.Subscriber('aura/pilot/decisions', String, on_decision)
+    end = time.monotonic() + 120
+    while True:
+        try:
+            lock = LockstepClient('scenario_runner', connect_timeout=2.0)
+            break
+        except RuntimeError:
+            if time.monotonic() > end or not alive():
+                raise SystemExit('scenario: the simulator did not come up (see %s/ros.log)' % out)
+    client = actionlib.SimpleActionClient('aura/navigate', NavigateAction)
+    with lock.released():
+        say('waiting for the AuRA nodes')
+        if not client.wait_for_server(rospy.Duration(120)):
+            raise SystemExit('scenario: no aura/navigate server (see %s/ros.log)' % out)
+        while not truth:
+            time.sleep(0.01)
+    g = NavigateGoal()
+    g.target.header.frame_id = 'map'
+    g.target.pose.position.x, g.target.pose.position.y = goal
+    g.target.pose.orientation.w = 1.0
+    g.impassable_terrain = list(a.impassable)
+    g.search = a.search
+    say('goal (%.2f, %.2f) m sent%s' % (goal[0], goal[1], ', impassable: ' + ' '.join(a.impassable) if a.impassable else ''))
+    client.send_goal(g)
+    t0 = rospy.Time.now()
+    shapes = static_shapes(w)
+    radius = w['map']['robot']['radius']
+    min_clear = float('inf')
+    seen = 0
+    reason = None
+    while True:
+        state = client.get_state()
+        if state not in (GoalStatus.PENDING, GoalStatus.ACTIVE):
+            break
+        if (rospy.Time.now() - t0).to_sec() > a.timeout:
+            reason = 'timeout: %.0f s simulated passed' % a.timeout
+            client.cancel_goal()
+            break
+        if time.monotonic() - wall0 > a.wall_limit:
+            reason = 'wall-clock guard: %.0f s passed' % a.wall_limit
+            client.cancel_goal()
+            break
+        if not alive():
+            reason = 'the launch ended early (see %s/ros.log)' % out
+            break
+        lock.sleep(0.5)
+        for p in truth[seen:]:
+            min_clear = min(min_clear, clearance(p, shapes, radius))
+        seen = len(truth)
+    sim_time = (rospy.Time.now() - t0).to_sec()
+    if reason is None:
+        # The terminal state can arrive before the result message: give it a moment.
+        end = time.monotonic() + 10.0
+        while client.get_result() is None and time.monotonic() < end:
+            lock.sleep(0.1)
+    lock.leave()
+    res = client.get_result() if reason is None else None
+    success = bool(res and res.success)
+    if reason is None:
+        reason = res.reason if res else 'no result from the mission planner'
+    if success and collisions:
+        success, reason = False, 'goal reached but touched %s' % ', '.join(sorted({c.other for c in collisions}))
+    length = sum(math.hypot(q[0] - p[0], q[1] - p[1]) for p, q in zip(truth, truth[1:]))
+    final = math.hypot(truth[-1][0] - goal[0], truth[-1][1] - goal[1]) if truth else float('nan')
+    done = {(s.route_id, s.leg_index) for s in legs if s.status == LegStatus.COMPLETE}
+    result = {'success': success, 'reason': reason, 'sim_time_s': round(sim_time, 2), 'wall_time_s': 0.0,
+              'path_length_m': round(length, 3), 'collisions': len(collisions),
+              'min_clearance_m': round(min_clear, 3) if math.isfinite(min_clear) else None,
+              'replans': int(res.replans) if res else max(0, len([r for r in routes if r.legs]) - 1),
+              'legs_completed': len(done), 'final_error_m': round(final, 3),
+              'planned_length_m': round(routes[0].length, 3) if routes and routes[0].legs else None,
+              'world': w['source_file'], 'map': map_path, 'goal_m': [round(goal[0], 4), round(goal[1], 4)],
+              'seed': a.seed, 'localization': a.localization, 'leg_failures': [why for _, why in failures],
+              'local_reorientations': sum(1 for s in legs if s.status == LegStatus.REPLANNING_LOCALLY)}
+    with open(os.path.join(out, 'decisions.txt'), 'w') as f:
+        f.write('\n'.join(decisions) + '\n')
+    meadows = {}
+    try:
+        mj = os.path.join(out, 'meadows.json')
+        subprocess.run([os.path.join(ROOT, 'devel', 'lib', 'aura_cartographer', 'aura_meadows'), map_path, '--json', mj],
+                       capture_output=True, check=True)
+        meadows = json.load(open(mj))
+    except (subprocess.CalledProcessError, OSError, ValueError):
+        pass
+    draw(os.path.join(out, 'trajectory.png'), w, meadows, truth, [r for r in routes if r.legs], failures, collisions,
+         goal, result)
+    rospy.signal_shutdown('done')
+    return result
+
+
+if __name__ == '__main__':
+    sys.exit(main())
