@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 #include <unordered_map>
+#include <utility>
 
 namespace aura {
 namespace ltm {
@@ -59,29 +60,56 @@ Polygon ringOf(const std::vector<BPoint>& r) {
 // Quantized-coordinate lookup from generated C-space vertices to the original vertex they came
 // from; Boolean operations keep input vertices exactly, new intersection points are looked up
 // by nearest original.
+// (An open-addressing table: one slot array, no allocation per entry.)
 class OriginLookup {
  public:
-  void add(const Vec2& p, int orig) { map_[key(p)] = orig; }
+  void add(const Vec2& p, int orig) {
+    if (2 * (used_ + 1) > slots_.size()) grow();
+    const Key k = key(p);
+    Slot& s = slots_[probe(k)];
+    if (s.value < 0) ++used_;
+    s.k = k;
+    s.value = orig;  // a later vertex at the same key replaces the earlier
+  }
   int find(const Vec2& p) const {
-    const auto k = key(p);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy) {
-        auto it = map_.find({k.first + dx, k.second + dy});
-        if (it != map_.end()) return it->second;
+    if (used_ == 0) return -1;
+    const Key k = key(p);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const Slot& s = slots_[probe({k.x + dx, k.y + dy})];
+        if (s.value >= 0) return s.value;
       }
     return -1;
   }
 
  private:
-  struct Hash {
-    size_t operator()(const std::pair<long long, long long>& k) const {
-      return std::hash<long long>()(k.first * 1000003LL) ^ std::hash<long long>()(k.second);
-    }
+  struct Key {
+    long long x, y;
   };
-  static std::pair<long long, long long> key(const Vec2& p) {
-    return {std::llround(p.x() * 1e6), std::llround(p.y() * 1e6)};
+  struct Slot {
+    Key k{0, 0};
+    int value = -1;  // -1: empty
+  };
+  static Key key(const Vec2& p) { return {std::llround(p.x() * 1e6), std::llround(p.y() * 1e6)}; }
+  // The slot holding k, or the empty slot where it would go.
+  size_t probe(const Key& k) const {
+    uint64_t h = static_cast<uint64_t>(k.x) * 0x9E3779B97F4A7C15ULL ^ (static_cast<uint64_t>(k.y) + 0x632BE59BD9B4E019ULL) * 0xC2B2AE3D27D4EB4FULL;
+    h ^= h >> 29;
+    const size_t mask = slots_.size() - 1;
+    for (size_t i = static_cast<size_t>(h) & mask;; i = (i + 1) & mask) {
+      const Slot& s = slots_[i];
+      if (s.value < 0 || (s.k.x == k.x && s.k.y == k.y)) return i;
+    }
   }
-  std::unordered_map<std::pair<long long, long long>, int, Hash> map_;
+  void grow() {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    slots_.assign(std::max<size_t>(64, 2 * old.size()), Slot());
+    for (const Slot& s : old)
+      if (s.value >= 0) slots_[probe(s.k)] = s;
+  }
+  std::vector<Slot> slots_;
+  size_t used_ = 0;
 };
 
 struct Grower {
@@ -386,6 +414,10 @@ class EdgeIndex {
   };
   bool blocks(const Vec2& a, const Vec2& b, const Vec2& d, double len, const Seg& s) const {
     const Vec2 &p = s.p, &q = s.q;
+    // Both ends farther than eps from the line on the same side: neither lies on the segment
+    // (onOpen measures the same distances) and the two cannot cross.
+    const double e1 = cross(d, p - a) / len, e2 = cross(d, q - a) / len;
+    if ((e1 > eps_ && e2 > eps_) || (e1 < -eps_ && e2 < -eps_)) return false;
     if (!same(p, a) && !same(p, b) && onOpen(a, d, len, p)) return true;
     if (!same(q, a) && !same(q, b) && onOpen(a, d, len, q)) return true;
     const bool shares = same(p, a) || same(p, b) || same(q, a) || same(q, b);
@@ -992,17 +1024,31 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   std::vector<const Ring*> ring(H + 1);
   ring[0] = &outer;
   for (size_t h = 0; h < H; ++h) ring[h + 1] = &holes[h];
-  std::vector<bgi::rtree<PointValue, bgi::quadratic<16>>> vtree;
-  vtree.reserve(H + 1);
+  // A ring's vertices nearest a point, in order: a large ring's come from its R-tree; a small
+  // ring's from a sort of all its vertices by squared distance, the R-tree's own measure, which
+  // gives the R-tree's order wherever the distances differ. Where equal distances meet in the
+  // part of the order a query used, the query is made again on the R-tree (built only then),
+  // whose order among equals is the one the build has always followed.
+  using VertexTree = bgi::rtree<PointValue, bgi::quadratic<16>>;
+  std::vector<std::optional<VertexTree>> vtree(H + 1);
+  auto treeOf = [&](size_t g) -> const VertexTree& {
+    if (!vtree[g]) {
+      std::vector<PointValue> pts;
+      pts.reserve(ring[g]->v.size());
+      for (size_t k = 0; k < ring[g]->v.size(); ++k) pts.push_back({BPoint(ring[g]->v[k].p.x(), ring[g]->v[k].p.y()), static_cast<int>(k)});
+      vtree[g].emplace(pts.begin(), pts.end());  // packed
+    }
+    return *vtree[g];
+  };
+  constexpr size_t kScanRing = 64;  // rings up to this many vertices are sorted, not searched
   std::vector<BBox> rbox(H + 1);
   for (size_t g = 0; g <= H; ++g) {
-    std::vector<PointValue> pts;
-    pts.reserve(ring[g]->v.size());
-    for (size_t k = 0; k < ring[g]->v.size(); ++k) pts.push_back({BPoint(ring[g]->v[k].p.x(), ring[g]->v[k].p.y()), static_cast<int>(k)});
-    vtree.emplace_back(pts.begin(), pts.end());  // packed
-    const auto bb = vtree[g].bounds();
-    rbox[g] = BBox(BPoint(bg::get<bg::min_corner, 0>(bb), bg::get<bg::min_corner, 1>(bb)),
-                   BPoint(bg::get<bg::max_corner, 0>(bb), bg::get<bg::max_corner, 1>(bb)));
+    Vec2 lo = ring[g]->v.front().p, hi = lo;
+    for (const RVertex& x : ring[g]->v) {
+      lo = lo.cwiseMin(x.p);
+      hi = hi.cwiseMax(x.p);
+    }
+    rbox[g] = BBox(BPoint(lo.x(), lo.y()), BPoint(hi.x(), hi.y()));
   }
   std::vector<BoxValue> box_values;
   for (size_t h = 1; h <= H; ++h) box_values.push_back({rbox[h], static_cast<int>(h)});
@@ -1025,21 +1071,34 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   }
 
   // The region as a linked ring of occurrences (a link endpoint occurs twice): splicing a hole
-  // in costs its own length, not the region's. occ[g][k]: the occurrences of ring g's vertex k.
+  // in costs its own length, not the region's. The occurrences of ring g's vertex k, in the
+  // order they were made: from first_occ[base[g] + k] along next_occ.
+  std::vector<size_t> base(H + 2, 0);
+  for (size_t g = 0; g <= H; ++g) base[g + 1] = base[g] + ring[g]->v.size();
+  std::vector<int> first_occ(base[H + 1], -1), last_occ(base[H + 1], -1), next_occ;
   std::vector<RVertex> node_v(region.v);
   std::vector<REdge> node_e(region.e);
   std::vector<int> nxt(region.v.size()), prv(region.v.size());
+  node_v.reserve(base[H + 1] + 3 * H);
+  node_e.reserve(base[H + 1] + 3 * H);
+  nxt.reserve(base[H + 1] + 3 * H);
+  prv.reserve(base[H + 1] + 3 * H);
+  next_occ.reserve(base[H + 1] + 3 * H);
   for (size_t i = 0; i < region.v.size(); ++i) {
     nxt[i] = static_cast<int>((i + 1) % region.v.size());
     prv[i] = static_cast<int>((i + region.v.size() - 1) % region.v.size());
   }
-  std::vector<std::vector<std::vector<int>>> occ(H + 1);
-  occ[0].resize(outer.v.size());
   std::vector<std::pair<size_t, size_t>> owner;  // occurrence -> (ring, vertex)
-  for (size_t i = 0; i < region.v.size(); ++i) {
-    occ[0][i].push_back(static_cast<int>(i));
-    owner.push_back({0, i});
-  }
+  owner.reserve(base[H + 1] + 3 * H);
+  auto addOcc = [&](size_t g, size_t vi, int id) {
+    const size_t x = base[g] + vi;
+    next_occ.push_back(-1);
+    if (last_occ[x] < 0) first_occ[x] = id;
+    else next_occ[static_cast<size_t>(last_occ[x])] = id;
+    last_occ[x] = id;
+    owner.push_back({g, vi});
+  };
+  for (size_t i = 0; i < region.v.size(); ++i) addOcc(0, i, static_cast<int>(i));
   auto wedgeAt = [&](int o, const Vec2& dir) {
     const size_t u = static_cast<size_t>(o);
     return inWedgeAt(node_v[static_cast<size_t>(prv[u])].p, node_v[u].p, node_v[static_cast<size_t>(nxt[u])].p, dir, 1e-9);
@@ -1056,46 +1115,83 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   // nearest first; after `budget` blocked candidates the ring is taken to be hidden behind
   // others (no link to it), which keeps a ring screened by its neighbours from costing a
   // clear-segment test for every vertex pair. Only the last resort searches without limit.
+  std::vector<std::pair<double, size_t>> order;
+  std::vector<std::pair<double, unsigned>> by_dist;
   auto linkTo = [&](size_t h, size_t g, int budget = kBlockedBudget) {
     Link best;
     int blocked = 0;
     const Ring& hole = *ring[h];
     // Hole vertices nearest the target's box first, so that a short link found early prunes
     // the rest.
-    std::vector<std::pair<double, size_t>> order;
+    order.clear();
     for (size_t k = 0; k < hole.v.size(); ++k)
       order.push_back({bg::distance(BPoint(hole.v[k].p.x(), hole.v[k].p.y()), rbox[g]), k});
     std::sort(order.begin(), order.end());
+    enum class Step { kNext, kDone, kGiveUp };
     for (const auto& [box_dist, k] : order) {
       if (box_dist >= best.dist) break;
       const Vec2& q = hole.v[k].p;
-      const unsigned total = static_cast<unsigned>(vtree[g].size());
-      for (unsigned want = std::min(16u, total);; want = std::min(total, want * 8)) {
-        unsigned seen = 0;
-        bool done = false;
-        for (auto it = vtree[g].qbegin(bgi::nearest(BPoint(q.x(), q.y()), want)); it != vtree[g].qend(); ++it) {
-          ++seen;
-          const Vec2 r(bg::get<0>(it->first), bg::get<1>(it->first));
-          const double dist = (r - q).norm();
-          if (dist >= best.dist) {
-            done = true;
+      // Ring g's vertex vi (at r) as the far end of the link from q.
+      auto visit = [&, k = k](const Vec2& r, size_t vi) {
+        const double dist = (r - q).norm();
+        if (dist >= best.dist) return Step::kDone;
+        if (dist < eps || !inWedge(hole.v, k, r - q, 1e-9)) return Step::kNext;
+        for (int o = first_occ[base[g] + vi]; o >= 0; o = next_occ[static_cast<size_t>(o)]) {
+          if (!wedgeAt(o, q - r)) continue;
+          if (!edges.clear(r, q)) {
+            if (budget >= 0 && ++blocked > budget) return Step::kGiveUp;
             break;
           }
-          if (dist < eps || !inWedge(hole.v, k, r - q, 1e-9)) continue;
-          for (int o : occ[g][static_cast<size_t>(it->second)]) {
-            if (!wedgeAt(o, q - r)) continue;
-            if (!edges.clear(r, q)) {
-              if (budget >= 0 && ++blocked > budget) return best;
-              break;
-            }
-            best = {dist, k, o};
-            done = true;
-            break;
-          }
-          if (done) break;
+          best = {dist, k, o};
+          return Step::kDone;
         }
-        if (done || seen < want || want == total) break;
+        return Step::kNext;
+      };
+      // The vertices nearest q first, in growing batches (16, 128, ...) as the R-tree gave them.
+      const size_t total = ring[g]->v.size();
+      if (total <= kScanRing) {
+        by_dist.clear();
+        for (size_t vi = 0; vi < total; ++vi) {
+          const Vec2& r = ring[g]->v[vi].p;
+          const double dx = r.x() - q.x(), dy = r.y() - q.y();
+          by_dist.push_back({dx * dx + dy * dy, static_cast<unsigned>(vi)});
+        }
+        std::sort(by_dist.begin(), by_dist.end());
+        const Link best_before = best;
+        const int blocked_before = blocked;
+        Step step = Step::kNext;
+        size_t last = 0;  // the farthest position visited
+        for (size_t want = std::min<size_t>(16, total);; want = std::min(total, want * 8)) {
+          for (size_t i = 0; i < want; ++i) {
+            last = std::max(last, i);
+            step = visit(ring[g]->v[by_dist[i].second].p, by_dist[i].second);
+            if (step != Step::kNext) break;
+          }
+          if (step != Step::kNext || want == total) break;
+        }
+        bool tie = false;
+        for (size_t i = 0; i + 1 < total && i <= last && !tie; ++i) tie = by_dist[i].first == by_dist[i + 1].first;
+        if (!tie) {
+          if (step == Step::kGiveUp) return best;
+          continue;
+        }
+        best = best_before;
+        blocked = blocked_before;
       }
+      const VertexTree& tree = treeOf(g);
+      bool stop = false;
+      for (size_t want = std::min<size_t>(16, total);; want = std::min(total, want * 8)) {
+        size_t seen = 0;
+        Step step = Step::kNext;
+        for (auto it = tree.qbegin(bgi::nearest(BPoint(q.x(), q.y()), static_cast<unsigned>(want))); it != tree.qend(); ++it) {
+          ++seen;
+          step = visit(Vec2(bg::get<0>(it->first), bg::get<1>(it->first)), static_cast<size_t>(it->second));
+          if (step != Step::kNext) break;
+        }
+        if (step == Step::kGiveUp) stop = true;
+        if (step != Step::kNext || seen < want || want == total) break;
+      }
+      if (stop) return best;
     }
     return best;
   };
@@ -1119,9 +1215,13 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   for (size_t h = 1; h <= H; ++h) {
     // (From the hole's box: one query per hole, and still a lower bound.)
     double lb = std::numeric_limits<double>::infinity();
-    std::vector<PointValue> nn;
-    vtree[0].query(bgi::nearest(rbox[h], 1), std::back_inserter(nn));
-    if (!nn.empty()) lb = bg::distance(nn.front().first, rbox[h]);
+    if (ring[0]->v.size() <= kScanRing) {
+      for (const RVertex& x : ring[0]->v) lb = std::min(lb, bg::distance(BPoint(x.p.x(), x.p.y()), rbox[h]));
+    } else {
+      std::vector<PointValue> nn;
+      treeOf(0).query(bgi::nearest(rbox[h], 1), std::back_inserter(nn));
+      if (!nn.empty()) lb = bg::distance(nn.front().first, rbox[h]);
+    }
     best[h].dist = lb;
     queue.push({lb, h});
   }
@@ -1167,7 +1267,6 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
     const REdge r_edge = node_e[static_cast<size_t>(ro)];
     node_e[static_cast<size_t>(ro)] = {EdgeKind::kBridge, link};
     const size_t m = hole.v.size();
-    occ[h].assign(m, {});
     int last = ro;
     auto append = [&](const RVertex& v, const REdge& e, size_t g, size_t vi) {
       const int id = static_cast<int>(node_v.size());
@@ -1176,8 +1275,7 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
       nxt.push_back(-1);
       prv.push_back(last);
       nxt[static_cast<size_t>(last)] = id;
-      owner.push_back({g, vi});
-      occ[g][vi].push_back(id);
+      addOcc(g, vi, id);
       last = id;
     };
     for (size_t j = 0; j <= m; ++j) {
@@ -1426,11 +1524,13 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     std::string terrain;
     Polygon outer;               // ccw
     std::vector<Polygon> holes;  // cw
+    size_t clip_holes = 0;       // holes[0, clip_holes) came out of Clipper, the rest are isolated obstacles
   };
   // A convex obstacle whose grown ring meets nothing else (no other obstacle's grown shape, no
   // wall zone, no other terrain) needs no Boolean operation: it is a hole of the free space as it
   // stands. Only the rest go through Clipper; most obstacles of a scattered map are such.
   std::vector<char> isolated(map.obstacles.size(), 0);
+  std::vector<char> own_hole(map.obstacles.size(), 0);  // an isolated obstacle whose grown ring is a hole
   std::vector<geom::Box> ring_box(map.obstacles.size());
   {
     for (size_t i = 0; i < grown.size(); ++i) {
@@ -1535,7 +1635,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     std::vector<std::vector<geom::Box>> clip_hole_boxes(comps.size());
     std::vector<size_t> clip_holes(comps.size(), 0);
     for (size_t c = first_comp; c < comps.size(); ++c) {
-      clip_holes[c] = comps[c].holes.size();
+      clip_holes[c] = comps[c].clip_holes = comps[c].holes.size();
       for (const Polygon& h : comps[c].holes) clip_hole_boxes[c].push_back(geom::boundingBox(h));
     }
     for (size_t i : direct) {
@@ -1554,20 +1654,28 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       if (!home) throw fail("internal error: an isolated obstacle lies in no free-space component");
       Polygon hole = geom::counterClockwise(grown[i].front());
       std::reverse(hole.begin(), hole.end());
-      if (std::fabs(geom::signedArea(hole)) >= sliver) home->holes.push_back(std::move(hole));
+      if (std::fabs(geom::signedArea(hole)) >= sliver) {
+        home->holes.push_back(std::move(hole));
+        own_hole[i] = 1;
+      }
     }
   }
-  // Which obstacles merged into the border: those not inside a hole of the free space.
+  // Which obstacles merged into the border: those not inside a hole of the free space. An
+  // isolated obstacle's vertex lies inside its own grown ring, and no other obstacle's vertex
+  // does (the ring's box meets no other obstacle's): only Clipper's holes need a look.
   {
     std::vector<const Polygon*> holes_all;
-    bgi::rtree<BoxValue, bgi::quadratic<16>> hole_index;
+    std::vector<BoxValue> hole_boxes;
     for (const Component& c : comps)
-      for (const Polygon& h : c.holes) {
-        const geom::Box b = geom::boundingBox(h);
-        hole_index.insert({BBox(BPoint(b.min.x(), b.min.y()), BPoint(b.max.x(), b.max.y())), static_cast<int>(holes_all.size())});
-        holes_all.push_back(&h);
+      for (size_t hi = 0; hi < c.clip_holes; ++hi) {
+        const geom::Box b = geom::boundingBox(c.holes[hi]);
+        hole_boxes.push_back({BBox(BPoint(b.min.x(), b.min.y()), BPoint(b.max.x(), b.max.y())), static_cast<int>(holes_all.size())});
+        holes_all.push_back(&c.holes[hi]);
       }
-    for (const Obstacle& o : map.obstacles) {
+    const bgi::rtree<BoxValue, bgi::quadratic<16>> hole_index(hole_boxes.begin(), hole_boxes.end());  // packed
+    for (size_t oi = 0; oi < map.obstacles.size(); ++oi) {
+      if (own_hole[oi]) continue;
+      const Obstacle& o = map.obstacles[oi];
       const Vec2& v = o.polygon.front();
       std::vector<BoxValue> hits;
       hole_index.query(bgi::contains(BPoint(v.x(), v.y())), std::back_inserter(hits));
@@ -1605,7 +1713,9 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       for (size_t i = 0; q.size() >= 3 && i < q.size(); ++i) {
         const size_t n = q.size();
         const Vec2 a = q[(i + n - 1) % n] - q[i], b = q[(i + 1) % n] - q[i];
-        const double ang = std::fabs(std::atan2(cross(a, b), a.dot(b)));
+        const double c = cross(a, b), dt = a.dot(b);
+        if (dt < 0 || std::fabs(c) > 1e-6 * dt) continue;  // the angle is beyond 1e-6: no needle
+        const double ang = std::fabs(std::atan2(c, dt));
         if (ang < 1e-7) {  // a needle: a and b point the same way
           q.erase(q.begin() + static_cast<long>(i));
           changed = true;
@@ -2022,18 +2132,24 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   {
     std::vector<int> parent(out.meadows.size());
     std::iota(parent.begin(), parent.end(), 0);
-    std::function<int(int)> root = [&](int x) {
-      return parent[static_cast<size_t>(x)] == x ? x : parent[static_cast<size_t>(x)] = root(parent[static_cast<size_t>(x)]);
+    auto root = [&](int x) {
+      int r = x;
+      while (parent[static_cast<size_t>(r)] != r) r = parent[static_cast<size_t>(r)];
+      while (parent[static_cast<size_t>(x)] != r) x = std::exchange(parent[static_cast<size_t>(x)], r);
+      return r;
     };
     for (const BuiltMeadow& md : out.meadows)
       for (const BuiltEdge& e : md.edges)
         if (e.passable && e.neighbor >= 0) parent[static_cast<size_t>(root(md.id))] = root(e.neighbor);
-    std::set<int> roots;
-    for (const BuiltMeadow& md : out.meadows) roots.insert(root(md.id));
-    out.stats.components = static_cast<int>(roots.size());
-    for (BuiltMeadow& md : out.meadows) md.component = root(md.id);
-    std::map<int, int> renumber;
-    for (BuiltMeadow& md : out.meadows) md.component = renumber.emplace(md.component, static_cast<int>(renumber.size())).first->second;
+    // Numbered in the order their first meadows come.
+    std::vector<int> number(out.meadows.size(), -1);
+    int count = 0;
+    for (BuiltMeadow& md : out.meadows) {
+      int& k = number[static_cast<size_t>(root(md.id))];
+      if (k < 0) k = count++;
+      md.component = k;
+    }
+    out.stats.components = count;
   }
   out.stats.ms_total = msSince(t_start);
   return out;
