@@ -51,6 +51,14 @@ double pseudoAngle(double x, double y) {
   return a > 2 ? a - 4 : a;
 }
 
+// A ring as geom::strictlyInside hands it to Boost (counter-clockwise, open, as it stands):
+// converted once for the many points tested against one ring.
+BPolygon plainBoost(const Polygon& p) {
+  BPolygon out;
+  for (const Vec2& v : geom::counterClockwise(p)) out.outer().emplace_back(v.x(), v.y());
+  return out;
+}
+
 Polygon ringOf(const std::vector<BPoint>& r) {
   Polygon out;
   for (const BPoint& q : r) out.emplace_back(q.x(), q.y());
@@ -122,13 +130,15 @@ struct Grower {
 
   // The chain of C-space vertices that replaces a corner around which free space wraps:
   // from V + d n1 to V + d n2 (n1, n2 unit normals into free space of the two edges).
-  std::vector<Vec2> corner(const Vec2& V, const Vec2& n1, const Vec2& n2, int orig) const {
-    std::vector<Vec2> out;
+  // (Into *chain, which it clears first: one buffer serves every corner of a build.)
+  void corner(const Vec2& V, const Vec2& n1, const Vec2& n2, int orig, std::vector<Vec2>* chain) const {
+    std::vector<Vec2>& out = *chain;
+    out.clear();
     const double delta = std::atan2(cross(n1, n2), n1.dot(n2));  // signed turn from n1 to n2
     const double turn = std::fabs(delta);
     out.push_back(V + d * n1);
     if (turn < 1e-9) {
-      return out;  // collinear edges: one point
+      return;  // collinear edges: one point
     }
     const Vec2 b = (n1 + n2).normalized();
     const double alpha = kPi - turn;  // obstacle-side interior angle
@@ -157,8 +167,8 @@ struct Grower {
     }
     out.push_back(V + d * n2);
     for (const Vec2& q : out) origins->add(q, orig);
-    return out;
   }
+  mutable std::vector<Vec2> chain_;
 
   // The pieces whose union is an obstacle grown by d (ids: original vertex per vertex): for a
   // convex obstacle one convex ring; otherwise the polygon, a strip along every edge and a
@@ -185,7 +195,8 @@ struct Grower {
       // neighbouring chains: collinear vertices that would only lengthen every ring scan.
       Polygon ring;
       for (size_t i = 0; i < n; ++i) {
-        auto chain = corner(poly[i], normal((i + n - 1) % n), normal(i), ids[i]);
+        std::vector<Vec2>& chain = chain_;
+        corner(poly[i], normal((i + n - 1) % n), normal(i), ids[i], &chain);
         if (chain.size() > 2) ring.insert(ring.end(), chain.begin() + 1, chain.end() - 1);
         else ring.insert(ring.end(), chain.begin(), chain.end());
       }
@@ -200,7 +211,8 @@ struct Grower {
       const Vec2 t = (b - a).normalized() * overlap;
       pieces->push_back({a - t - d * nn, b + t - d * nn, b + t + d * nn, a - t + d * nn});
       if (orient(poly[(i + n - 1) % n], a, b) > 1e-12) {
-        auto chain = corner(a, normal((i + n - 1) % n), nn, ids[i]);
+        std::vector<Vec2> chain;
+        corner(a, normal((i + n - 1) % n), nn, ids[i], &chain);
         chain.insert(chain.begin(), a);
         pieces->push_back(chain);
       }
@@ -220,7 +232,8 @@ struct Grower {
       const Vec2 t = (b - a).normalized() * overlap;
       pieces->push_back({a - t - d * nn, b + t - d * nn, b + t + d * nn, a - t + d * nn});
       if (orient(ring[(i + n - 1) % n], a, b) < -1e-12) {  // reflex: juts into free space
-        auto chain = corner(a, inward((i + n - 1) % n), nn, ids[i]);
+        std::vector<Vec2> chain;
+        corner(a, inward((i + n - 1) % n), nn, ids[i], &chain);
         chain.insert(chain.begin(), a);
         pieces->push_back(chain);
       }
@@ -283,14 +296,25 @@ struct GridFrame {
 class EdgeIndex {
  public:
   EdgeIndex(double eps, const Vec2& lo, const Vec2& hi, size_t expected_edges)
-      : eps_(eps), g_(lo, hi, expected_edges, eps), cells_(g_.cells()) {}
+      : eps_(eps), g_(lo, hi, expected_edges, eps), head_(g_.cells(), -1), tail_(g_.cells(), -1) {
+    segs_.reserve(2 * expected_edges);
+    mark_.reserve(2 * expected_edges);
+  }
   const GridFrame& frame() const { return g_; }
+  // The edges laid before the first query are filed in one block per cell (counted, then
+  // placed); later ones are chained to their cells. Either way a cell lists its edges in the
+  // order they were laid.
   void add(const Vec2& a, const Vec2& b) {
     const int id = static_cast<int>(segs_.size());
     segs_.push_back({a, b, (b - a).norm(), a.cwiseMin(b), a.cwiseMax(b)});
     mark_.push_back(0);
+    if (!frozen_) return;
     forCells(a, b, [&](size_t c) {
-      cells_[c].push_back(id);
+      const int e = static_cast<int>(chain_.size());
+      chain_.push_back({id, -1});
+      if (tail_[c] < 0) head_[c] = e;
+      else chain_[static_cast<size_t>(tail_[c])].next = e;
+      tail_[c] = e;
       return true;
     });
   }
@@ -299,25 +323,26 @@ class EdgeIndex {
     const Vec2 d = b - a;
     const double len = d.norm();
     if (len < eps_) return false;
+    freeze();
     nextStamp();
     // An edge blocks only if it comes within eps of the segment: one whose box is farther
     // from the segment's box cannot.
     const Vec2 lo = a.cwiseMin(b) - Vec2(2 * eps_, 2 * eps_), hi = a.cwiseMax(b) + Vec2(2 * eps_, 2 * eps_);
     return forCells(a, b, [&](size_t c) {
-      for (int id : cells_[c]) {
+      return eachIn(c, [&](int id) {
         unsigned& m = mark_[static_cast<size_t>(id)];
-        if (m == stamp_) continue;
+        if (m == stamp_) return true;
         m = stamp_;
         const Seg& s = segs_[static_cast<size_t>(id)];
-        if (s.hi.x() < lo.x() || s.lo.x() > hi.x() || s.hi.y() < lo.y() || s.lo.y() > hi.y()) continue;
-        if (blocks(a, b, d, len, s)) return false;
-      }
-      return true;
+        if (s.hi.x() < lo.x() || s.lo.x() > hi.x() || s.hi.y() < lo.y() || s.lo.y() > hi.y()) return true;
+        return !blocks(a, b, d, len, s);
+      });
     });
   }
   // An edge the ray o + t dir meets at the least t > t_min (its end points in *p, *q), walking
   // the cells along the ray until the nearest meeting is behind it. False if there is none.
   bool firstHit(const Vec2& o, const Vec2& dir, double t_min, Vec2* p, Vec2* q) {
+    freeze();
     nextStamp();
     long cx = g_.col(o.x()), cy = g_.row(o.y());
     const long sx = dir.x() > 0 ? 1 : -1, sy = dir.y() > 0 ? 1 : -1;
@@ -335,20 +360,21 @@ class EdgeIndex {
     double best = inf;
     int hit = -1;
     for (;;) {
-      for (int id : cells_[static_cast<size_t>(cy * g_.nx + cx)]) {
+      eachIn(static_cast<size_t>(cy * g_.nx + cx), [&](int id) {
         unsigned& m = mark_[static_cast<size_t>(id)];
-        if (m == stamp_) continue;
+        if (m == stamp_) return true;
         m = stamp_;
         const Seg& s = segs_[static_cast<size_t>(id)];
         const Vec2 e = s.q - s.p, w = s.p - o;
         const double den = cross(dir, e);
-        if (den == 0) continue;
+        if (den == 0) return true;
         const double t = cross(w, e) / den, f = cross(w, dir) / den;
         if (f >= 0 && f <= 1 && t > t_min && t < best) {
           best = t;
           hit = id;
         }
-      }
+        return true;
+      });
       if (best <= std::min(tx, ty)) break;
       if (tx < ty) {
         cx += sx;
@@ -367,6 +393,34 @@ class EdgeIndex {
   }
 
  private:
+  // Files the edges laid so far, block by block, once.
+  void freeze() {
+    if (frozen_) return;
+    frozen_ = true;
+    start_.assign(g_.cells() + 1, 0);
+    for (const Seg& s : segs_)
+      forCells(s.p, s.q, [&](size_t c) {
+        ++start_[c + 1];
+        return true;
+      });
+    for (size_t c = 0; c < g_.cells(); ++c) start_[c + 1] += start_[c];
+    block_.resize(static_cast<size_t>(start_.back()));
+    std::vector<int> fill(start_.begin(), start_.end() - 1);
+    for (size_t id = 0; id < segs_.size(); ++id)
+      forCells(segs_[id].p, segs_[id].q, [&](size_t c) {
+        block_[static_cast<size_t>(fill[c]++)] = static_cast<int>(id);
+        return true;
+      });
+  }
+  // Calls f(id) for cell c's edges in the order they were laid, until f says stop.
+  template <class F>
+  bool eachIn(size_t c, F&& f) const {
+    for (int i = start_[c], e = start_[c + 1]; i < e; ++i)
+      if (!f(block_[static_cast<size_t>(i)])) return false;
+    for (int e = head_[c]; e >= 0; e = chain_[static_cast<size_t>(e)].next)
+      if (!f(chain_[static_cast<size_t>(e)].id)) return false;
+    return true;
+  }
   void nextStamp() {
     if (++stamp_ == 0) {
       std::fill(mark_.begin(), mark_.end(), 0u);
@@ -432,7 +486,13 @@ class EdgeIndex {
 
   double eps_;
   GridFrame g_;
-  std::vector<std::vector<int>> cells_;
+  bool frozen_ = false;
+  std::vector<int> start_, block_;  // cell c's block: block_[start_[c], start_[c + 1])
+  struct Link {
+    int id, next;
+  };
+  std::vector<int> head_, tail_;  // cell c's chain of later edges
+  std::vector<Link> chain_;
   std::vector<Seg> segs_;
   std::vector<unsigned> mark_;
   unsigned stamp_ = 0;
@@ -736,6 +796,8 @@ struct Decomposer {
   Region flatten(int r) const {
     const int start = regions[static_cast<size_t>(r)].start;
     Region reg;
+    reg.v.reserve(static_cast<size_t>(regions[static_cast<size_t>(r)].size));
+    reg.e.reserve(static_cast<size_t>(regions[static_cast<size_t>(r)].size));
     int o = start;
     do {
       const Occ& x = occ[static_cast<size_t>(o)];
@@ -1156,21 +1218,29 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
           const double dx = r.x() - q.x(), dy = r.y() - q.y();
           by_dist.push_back({dx * dx + dy * dy, static_cast<unsigned>(vi)});
         }
-        std::sort(by_dist.begin(), by_dist.end());
+        // Sorted lazily, by selection: a query seldom looks past its first few vertices. Each
+        // position visited is checked against the next (a tie: the R-tree decides).
         const Link best_before = best;
         const int blocked_before = blocked;
         Step step = Step::kNext;
-        size_t last = 0;  // the farthest position visited
-        for (size_t want = std::min<size_t>(16, total);; want = std::min(total, want * 8)) {
+        size_t sorted = 0;
+        bool tie = false;
+        for (size_t want = std::min<size_t>(16, total); !tie; want = std::min(total, want * 8)) {
           for (size_t i = 0; i < want; ++i) {
-            last = std::max(last, i);
+            if (i == sorted) {
+              size_t m = i;
+              for (size_t j = i + 1; j < total; ++j)
+                if (by_dist[j].first < by_dist[m].first) m = j;
+              std::swap(by_dist[i], by_dist[m]);
+              for (size_t j = i + 1; j < total && !tie; ++j) tie = by_dist[j].first == by_dist[i].first;
+              if (tie) break;
+              ++sorted;
+            }
             step = visit(ring[g]->v[by_dist[i].second].p, by_dist[i].second);
             if (step != Step::kNext) break;
           }
-          if (step != Step::kNext || want == total) break;
+          if (tie || step != Step::kNext || want == total) break;
         }
-        bool tie = false;
-        for (size_t i = 0; i + 1 < total && i <= last && !tie; ++i) tie = by_dist[i].first == by_dist[i + 1].first;
         if (!tie) {
           if (step == Step::kGiveUp) return best;
           continue;
@@ -1341,6 +1411,8 @@ bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Regio
   Region u;
   u.component = a.component;
   u.terrain = a.terrain;
+  u.v.reserve(n);
+  u.e.reserve(n);
   // a from q = a[ia+1] round to p = a[ia], then b after p: b[ib+2] ... b[ib-1], back to q.
   for (size_t j = 0; j < na; ++j) {
     const size_t i = (ia + 1 + j) % na;
@@ -1425,6 +1497,12 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
 
   // Original vertices: border, obstacles, terrain regions.
   std::vector<int> border_ids, obstacle_base, region_base;
+  {
+    size_t n = map.border.size();
+    for (const Obstacle& o : map.obstacles) n += o.polygon.size();
+    for (const TerrainRegion& t : map.regions) n += t.polygon.size();
+    out.originals.reserve(n);
+  }
   for (const Vec2& v : map.border) {
     border_ids.push_back(static_cast<int>(out.originals.size()));
     out.originals.push_back({v, "border"});
@@ -1438,10 +1516,20 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     for (const Vec2& v : t.polygon) out.originals.push_back({v, "region:" + t.name});
   }
   out.stats.originals = static_cast<int>(out.originals.size());
-  std::vector<PointValue> original_values;
-  for (size_t i = 0; i < out.originals.size(); ++i)
-    original_values.push_back({BPoint(out.originals[i].position.x(), out.originals[i].position.y()), static_cast<int>(i)});
-  const bgi::rtree<PointValue, bgi::quadratic<16>> original_points(original_values.begin(), original_values.end());  // packed
+  // The original vertex nearest a point, from an R-tree built on first need.
+  std::optional<bgi::rtree<PointValue, bgi::quadratic<16>>> original_points;
+  auto nearestOriginal = [&](const Vec2& v) -> int {
+    if (!original_points) {
+      std::vector<PointValue> values;
+      values.reserve(out.originals.size());
+      for (size_t i = 0; i < out.originals.size(); ++i)
+        values.push_back({BPoint(out.originals[i].position.x(), out.originals[i].position.y()), static_cast<int>(i)});
+      original_points.emplace(values.begin(), values.end());  // packed
+    }
+    std::vector<PointValue> nn;
+    original_points->query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
+    return nn.empty() ? -1 : nn.front().second;
+  };
 
   // Scale-relative tolerance for predicates.
   const geom::Box bb = geom::boundingBox(map.border);
@@ -1453,18 +1541,13 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   const double guard = 5e-7 * scale;
   const double sliver = 1e-8 * scale * scale;  // m^2: holes and pieces below this are rounding debris
   OriginLookup origins;
-  Grower grower{d + guard, params, params.chop_distance + guard, chop_max, &origins, 1e-7 * scale};
+  Grower grower{d + guard, params, params.chop_distance + guard, chop_max, &origins, 1e-7 * scale, {}};
 
   // --- Configuration space --------------------------------------------------------------
   // Pieces are built in floating point (with their back-pointers); the one Boolean operation,
   // domain minus the union of every piece, is Clipper's (integer coordinates at 0.1 um, exact
   // predicates): robust where abutting or nearly coincident pieces meet.
   auto t0 = Clock::now();
-  auto nearestOriginal = [&](const Vec2& v) {
-    std::vector<PointValue> nn;
-    original_points.query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
-    return nn.empty() ? -1 : nn.front().second;
-  };
   std::vector<std::vector<Polygon>> grown(map.obstacles.size());
   std::vector<geom::Box> grown_box(map.obstacles.size());
   for (size_t i = 0; i < map.obstacles.size(); ++i) {
@@ -1589,10 +1672,15 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
         zone_boxes.push_back(geom::boundingBox(pc));
       }
     }
+    std::optional<BPolygon> domain_bp;  // the part's one ring, for strictlyInside
+    auto insideDomain = [&](const Vec2& q) {
+      if (!domain_bp) domain_bp = plainBoost(part.domain.front().front());
+      return bg::within(BPoint(q.x(), q.y()), *domain_bp);
+    };
     for (size_t i = 0; i < grown.size(); ++i) {
       if (!grown_box[i].overlaps(part_box)) continue;
       bool alone = isolated[i] && part.domain.size() == 1 && part.domain.front().size() == 1 &&
-                   geom::strictlyInside(grown[i].front().front(), part.domain.front().front());
+                   insideDomain(grown[i].front().front());
       for (size_t z = 0; alone && z < zone_boxes.size(); ++z)
         if (zone_boxes[z].overlaps(ring_box[i], 2 * eps)) alone = false;
       if (alone) {
@@ -1638,11 +1726,13 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       clip_holes[c] = comps[c].clip_holes = comps[c].holes.size();
       for (const Polygon& h : comps[c].holes) clip_hole_boxes[c].push_back(geom::boundingBox(h));
     }
+    std::vector<std::optional<BPolygon>> outer_bp(comps.size());  // comps' outer rings, for strictlyInside
     for (size_t i : direct) {
       const Vec2& probe = grown[i].front().front();
       Component* home = nullptr;
       for (size_t c = first_comp; c < comps.size() && !home; ++c) {
-        if (!geom::strictlyInside(probe, comps[c].outer)) continue;
+        if (!outer_bp[c]) outer_bp[c] = plainBoost(comps[c].outer);
+        if (!bg::within(BPoint(probe.x(), probe.y()), *outer_bp[c])) continue;
         bool in_hole = false;
         for (size_t h = 0; h < clip_holes[c] && !in_hole; ++h) {
           const geom::Box& hb = clip_hole_boxes[c][h];
@@ -1692,9 +1782,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   auto lookupOrig = [&](const Vec2& v) {
     int id = origins.find(v);
     if (id >= 0) return id;
-    std::vector<PointValue> nn;
-    original_points.query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
-    return nn.empty() ? -1 : nn.front().second;
+    return nearestOriginal(v);
   };
   // Rings as the Boolean operations left them, cleaned of their rounding debris: vertices
   // closer than `dup` merged, needle spikes (the ring doubling back on itself) removed.
@@ -1705,6 +1793,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     while (changed && q.size() >= 3) {
       changed = false;
       std::vector<Vec2> next;
+      next.reserve(q.size());
       for (const Vec2& v : q)
         if (next.empty() || (next.back() - v).norm() >= dup) next.push_back(v);
       while (next.size() > 1 && (next.back() - next.front()).norm() < dup) next.pop_back();
@@ -1724,6 +1813,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       }
     }
     Ring ring;
+    ring.v.reserve(q.size());
     for (const Vec2& v : q) ring.v.push_back({v, lookupOrig(v), 0});
     ring.e.assign(ring.v.size(), REdge{kind, -1});
     return ring;
@@ -1832,6 +1922,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
 
   // --- Meadows with their attributes (§1.2) ----------------------------------------------------
   std::vector<int> meadow_of(pieces.size(), -1);
+  out.meadows.reserve(static_cast<size_t>(std::count(alive.begin(), alive.end(), true)));
   for (size_t pi = 0; pi < pieces.size(); ++pi) {
     if (!alive[pi]) continue;
     meadow_of[pi] = static_cast<int>(out.meadows.size());
@@ -1839,6 +1930,9 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     md.id = meadow_of[pi];
     md.component = pieces[pi].component;
     md.terrain = pieces[pi].terrain;
+    md.polygon.reserve(pieces[pi].v.size());
+    md.original_vertex.reserve(pieces[pi].v.size());
+    md.edges.reserve(pieces[pi].v.size());
     for (const RVertex& v : pieces[pi].v) {
       md.polygon.push_back(v.p);
       md.original_vertex.push_back(v.orig);
