@@ -557,39 +557,74 @@ class PointGrid {
 class NearTies {
  public:
   void add(double v) {
-    auto& b = buckets_[key(v)];
-    for (auto& [w, n] : b)
-      if (w == v) {
-        ++n;
+    if (2 * (used_ + 1) > slots_.size()) grow();
+    const long long k = key(v);
+    for (size_t i = home(k);; i = (i + 1) & (slots_.size() - 1)) {
+      Slot& s = slots_[i];
+      if (!s.used) {
+        s = {v, k, 1, true};
+        ++used_;
         return;
       }
-    b.push_back({v, 1});
+      if (s.k == k && s.w == v) {
+        ++s.n;
+        return;
+      }
+    }
   }
   void remove(double v) {
-    auto& b = buckets_[key(v)];
-    for (size_t i = 0; i < b.size(); ++i)
-      if (b[i].first == v) {
-        if (--b[i].second == 0) {
-          b[i] = b.back();
-          b.pop_back();
-        }
+    if (slots_.empty()) return;
+    const long long k = key(v);
+    for (size_t i = home(k);; i = (i + 1) & (slots_.size() - 1)) {
+      Slot& s = slots_[i];
+      if (!s.used) return;
+      if (s.k == k && s.w == v) {
+        if (s.n > 0) --s.n;  // at 0 the slot stays, counted as no angle
         return;
       }
+    }
   }
   // An angle other than v in [lo, hi] (an interval under 2^-38 wide).
   bool other(double v, double lo, double hi) const {
-    for (long long k = key(lo); k <= key(hi); ++k) {
-      auto it = buckets_.find(k);
-      if (it == buckets_.end()) continue;
-      for (const auto& [w, n] : it->second)
-        if (w != v && w >= lo && w <= hi) return true;
-    }
+    if (slots_.empty()) return false;
+    for (long long k = key(lo); k <= key(hi); ++k)
+      for (size_t i = home(k);; i = (i + 1) & (slots_.size() - 1)) {
+        const Slot& s = slots_[i];
+        if (!s.used) break;
+        if (s.k == k && s.n > 0 && s.w != v && s.w >= lo && s.w <= hi) return true;
+      }
     return false;
   }
 
  private:
+  // (One open-addressing table of (angle, count) slots, probed from the angle's bucket.)
+  struct Slot {
+    double w = 0.0;
+    long long k = 0;
+    int n = 0;
+    bool used = false;
+  };
   static long long key(double v) { return static_cast<long long>(std::floor(v * 0x1p38)); }
-  std::unordered_map<long long, std::vector<std::pair<double, int>>> buckets_;
+  size_t home(long long k) const {
+    uint64_t h = static_cast<uint64_t>(k) * 0x9E3779B97F4A7C15ULL;
+    h ^= h >> 31;
+    return static_cast<size_t>(h) & (slots_.size() - 1);
+  }
+  void grow() {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    slots_.assign(std::max<size_t>(256, 2 * old.size()), Slot());
+    used_ = 0;
+    for (const Slot& s : old)
+      if (s.used && s.n > 0) {
+        size_t i = home(s.k);
+        while (slots_[i].used) i = (i + 1) & (slots_.size() - 1);
+        slots_[i] = s;
+        ++used_;
+      }
+  }
+  std::vector<Slot> slots_;
+  size_t used_ = 0;
 };
 
 // Direction dir leaves vertex cur (ring neighbours prev, next; free space on the left) into the
@@ -1389,6 +1424,43 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   return region;
 }
 
+// The (piece, edge) copies of one passable link, in the order they were listed: two, nearly
+// always, held in place (a vector only for any beyond).
+class LinkOwners {
+ public:
+  using Entry = std::pair<size_t, size_t>;
+  size_t size() const { return n_ + more_.size(); }
+  const Entry& operator[](size_t i) const { return i < 2 ? in_[i] : more_[i - 2]; }
+  void push_back(const Entry& x) {
+    if (n_ < 2) in_[n_++] = x;
+    else more_.push_back(x);
+  }
+  void clear() {
+    n_ = 0;
+    more_.clear();
+  }
+  // Drops the copies in piece pi, keeping the others' order.
+  void dropPiece(size_t pi) {
+    if (more_.empty()) {
+      size_t w = 0;
+      for (size_t i = 0; i < n_; ++i)
+        if (in_[i].first != pi) in_[w++] = in_[i];
+      n_ = w;
+      return;
+    }
+    std::vector<Entry> keep;
+    for (size_t i = 0; i < size(); ++i)
+      if ((*this)[i].first != pi) keep.push_back((*this)[i]);
+    clear();
+    for (const Entry& x : keep) push_back(x);
+  }
+
+ private:
+  Entry in_[2];
+  size_t n_ = 0;
+  std::vector<Entry> more_;
+};
+
 // Union of two meadows across shared link edge ia (in a) / ib (in b), if it is convex.
 bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Region* out, double eps) {
   const size_t na = a.v.size(), nb = b.v.size();
@@ -1884,7 +1956,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   t0 = Clock::now();
   std::vector<bool> alive(pieces.size(), true);
   // link -> (piece, edge) for both copies
-  std::vector<std::vector<std::pair<size_t, size_t>>> link_owner(static_cast<size_t>(next_link));
+  std::vector<LinkOwners> link_owner(static_cast<size_t>(next_link));
   auto index_piece = [&](size_t pi) {
     for (size_t k = 0; k < pieces[pi].e.size(); ++k)
       if (pieces[pi].e[k].link >= 0) link_owner[static_cast<size_t>(pieces[pi].e[k].link)].push_back({pi, k});
@@ -1905,8 +1977,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
         for (size_t k = 0; k < pieces[pi].e.size(); ++k) {
           const int l = pieces[pi].e[k].link;
           if (l < 0) continue;
-          auto& owners = link_owner[static_cast<size_t>(l)];
-          owners.erase(std::remove_if(owners.begin(), owners.end(), [&](const auto& o) { return o.first == pi; }), owners.end());
+          link_owner[static_cast<size_t>(l)].dropPiece(pi);
         }
       link_owner[link].clear();
       alive[pa] = alive[pb] = false;
@@ -1923,10 +1994,14 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   // --- Meadows with their attributes (§1.2) ----------------------------------------------------
   std::vector<int> meadow_of(pieces.size(), -1);
   out.meadows.reserve(static_cast<size_t>(std::count(alive.begin(), alive.end(), true)));
+  // A terrain's traversability and statistics, looked up when the terrain changes.
+  const std::string* looked_up = nullptr;
+  double traversability = 1.0;
+  std::optional<TerrainErrorStats> terrain_stats;
   for (size_t pi = 0; pi < pieces.size(); ++pi) {
     if (!alive[pi]) continue;
     meadow_of[pi] = static_cast<int>(out.meadows.size());
-    BuiltMeadow md;
+    BuiltMeadow& md = out.meadows.emplace_back();
     md.id = meadow_of[pi];
     md.component = pieces[pi].component;
     md.terrain = pieces[pi].terrain;
@@ -1937,10 +2012,14 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       md.polygon.push_back(v.p);
       md.original_vertex.push_back(v.orig);
     }
-    auto tit = map.traversability.find(md.terrain);
-    md.traversability = tit != map.traversability.end() ? tit->second : 1.0;
-    md.stats = table3Stats(md.terrain);
-    out.meadows.push_back(std::move(md));
+    if (!looked_up || *looked_up != md.terrain) {
+      looked_up = &pieces[pi].terrain;
+      auto tit = map.traversability.find(md.terrain);
+      traversability = tit != map.traversability.end() ? tit->second : 1.0;
+      terrain_stats = table3Stats(md.terrain);
+    }
+    md.traversability = traversability;
+    md.stats = terrain_stats;
   }
   for (size_t pi = 0; pi < pieces.size(); ++pi) {
     if (!alive[pi]) continue;
@@ -1952,8 +2031,9 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       be.link_id = e.link;
       be.passable = e.link >= 0;
       if (e.link >= 0) {
-        for (const auto& [oq, ok] : link_owner[static_cast<size_t>(e.link)])
-          if (oq != pi && alive[oq]) be.neighbor = meadow_of[oq];
+        const LinkOwners& owners = link_owner[static_cast<size_t>(e.link)];
+        for (size_t j = 0; j < owners.size(); ++j)
+          if (owners[j].first != pi && alive[owners[j].first]) be.neighbor = meadow_of[owners[j].first];
         if (be.neighbor < 0) throw fail("internal: a passable link lost its twin");
       }
       md.edges.push_back(be);
