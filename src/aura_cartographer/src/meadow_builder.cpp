@@ -1467,8 +1467,9 @@ bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Regio
   // The union's ring, as built below, judged before it is built (most unions are refused).
   const size_t n = na + nb - 2;
   auto at = [&](size_t j) -> const Vec2& { return j < na ? a.v[(ia + 1 + j) % na].p : b.v[(ib + 2 + j - na) % nb].p; };
-  double turning = 0.0;
-  for (size_t i = 0; i < n; ++i) {
+  // Every turn a left turn: the two seam vertices (q at 0, p at na - 1), where a refusal
+  // nearly always shows, first; the turning sum only for a union that passes.
+  auto turnsLeft = [&](size_t i) {
     const Vec2 &x = at((i + n - 1) % n), &y = at(i), &z = at((i + 1) % n);
     // The turn's sine: a scale-free measure, as strict as the decomposition's reflex test.
     const double o = orient(x, y, z);
@@ -1476,7 +1477,17 @@ bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Regio
     if (o < -eps * lens) return false;
     // A collinear u-turn (the two meadows also share another link) is no convex region.
     if (std::fabs(o) <= eps * lens && (y - x).dot(z - y) <= 0) return false;
-    turning += std::atan2(o, (y - x).dot(z - y));
+    return true;
+  };
+  if (!turnsLeft(0) || !turnsLeft(na - 1)) return false;
+  for (size_t i = 1; i + 1 < na; ++i)
+    if (!turnsLeft(i)) return false;
+  for (size_t i = na; i < n; ++i)
+    if (!turnsLeft(i)) return false;
+  double turning = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 &x = at((i + n - 1) % n), &y = at(i), &z = at((i + 1) % n);
+    turning += std::atan2(orient(x, y, z), (y - x).dot(z - y));
   }
   // Convex and simple: the exterior angles add up to one full turn.
   if (std::fabs(turning - 2 * kPi) > 1e-6) return false;
