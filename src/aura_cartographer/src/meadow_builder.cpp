@@ -502,13 +502,27 @@ class EdgeIndex {
 // vertices lie near this triangle" without a scan of the region.
 class PointGrid {
  public:
-  explicit PointGrid(const GridFrame& g) : g_(g), cells_(g.cells()) {}
-  void add(const Vec2& p, int id) { cells_[static_cast<size_t>(g_.row(p.y()) * g_.nx + g_.col(p.x()))].push_back({p, id}); }
+  explicit PointGrid(const GridFrame& g) : g_(g), head_(g.cells(), -1), tail_(g.cells(), -1) {}
+  // As in EdgeIndex: the points added before the first query are filed in one block per cell,
+  // later ones chained to their cells; a cell lists its points in the order they came.
+  void add(const Vec2& p, int id) {
+    const size_t c = cellOf(p);
+    if (!frozen_) {
+      pending_.push_back({p, id});
+      return;
+    }
+    const int e = static_cast<int>(chain_.size());
+    chain_.push_back({{p, id}, -1});
+    if (tail_[c] < 0) head_[c] = e;
+    else chain_[static_cast<size_t>(tail_[c])].next = e;
+    tail_[c] = e;
+  }
   // Calls f(id) for every point within m of each side line of the triangle x, y, z (a
   // superset of the points within m of the triangle), visiting the cells of the triangle's
   // x-extent within each row's band.
   template <class F>
-  void nearTriangle(const Vec2& x, const Vec2& y, const Vec2& z, double m, F&& f) const {
+  void nearTriangle(const Vec2& x, const Vec2& y, const Vec2& z, double m, F&& f) {
+    freeze();
     const Vec2* corner[3] = {&x, &y, &z};
     if (orient(x, y, z) < 0) std::swap(corner[1], corner[2]);
     // Inward unit normals and offsets of the sides: n.q >= off - m holds near the triangle.
@@ -538,8 +552,9 @@ class PointGrid {
       if (!(x0 <= x1)) continue;
       const long c1 = g_.col(x1 + m);
       for (long c = g_.col(x0 - m); c <= c1; ++c)
-        for (const Item& it : cells_[static_cast<size_t>(r * g_.nx + c)])
+        eachIn(static_cast<size_t>(r * g_.nx + c), [&](const Item& it) {
           if (normal[0].dot(it.p) >= off[0] && normal[1].dot(it.p) >= off[1] && normal[2].dot(it.p) >= off[2]) f(it.id);
+        });
     }
   }
 
@@ -548,8 +563,33 @@ class PointGrid {
     Vec2 p;
     int id;
   };
+  size_t cellOf(const Vec2& p) const { return static_cast<size_t>(g_.row(p.y()) * g_.nx + g_.col(p.x())); }
+  void freeze() {
+    if (frozen_) return;
+    frozen_ = true;
+    start_.assign(g_.cells() + 1, 0);
+    for (const Item& it : pending_) ++start_[cellOf(it.p) + 1];
+    for (size_t c = 0; c < g_.cells(); ++c) start_[c + 1] += start_[c];
+    block_.resize(pending_.size());
+    std::vector<int> fill(start_.begin(), start_.end() - 1);
+    for (const Item& it : pending_) block_[static_cast<size_t>(fill[cellOf(it.p)]++)] = it;
+    std::vector<Item>().swap(pending_);
+  }
+  template <class F>
+  void eachIn(size_t c, F&& f) const {
+    for (int i = start_[c], e = start_[c + 1]; i < e; ++i) f(block_[static_cast<size_t>(i)]);
+    for (int e = head_[c]; e >= 0; e = chain_[static_cast<size_t>(e)].next) f(chain_[static_cast<size_t>(e)].item);
+  }
+  struct Link {
+    Item item;
+    int next;
+  };
   GridFrame g_;
-  std::vector<std::vector<Item>> cells_;
+  bool frozen_ = false;
+  std::vector<Item> pending_, block_;
+  std::vector<int> start_;
+  std::vector<int> head_, tail_;
+  std::vector<Link> chain_;
 };
 
 // The reflex angles (pseudo-angles) in the decomposition, with their counts, bucketed by
