@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 #include <unordered_map>
+#include <utility>
 
 namespace aura {
 namespace ltm {
@@ -50,6 +51,14 @@ double pseudoAngle(double x, double y) {
   return a > 2 ? a - 4 : a;
 }
 
+// A ring as geom::strictlyInside hands it to Boost (counter-clockwise, open, as it stands):
+// converted once for the many points tested against one ring.
+BPolygon plainBoost(const Polygon& p) {
+  BPolygon out;
+  for (const Vec2& v : geom::counterClockwise(p)) out.outer().emplace_back(v.x(), v.y());
+  return out;
+}
+
 Polygon ringOf(const std::vector<BPoint>& r) {
   Polygon out;
   for (const BPoint& q : r) out.emplace_back(q.x(), q.y());
@@ -59,29 +68,56 @@ Polygon ringOf(const std::vector<BPoint>& r) {
 // Quantized-coordinate lookup from generated C-space vertices to the original vertex they came
 // from; Boolean operations keep input vertices exactly, new intersection points are looked up
 // by nearest original.
+// (An open-addressing table: one slot array, no allocation per entry.)
 class OriginLookup {
  public:
-  void add(const Vec2& p, int orig) { map_[key(p)] = orig; }
+  void add(const Vec2& p, int orig) {
+    if (2 * (used_ + 1) > slots_.size()) grow();
+    const Key k = key(p);
+    Slot& s = slots_[probe(k)];
+    if (s.value < 0) ++used_;
+    s.k = k;
+    s.value = orig;  // a later vertex at the same key replaces the earlier
+  }
   int find(const Vec2& p) const {
-    const auto k = key(p);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy) {
-        auto it = map_.find({k.first + dx, k.second + dy});
-        if (it != map_.end()) return it->second;
+    if (used_ == 0) return -1;
+    const Key k = key(p);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const Slot& s = slots_[probe({k.x + dx, k.y + dy})];
+        if (s.value >= 0) return s.value;
       }
     return -1;
   }
 
  private:
-  struct Hash {
-    size_t operator()(const std::pair<long long, long long>& k) const {
-      return std::hash<long long>()(k.first * 1000003LL) ^ std::hash<long long>()(k.second);
-    }
+  struct Key {
+    long long x, y;
   };
-  static std::pair<long long, long long> key(const Vec2& p) {
-    return {std::llround(p.x() * 1e6), std::llround(p.y() * 1e6)};
+  struct Slot {
+    Key k{0, 0};
+    int value = -1;  // -1: empty
+  };
+  static Key key(const Vec2& p) { return {std::llround(p.x() * 1e6), std::llround(p.y() * 1e6)}; }
+  // The slot holding k, or the empty slot where it would go.
+  size_t probe(const Key& k) const {
+    uint64_t h = static_cast<uint64_t>(k.x) * 0x9E3779B97F4A7C15ULL ^ (static_cast<uint64_t>(k.y) + 0x632BE59BD9B4E019ULL) * 0xC2B2AE3D27D4EB4FULL;
+    h ^= h >> 29;
+    const size_t mask = slots_.size() - 1;
+    for (size_t i = static_cast<size_t>(h) & mask;; i = (i + 1) & mask) {
+      const Slot& s = slots_[i];
+      if (s.value < 0 || (s.k.x == k.x && s.k.y == k.y)) return i;
+    }
   }
-  std::unordered_map<std::pair<long long, long long>, int, Hash> map_;
+  void grow() {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    slots_.assign(std::max<size_t>(64, 2 * old.size()), Slot());
+    for (const Slot& s : old)
+      if (s.value >= 0) slots_[probe(s.k)] = s;
+  }
+  std::vector<Slot> slots_;
+  size_t used_ = 0;
 };
 
 struct Grower {
@@ -94,13 +130,15 @@ struct Grower {
 
   // The chain of C-space vertices that replaces a corner around which free space wraps:
   // from V + d n1 to V + d n2 (n1, n2 unit normals into free space of the two edges).
-  std::vector<Vec2> corner(const Vec2& V, const Vec2& n1, const Vec2& n2, int orig) const {
-    std::vector<Vec2> out;
+  // (Into *chain, which it clears first: one buffer serves every corner of a build.)
+  void corner(const Vec2& V, const Vec2& n1, const Vec2& n2, int orig, std::vector<Vec2>* chain) const {
+    std::vector<Vec2>& out = *chain;
+    out.clear();
     const double delta = std::atan2(cross(n1, n2), n1.dot(n2));  // signed turn from n1 to n2
     const double turn = std::fabs(delta);
     out.push_back(V + d * n1);
     if (turn < 1e-9) {
-      return out;  // collinear edges: one point
+      return;  // collinear edges: one point
     }
     const Vec2 b = (n1 + n2).normalized();
     const double alpha = kPi - turn;  // obstacle-side interior angle
@@ -129,8 +167,8 @@ struct Grower {
     }
     out.push_back(V + d * n2);
     for (const Vec2& q : out) origins->add(q, orig);
-    return out;
   }
+  mutable std::vector<Vec2> chain_;
 
   // The pieces whose union is an obstacle grown by d (ids: original vertex per vertex): for a
   // convex obstacle one convex ring; otherwise the polygon, a strip along every edge and a
@@ -157,7 +195,8 @@ struct Grower {
       // neighbouring chains: collinear vertices that would only lengthen every ring scan.
       Polygon ring;
       for (size_t i = 0; i < n; ++i) {
-        auto chain = corner(poly[i], normal((i + n - 1) % n), normal(i), ids[i]);
+        std::vector<Vec2>& chain = chain_;
+        corner(poly[i], normal((i + n - 1) % n), normal(i), ids[i], &chain);
         if (chain.size() > 2) ring.insert(ring.end(), chain.begin() + 1, chain.end() - 1);
         else ring.insert(ring.end(), chain.begin(), chain.end());
       }
@@ -172,7 +211,8 @@ struct Grower {
       const Vec2 t = (b - a).normalized() * overlap;
       pieces->push_back({a - t - d * nn, b + t - d * nn, b + t + d * nn, a - t + d * nn});
       if (orient(poly[(i + n - 1) % n], a, b) > 1e-12) {
-        auto chain = corner(a, normal((i + n - 1) % n), nn, ids[i]);
+        std::vector<Vec2> chain;
+        corner(a, normal((i + n - 1) % n), nn, ids[i], &chain);
         chain.insert(chain.begin(), a);
         pieces->push_back(chain);
       }
@@ -192,7 +232,8 @@ struct Grower {
       const Vec2 t = (b - a).normalized() * overlap;
       pieces->push_back({a - t - d * nn, b + t - d * nn, b + t + d * nn, a - t + d * nn});
       if (orient(ring[(i + n - 1) % n], a, b) < -1e-12) {  // reflex: juts into free space
-        auto chain = corner(a, inward((i + n - 1) % n), nn, ids[i]);
+        std::vector<Vec2> chain;
+        corner(a, inward((i + n - 1) % n), nn, ids[i], &chain);
         chain.insert(chain.begin(), a);
         pieces->push_back(chain);
       }
@@ -255,14 +296,25 @@ struct GridFrame {
 class EdgeIndex {
  public:
   EdgeIndex(double eps, const Vec2& lo, const Vec2& hi, size_t expected_edges)
-      : eps_(eps), g_(lo, hi, expected_edges, eps), cells_(g_.cells()) {}
+      : eps_(eps), g_(lo, hi, expected_edges, eps), head_(g_.cells(), -1), tail_(g_.cells(), -1) {
+    segs_.reserve(2 * expected_edges);
+    mark_.reserve(2 * expected_edges);
+  }
   const GridFrame& frame() const { return g_; }
+  // The edges laid before the first query are filed in one block per cell (counted, then
+  // placed); later ones are chained to their cells. Either way a cell lists its edges in the
+  // order they were laid.
   void add(const Vec2& a, const Vec2& b) {
     const int id = static_cast<int>(segs_.size());
     segs_.push_back({a, b, (b - a).norm(), a.cwiseMin(b), a.cwiseMax(b)});
     mark_.push_back(0);
+    if (!frozen_) return;
     forCells(a, b, [&](size_t c) {
-      cells_[c].push_back(id);
+      const int e = static_cast<int>(chain_.size());
+      chain_.push_back({id, -1});
+      if (tail_[c] < 0) head_[c] = e;
+      else chain_[static_cast<size_t>(tail_[c])].next = e;
+      tail_[c] = e;
       return true;
     });
   }
@@ -271,25 +323,26 @@ class EdgeIndex {
     const Vec2 d = b - a;
     const double len = d.norm();
     if (len < eps_) return false;
+    freeze();
     nextStamp();
     // An edge blocks only if it comes within eps of the segment: one whose box is farther
     // from the segment's box cannot.
     const Vec2 lo = a.cwiseMin(b) - Vec2(2 * eps_, 2 * eps_), hi = a.cwiseMax(b) + Vec2(2 * eps_, 2 * eps_);
     return forCells(a, b, [&](size_t c) {
-      for (int id : cells_[c]) {
+      return eachIn(c, [&](int id) {
         unsigned& m = mark_[static_cast<size_t>(id)];
-        if (m == stamp_) continue;
+        if (m == stamp_) return true;
         m = stamp_;
         const Seg& s = segs_[static_cast<size_t>(id)];
-        if (s.hi.x() < lo.x() || s.lo.x() > hi.x() || s.hi.y() < lo.y() || s.lo.y() > hi.y()) continue;
-        if (blocks(a, b, d, len, s)) return false;
-      }
-      return true;
+        if (s.hi.x() < lo.x() || s.lo.x() > hi.x() || s.hi.y() < lo.y() || s.lo.y() > hi.y()) return true;
+        return !blocks(a, b, d, len, s);
+      });
     });
   }
   // An edge the ray o + t dir meets at the least t > t_min (its end points in *p, *q), walking
   // the cells along the ray until the nearest meeting is behind it. False if there is none.
   bool firstHit(const Vec2& o, const Vec2& dir, double t_min, Vec2* p, Vec2* q) {
+    freeze();
     nextStamp();
     long cx = g_.col(o.x()), cy = g_.row(o.y());
     const long sx = dir.x() > 0 ? 1 : -1, sy = dir.y() > 0 ? 1 : -1;
@@ -307,20 +360,21 @@ class EdgeIndex {
     double best = inf;
     int hit = -1;
     for (;;) {
-      for (int id : cells_[static_cast<size_t>(cy * g_.nx + cx)]) {
+      eachIn(static_cast<size_t>(cy * g_.nx + cx), [&](int id) {
         unsigned& m = mark_[static_cast<size_t>(id)];
-        if (m == stamp_) continue;
+        if (m == stamp_) return true;
         m = stamp_;
         const Seg& s = segs_[static_cast<size_t>(id)];
         const Vec2 e = s.q - s.p, w = s.p - o;
         const double den = cross(dir, e);
-        if (den == 0) continue;
+        if (den == 0) return true;
         const double t = cross(w, e) / den, f = cross(w, dir) / den;
         if (f >= 0 && f <= 1 && t > t_min && t < best) {
           best = t;
           hit = id;
         }
-      }
+        return true;
+      });
       if (best <= std::min(tx, ty)) break;
       if (tx < ty) {
         cx += sx;
@@ -339,6 +393,34 @@ class EdgeIndex {
   }
 
  private:
+  // Files the edges laid so far, block by block, once.
+  void freeze() {
+    if (frozen_) return;
+    frozen_ = true;
+    start_.assign(g_.cells() + 1, 0);
+    for (const Seg& s : segs_)
+      forCells(s.p, s.q, [&](size_t c) {
+        ++start_[c + 1];
+        return true;
+      });
+    for (size_t c = 0; c < g_.cells(); ++c) start_[c + 1] += start_[c];
+    block_.resize(static_cast<size_t>(start_.back()));
+    std::vector<int> fill(start_.begin(), start_.end() - 1);
+    for (size_t id = 0; id < segs_.size(); ++id)
+      forCells(segs_[id].p, segs_[id].q, [&](size_t c) {
+        block_[static_cast<size_t>(fill[c]++)] = static_cast<int>(id);
+        return true;
+      });
+  }
+  // Calls f(id) for cell c's edges in the order they were laid, until f says stop.
+  template <class F>
+  bool eachIn(size_t c, F&& f) const {
+    for (int i = start_[c], e = start_[c + 1]; i < e; ++i)
+      if (!f(block_[static_cast<size_t>(i)])) return false;
+    for (int e = head_[c]; e >= 0; e = chain_[static_cast<size_t>(e)].next)
+      if (!f(chain_[static_cast<size_t>(e)].id)) return false;
+    return true;
+  }
   void nextStamp() {
     if (++stamp_ == 0) {
       std::fill(mark_.begin(), mark_.end(), 0u);
@@ -386,6 +468,10 @@ class EdgeIndex {
   };
   bool blocks(const Vec2& a, const Vec2& b, const Vec2& d, double len, const Seg& s) const {
     const Vec2 &p = s.p, &q = s.q;
+    // Both ends farther than eps from the line on the same side: neither lies on the segment
+    // (onOpen measures the same distances) and the two cannot cross.
+    const double e1 = cross(d, p - a) / len, e2 = cross(d, q - a) / len;
+    if ((e1 > eps_ && e2 > eps_) || (e1 < -eps_ && e2 < -eps_)) return false;
     if (!same(p, a) && !same(p, b) && onOpen(a, d, len, p)) return true;
     if (!same(q, a) && !same(q, b) && onOpen(a, d, len, q)) return true;
     const bool shares = same(p, a) || same(p, b) || same(q, a) || same(q, b);
@@ -400,7 +486,13 @@ class EdgeIndex {
 
   double eps_;
   GridFrame g_;
-  std::vector<std::vector<int>> cells_;
+  bool frozen_ = false;
+  std::vector<int> start_, block_;  // cell c's block: block_[start_[c], start_[c + 1])
+  struct Link {
+    int id, next;
+  };
+  std::vector<int> head_, tail_;  // cell c's chain of later edges
+  std::vector<Link> chain_;
   std::vector<Seg> segs_;
   std::vector<unsigned> mark_;
   unsigned stamp_ = 0;
@@ -410,13 +502,27 @@ class EdgeIndex {
 // vertices lie near this triangle" without a scan of the region.
 class PointGrid {
  public:
-  explicit PointGrid(const GridFrame& g) : g_(g), cells_(g.cells()) {}
-  void add(const Vec2& p, int id) { cells_[static_cast<size_t>(g_.row(p.y()) * g_.nx + g_.col(p.x()))].push_back({p, id}); }
+  explicit PointGrid(const GridFrame& g) : g_(g), head_(g.cells(), -1), tail_(g.cells(), -1) {}
+  // As in EdgeIndex: the points added before the first query are filed in one block per cell,
+  // later ones chained to their cells; a cell lists its points in the order they came.
+  void add(const Vec2& p, int id) {
+    const size_t c = cellOf(p);
+    if (!frozen_) {
+      pending_.push_back({p, id});
+      return;
+    }
+    const int e = static_cast<int>(chain_.size());
+    chain_.push_back({{p, id}, -1});
+    if (tail_[c] < 0) head_[c] = e;
+    else chain_[static_cast<size_t>(tail_[c])].next = e;
+    tail_[c] = e;
+  }
   // Calls f(id) for every point within m of each side line of the triangle x, y, z (a
   // superset of the points within m of the triangle), visiting the cells of the triangle's
   // x-extent within each row's band.
   template <class F>
-  void nearTriangle(const Vec2& x, const Vec2& y, const Vec2& z, double m, F&& f) const {
+  void nearTriangle(const Vec2& x, const Vec2& y, const Vec2& z, double m, F&& f) {
+    freeze();
     const Vec2* corner[3] = {&x, &y, &z};
     if (orient(x, y, z) < 0) std::swap(corner[1], corner[2]);
     // Inward unit normals and offsets of the sides: n.q >= off - m holds near the triangle.
@@ -446,8 +552,9 @@ class PointGrid {
       if (!(x0 <= x1)) continue;
       const long c1 = g_.col(x1 + m);
       for (long c = g_.col(x0 - m); c <= c1; ++c)
-        for (const Item& it : cells_[static_cast<size_t>(r * g_.nx + c)])
+        eachIn(static_cast<size_t>(r * g_.nx + c), [&](const Item& it) {
           if (normal[0].dot(it.p) >= off[0] && normal[1].dot(it.p) >= off[1] && normal[2].dot(it.p) >= off[2]) f(it.id);
+        });
     }
   }
 
@@ -456,8 +563,33 @@ class PointGrid {
     Vec2 p;
     int id;
   };
+  size_t cellOf(const Vec2& p) const { return static_cast<size_t>(g_.row(p.y()) * g_.nx + g_.col(p.x())); }
+  void freeze() {
+    if (frozen_) return;
+    frozen_ = true;
+    start_.assign(g_.cells() + 1, 0);
+    for (const Item& it : pending_) ++start_[cellOf(it.p) + 1];
+    for (size_t c = 0; c < g_.cells(); ++c) start_[c + 1] += start_[c];
+    block_.resize(pending_.size());
+    std::vector<int> fill(start_.begin(), start_.end() - 1);
+    for (const Item& it : pending_) block_[static_cast<size_t>(fill[cellOf(it.p)]++)] = it;
+    std::vector<Item>().swap(pending_);
+  }
+  template <class F>
+  void eachIn(size_t c, F&& f) const {
+    for (int i = start_[c], e = start_[c + 1]; i < e; ++i) f(block_[static_cast<size_t>(i)]);
+    for (int e = head_[c]; e >= 0; e = chain_[static_cast<size_t>(e)].next) f(chain_[static_cast<size_t>(e)].item);
+  }
+  struct Link {
+    Item item;
+    int next;
+  };
   GridFrame g_;
-  std::vector<std::vector<Item>> cells_;
+  bool frozen_ = false;
+  std::vector<Item> pending_, block_;
+  std::vector<int> start_;
+  std::vector<int> head_, tail_;
+  std::vector<Link> chain_;
 };
 
 // The reflex angles (pseudo-angles) in the decomposition, with their counts, bucketed by
@@ -465,39 +597,74 @@ class PointGrid {
 class NearTies {
  public:
   void add(double v) {
-    auto& b = buckets_[key(v)];
-    for (auto& [w, n] : b)
-      if (w == v) {
-        ++n;
+    if (2 * (used_ + 1) > slots_.size()) grow();
+    const long long k = key(v);
+    for (size_t i = home(k);; i = (i + 1) & (slots_.size() - 1)) {
+      Slot& s = slots_[i];
+      if (!s.used) {
+        s = {v, k, 1, true};
+        ++used_;
         return;
       }
-    b.push_back({v, 1});
+      if (s.k == k && s.w == v) {
+        ++s.n;
+        return;
+      }
+    }
   }
   void remove(double v) {
-    auto& b = buckets_[key(v)];
-    for (size_t i = 0; i < b.size(); ++i)
-      if (b[i].first == v) {
-        if (--b[i].second == 0) {
-          b[i] = b.back();
-          b.pop_back();
-        }
+    if (slots_.empty()) return;
+    const long long k = key(v);
+    for (size_t i = home(k);; i = (i + 1) & (slots_.size() - 1)) {
+      Slot& s = slots_[i];
+      if (!s.used) return;
+      if (s.k == k && s.w == v) {
+        if (s.n > 0) --s.n;  // at 0 the slot stays, counted as no angle
         return;
       }
+    }
   }
   // An angle other than v in [lo, hi] (an interval under 2^-38 wide).
   bool other(double v, double lo, double hi) const {
-    for (long long k = key(lo); k <= key(hi); ++k) {
-      auto it = buckets_.find(k);
-      if (it == buckets_.end()) continue;
-      for (const auto& [w, n] : it->second)
-        if (w != v && w >= lo && w <= hi) return true;
-    }
+    if (slots_.empty()) return false;
+    for (long long k = key(lo); k <= key(hi); ++k)
+      for (size_t i = home(k);; i = (i + 1) & (slots_.size() - 1)) {
+        const Slot& s = slots_[i];
+        if (!s.used) break;
+        if (s.k == k && s.n > 0 && s.w != v && s.w >= lo && s.w <= hi) return true;
+      }
     return false;
   }
 
  private:
+  // (One open-addressing table of (angle, count) slots, probed from the angle's bucket.)
+  struct Slot {
+    double w = 0.0;
+    long long k = 0;
+    int n = 0;
+    bool used = false;
+  };
   static long long key(double v) { return static_cast<long long>(std::floor(v * 0x1p38)); }
-  std::unordered_map<long long, std::vector<std::pair<double, int>>> buckets_;
+  size_t home(long long k) const {
+    uint64_t h = static_cast<uint64_t>(k) * 0x9E3779B97F4A7C15ULL;
+    h ^= h >> 31;
+    return static_cast<size_t>(h) & (slots_.size() - 1);
+  }
+  void grow() {
+    std::vector<Slot> old;
+    old.swap(slots_);
+    slots_.assign(std::max<size_t>(256, 2 * old.size()), Slot());
+    used_ = 0;
+    for (const Slot& s : old)
+      if (s.used && s.n > 0) {
+        size_t i = home(s.k);
+        while (slots_[i].used) i = (i + 1) & (slots_.size() - 1);
+        slots_[i] = s;
+        ++used_;
+      }
+  }
+  std::vector<Slot> slots_;
+  size_t used_ = 0;
 };
 
 // Direction dir leaves vertex cur (ring neighbours prev, next; free space on the left) into the
@@ -704,6 +871,8 @@ struct Decomposer {
   Region flatten(int r) const {
     const int start = regions[static_cast<size_t>(r)].start;
     Region reg;
+    reg.v.reserve(static_cast<size_t>(regions[static_cast<size_t>(r)].size));
+    reg.e.reserve(static_cast<size_t>(regions[static_cast<size_t>(r)].size));
     int o = start;
     do {
       const Occ& x = occ[static_cast<size_t>(o)];
@@ -992,17 +1161,31 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   std::vector<const Ring*> ring(H + 1);
   ring[0] = &outer;
   for (size_t h = 0; h < H; ++h) ring[h + 1] = &holes[h];
-  std::vector<bgi::rtree<PointValue, bgi::quadratic<16>>> vtree;
-  vtree.reserve(H + 1);
+  // A ring's vertices nearest a point, in order: a large ring's come from its R-tree; a small
+  // ring's from a sort of all its vertices by squared distance, the R-tree's own measure, which
+  // gives the R-tree's order wherever the distances differ. Where equal distances meet in the
+  // part of the order a query used, the query is made again on the R-tree (built only then),
+  // whose order among equals is the one the build has always followed.
+  using VertexTree = bgi::rtree<PointValue, bgi::quadratic<16>>;
+  std::vector<std::optional<VertexTree>> vtree(H + 1);
+  auto treeOf = [&](size_t g) -> const VertexTree& {
+    if (!vtree[g]) {
+      std::vector<PointValue> pts;
+      pts.reserve(ring[g]->v.size());
+      for (size_t k = 0; k < ring[g]->v.size(); ++k) pts.push_back({BPoint(ring[g]->v[k].p.x(), ring[g]->v[k].p.y()), static_cast<int>(k)});
+      vtree[g].emplace(pts.begin(), pts.end());  // packed
+    }
+    return *vtree[g];
+  };
+  constexpr size_t kScanRing = 64;  // rings up to this many vertices are sorted, not searched
   std::vector<BBox> rbox(H + 1);
   for (size_t g = 0; g <= H; ++g) {
-    std::vector<PointValue> pts;
-    pts.reserve(ring[g]->v.size());
-    for (size_t k = 0; k < ring[g]->v.size(); ++k) pts.push_back({BPoint(ring[g]->v[k].p.x(), ring[g]->v[k].p.y()), static_cast<int>(k)});
-    vtree.emplace_back(pts.begin(), pts.end());  // packed
-    const auto bb = vtree[g].bounds();
-    rbox[g] = BBox(BPoint(bg::get<bg::min_corner, 0>(bb), bg::get<bg::min_corner, 1>(bb)),
-                   BPoint(bg::get<bg::max_corner, 0>(bb), bg::get<bg::max_corner, 1>(bb)));
+    Vec2 lo = ring[g]->v.front().p, hi = lo;
+    for (const RVertex& x : ring[g]->v) {
+      lo = lo.cwiseMin(x.p);
+      hi = hi.cwiseMax(x.p);
+    }
+    rbox[g] = BBox(BPoint(lo.x(), lo.y()), BPoint(hi.x(), hi.y()));
   }
   std::vector<BoxValue> box_values;
   for (size_t h = 1; h <= H; ++h) box_values.push_back({rbox[h], static_cast<int>(h)});
@@ -1025,21 +1208,34 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   }
 
   // The region as a linked ring of occurrences (a link endpoint occurs twice): splicing a hole
-  // in costs its own length, not the region's. occ[g][k]: the occurrences of ring g's vertex k.
+  // in costs its own length, not the region's. The occurrences of ring g's vertex k, in the
+  // order they were made: from first_occ[base[g] + k] along next_occ.
+  std::vector<size_t> base(H + 2, 0);
+  for (size_t g = 0; g <= H; ++g) base[g + 1] = base[g] + ring[g]->v.size();
+  std::vector<int> first_occ(base[H + 1], -1), last_occ(base[H + 1], -1), next_occ;
   std::vector<RVertex> node_v(region.v);
   std::vector<REdge> node_e(region.e);
   std::vector<int> nxt(region.v.size()), prv(region.v.size());
+  node_v.reserve(base[H + 1] + 3 * H);
+  node_e.reserve(base[H + 1] + 3 * H);
+  nxt.reserve(base[H + 1] + 3 * H);
+  prv.reserve(base[H + 1] + 3 * H);
+  next_occ.reserve(base[H + 1] + 3 * H);
   for (size_t i = 0; i < region.v.size(); ++i) {
     nxt[i] = static_cast<int>((i + 1) % region.v.size());
     prv[i] = static_cast<int>((i + region.v.size() - 1) % region.v.size());
   }
-  std::vector<std::vector<std::vector<int>>> occ(H + 1);
-  occ[0].resize(outer.v.size());
   std::vector<std::pair<size_t, size_t>> owner;  // occurrence -> (ring, vertex)
-  for (size_t i = 0; i < region.v.size(); ++i) {
-    occ[0][i].push_back(static_cast<int>(i));
-    owner.push_back({0, i});
-  }
+  owner.reserve(base[H + 1] + 3 * H);
+  auto addOcc = [&](size_t g, size_t vi, int id) {
+    const size_t x = base[g] + vi;
+    next_occ.push_back(-1);
+    if (last_occ[x] < 0) first_occ[x] = id;
+    else next_occ[static_cast<size_t>(last_occ[x])] = id;
+    last_occ[x] = id;
+    owner.push_back({g, vi});
+  };
+  for (size_t i = 0; i < region.v.size(); ++i) addOcc(0, i, static_cast<int>(i));
   auto wedgeAt = [&](int o, const Vec2& dir) {
     const size_t u = static_cast<size_t>(o);
     return inWedgeAt(node_v[static_cast<size_t>(prv[u])].p, node_v[u].p, node_v[static_cast<size_t>(nxt[u])].p, dir, 1e-9);
@@ -1056,46 +1252,91 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   // nearest first; after `budget` blocked candidates the ring is taken to be hidden behind
   // others (no link to it), which keeps a ring screened by its neighbours from costing a
   // clear-segment test for every vertex pair. Only the last resort searches without limit.
+  std::vector<std::pair<double, size_t>> order;
+  std::vector<std::pair<double, unsigned>> by_dist;
   auto linkTo = [&](size_t h, size_t g, int budget = kBlockedBudget) {
     Link best;
     int blocked = 0;
     const Ring& hole = *ring[h];
     // Hole vertices nearest the target's box first, so that a short link found early prunes
     // the rest.
-    std::vector<std::pair<double, size_t>> order;
+    order.clear();
     for (size_t k = 0; k < hole.v.size(); ++k)
       order.push_back({bg::distance(BPoint(hole.v[k].p.x(), hole.v[k].p.y()), rbox[g]), k});
     std::sort(order.begin(), order.end());
+    enum class Step { kNext, kDone, kGiveUp };
     for (const auto& [box_dist, k] : order) {
       if (box_dist >= best.dist) break;
       const Vec2& q = hole.v[k].p;
-      const unsigned total = static_cast<unsigned>(vtree[g].size());
-      for (unsigned want = std::min(16u, total);; want = std::min(total, want * 8)) {
-        unsigned seen = 0;
-        bool done = false;
-        for (auto it = vtree[g].qbegin(bgi::nearest(BPoint(q.x(), q.y()), want)); it != vtree[g].qend(); ++it) {
-          ++seen;
-          const Vec2 r(bg::get<0>(it->first), bg::get<1>(it->first));
-          const double dist = (r - q).norm();
-          if (dist >= best.dist) {
-            done = true;
+      // Ring g's vertex vi (at r) as the far end of the link from q.
+      auto visit = [&, k = k](const Vec2& r, size_t vi) {
+        const double dist = (r - q).norm();
+        if (dist >= best.dist) return Step::kDone;
+        if (dist < eps || !inWedge(hole.v, k, r - q, 1e-9)) return Step::kNext;
+        for (int o = first_occ[base[g] + vi]; o >= 0; o = next_occ[static_cast<size_t>(o)]) {
+          if (!wedgeAt(o, q - r)) continue;
+          if (!edges.clear(r, q)) {
+            if (budget >= 0 && ++blocked > budget) return Step::kGiveUp;
             break;
           }
-          if (dist < eps || !inWedge(hole.v, k, r - q, 1e-9)) continue;
-          for (int o : occ[g][static_cast<size_t>(it->second)]) {
-            if (!wedgeAt(o, q - r)) continue;
-            if (!edges.clear(r, q)) {
-              if (budget >= 0 && ++blocked > budget) return best;
-              break;
-            }
-            best = {dist, k, o};
-            done = true;
-            break;
-          }
-          if (done) break;
+          best = {dist, k, o};
+          return Step::kDone;
         }
-        if (done || seen < want || want == total) break;
+        return Step::kNext;
+      };
+      // The vertices nearest q first, in growing batches (16, 128, ...) as the R-tree gave them.
+      const size_t total = ring[g]->v.size();
+      if (total <= kScanRing) {
+        by_dist.clear();
+        for (size_t vi = 0; vi < total; ++vi) {
+          const Vec2& r = ring[g]->v[vi].p;
+          const double dx = r.x() - q.x(), dy = r.y() - q.y();
+          by_dist.push_back({dx * dx + dy * dy, static_cast<unsigned>(vi)});
+        }
+        // Sorted lazily, by selection: a query seldom looks past its first few vertices. Each
+        // position visited is checked against the next (a tie: the R-tree decides).
+        const Link best_before = best;
+        const int blocked_before = blocked;
+        Step step = Step::kNext;
+        size_t sorted = 0;
+        bool tie = false;
+        for (size_t want = std::min<size_t>(16, total); !tie; want = std::min(total, want * 8)) {
+          for (size_t i = 0; i < want; ++i) {
+            if (i == sorted) {
+              size_t m = i;
+              for (size_t j = i + 1; j < total; ++j)
+                if (by_dist[j].first < by_dist[m].first) m = j;
+              std::swap(by_dist[i], by_dist[m]);
+              for (size_t j = i + 1; j < total && !tie; ++j) tie = by_dist[j].first == by_dist[i].first;
+              if (tie) break;
+              ++sorted;
+            }
+            step = visit(ring[g]->v[by_dist[i].second].p, by_dist[i].second);
+            if (step != Step::kNext) break;
+          }
+          if (tie || step != Step::kNext || want == total) break;
+        }
+        if (!tie) {
+          if (step == Step::kGiveUp) return best;
+          continue;
+        }
+        best = best_before;
+        blocked = blocked_before;
       }
+      const VertexTree& tree = treeOf(g);
+      bool stop = false;
+      for (size_t want = std::min<size_t>(16, total);; want = std::min(total, want * 8)) {
+        size_t seen = 0;
+        Step step = Step::kNext;
+        for (auto it = tree.qbegin(bgi::nearest(BPoint(q.x(), q.y()), static_cast<unsigned>(want))); it != tree.qend(); ++it) {
+          ++seen;
+          step = visit(Vec2(bg::get<0>(it->first), bg::get<1>(it->first)), static_cast<size_t>(it->second));
+          if (step != Step::kNext) break;
+        }
+        if (step == Step::kGiveUp) stop = true;
+        if (step != Step::kNext || seen < want || want == total) break;
+      }
+      if (stop) return best;
     }
     return best;
   };
@@ -1119,9 +1360,13 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   for (size_t h = 1; h <= H; ++h) {
     // (From the hole's box: one query per hole, and still a lower bound.)
     double lb = std::numeric_limits<double>::infinity();
-    std::vector<PointValue> nn;
-    vtree[0].query(bgi::nearest(rbox[h], 1), std::back_inserter(nn));
-    if (!nn.empty()) lb = bg::distance(nn.front().first, rbox[h]);
+    if (ring[0]->v.size() <= kScanRing) {
+      for (const RVertex& x : ring[0]->v) lb = std::min(lb, bg::distance(BPoint(x.p.x(), x.p.y()), rbox[h]));
+    } else {
+      std::vector<PointValue> nn;
+      treeOf(0).query(bgi::nearest(rbox[h], 1), std::back_inserter(nn));
+      if (!nn.empty()) lb = bg::distance(nn.front().first, rbox[h]);
+    }
     best[h].dist = lb;
     queue.push({lb, h});
   }
@@ -1167,7 +1412,6 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
     const REdge r_edge = node_e[static_cast<size_t>(ro)];
     node_e[static_cast<size_t>(ro)] = {EdgeKind::kBridge, link};
     const size_t m = hole.v.size();
-    occ[h].assign(m, {});
     int last = ro;
     auto append = [&](const RVertex& v, const REdge& e, size_t g, size_t vi) {
       const int id = static_cast<int>(node_v.size());
@@ -1176,8 +1420,7 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
       nxt.push_back(-1);
       prv.push_back(last);
       nxt[static_cast<size_t>(last)] = id;
-      owner.push_back({g, vi});
-      occ[g][vi].push_back(id);
+      addOcc(g, vi, id);
       last = id;
     };
     for (size_t j = 0; j <= m; ++j) {
@@ -1221,14 +1464,52 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   return region;
 }
 
+// The (piece, edge) copies of one passable link, in the order they were listed: two, nearly
+// always, held in place (a vector only for any beyond).
+class LinkOwners {
+ public:
+  using Entry = std::pair<size_t, size_t>;
+  size_t size() const { return n_ + more_.size(); }
+  const Entry& operator[](size_t i) const { return i < 2 ? in_[i] : more_[i - 2]; }
+  void push_back(const Entry& x) {
+    if (n_ < 2) in_[n_++] = x;
+    else more_.push_back(x);
+  }
+  void clear() {
+    n_ = 0;
+    more_.clear();
+  }
+  // Drops the copies in piece pi, keeping the others' order.
+  void dropPiece(size_t pi) {
+    if (more_.empty()) {
+      size_t w = 0;
+      for (size_t i = 0; i < n_; ++i)
+        if (in_[i].first != pi) in_[w++] = in_[i];
+      n_ = w;
+      return;
+    }
+    std::vector<Entry> keep;
+    for (size_t i = 0; i < size(); ++i)
+      if ((*this)[i].first != pi) keep.push_back((*this)[i]);
+    clear();
+    for (const Entry& x : keep) push_back(x);
+  }
+
+ private:
+  Entry in_[2];
+  size_t n_ = 0;
+  std::vector<Entry> more_;
+};
+
 // Union of two meadows across shared link edge ia (in a) / ib (in b), if it is convex.
 bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Region* out, double eps) {
   const size_t na = a.v.size(), nb = b.v.size();
   // The union's ring, as built below, judged before it is built (most unions are refused).
   const size_t n = na + nb - 2;
   auto at = [&](size_t j) -> const Vec2& { return j < na ? a.v[(ia + 1 + j) % na].p : b.v[(ib + 2 + j - na) % nb].p; };
-  double turning = 0.0;
-  for (size_t i = 0; i < n; ++i) {
+  // Every turn a left turn: the two seam vertices (q at 0, p at na - 1), where a refusal
+  // nearly always shows, first; the turning sum only for a union that passes.
+  auto turnsLeft = [&](size_t i) {
     const Vec2 &x = at((i + n - 1) % n), &y = at(i), &z = at((i + 1) % n);
     // The turn's sine: a scale-free measure, as strict as the decomposition's reflex test.
     const double o = orient(x, y, z);
@@ -1236,13 +1517,25 @@ bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Regio
     if (o < -eps * lens) return false;
     // A collinear u-turn (the two meadows also share another link) is no convex region.
     if (std::fabs(o) <= eps * lens && (y - x).dot(z - y) <= 0) return false;
-    turning += std::atan2(o, (y - x).dot(z - y));
+    return true;
+  };
+  if (!turnsLeft(0) || !turnsLeft(na - 1)) return false;
+  for (size_t i = 1; i + 1 < na; ++i)
+    if (!turnsLeft(i)) return false;
+  for (size_t i = na; i < n; ++i)
+    if (!turnsLeft(i)) return false;
+  double turning = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 &x = at((i + n - 1) % n), &y = at(i), &z = at((i + 1) % n);
+    turning += std::atan2(orient(x, y, z), (y - x).dot(z - y));
   }
   // Convex and simple: the exterior angles add up to one full turn.
   if (std::fabs(turning - 2 * kPi) > 1e-6) return false;
   Region u;
   u.component = a.component;
   u.terrain = a.terrain;
+  u.v.reserve(n);
+  u.e.reserve(n);
   // a from q = a[ia+1] round to p = a[ia], then b after p: b[ib+2] ... b[ib-1], back to q.
   for (size_t j = 0; j < na; ++j) {
     const size_t i = (ia + 1 + j) % na;
@@ -1327,6 +1620,12 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
 
   // Original vertices: border, obstacles, terrain regions.
   std::vector<int> border_ids, obstacle_base, region_base;
+  {
+    size_t n = map.border.size();
+    for (const Obstacle& o : map.obstacles) n += o.polygon.size();
+    for (const TerrainRegion& t : map.regions) n += t.polygon.size();
+    out.originals.reserve(n);
+  }
   for (const Vec2& v : map.border) {
     border_ids.push_back(static_cast<int>(out.originals.size()));
     out.originals.push_back({v, "border"});
@@ -1340,10 +1639,20 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     for (const Vec2& v : t.polygon) out.originals.push_back({v, "region:" + t.name});
   }
   out.stats.originals = static_cast<int>(out.originals.size());
-  std::vector<PointValue> original_values;
-  for (size_t i = 0; i < out.originals.size(); ++i)
-    original_values.push_back({BPoint(out.originals[i].position.x(), out.originals[i].position.y()), static_cast<int>(i)});
-  const bgi::rtree<PointValue, bgi::quadratic<16>> original_points(original_values.begin(), original_values.end());  // packed
+  // The original vertex nearest a point, from an R-tree built on first need.
+  std::optional<bgi::rtree<PointValue, bgi::quadratic<16>>> original_points;
+  auto nearestOriginal = [&](const Vec2& v) -> int {
+    if (!original_points) {
+      std::vector<PointValue> values;
+      values.reserve(out.originals.size());
+      for (size_t i = 0; i < out.originals.size(); ++i)
+        values.push_back({BPoint(out.originals[i].position.x(), out.originals[i].position.y()), static_cast<int>(i)});
+      original_points.emplace(values.begin(), values.end());  // packed
+    }
+    std::vector<PointValue> nn;
+    original_points->query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
+    return nn.empty() ? -1 : nn.front().second;
+  };
 
   // Scale-relative tolerance for predicates.
   const geom::Box bb = geom::boundingBox(map.border);
@@ -1355,18 +1664,13 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   const double guard = 5e-7 * scale;
   const double sliver = 1e-8 * scale * scale;  // m^2: holes and pieces below this are rounding debris
   OriginLookup origins;
-  Grower grower{d + guard, params, params.chop_distance + guard, chop_max, &origins, 1e-7 * scale};
+  Grower grower{d + guard, params, params.chop_distance + guard, chop_max, &origins, 1e-7 * scale, {}};
 
   // --- Configuration space --------------------------------------------------------------
   // Pieces are built in floating point (with their back-pointers); the one Boolean operation,
   // domain minus the union of every piece, is Clipper's (integer coordinates at 0.1 um, exact
   // predicates): robust where abutting or nearly coincident pieces meet.
   auto t0 = Clock::now();
-  auto nearestOriginal = [&](const Vec2& v) {
-    std::vector<PointValue> nn;
-    original_points.query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
-    return nn.empty() ? -1 : nn.front().second;
-  };
   std::vector<std::vector<Polygon>> grown(map.obstacles.size());
   std::vector<geom::Box> grown_box(map.obstacles.size());
   for (size_t i = 0; i < map.obstacles.size(); ++i) {
@@ -1426,11 +1730,13 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     std::string terrain;
     Polygon outer;               // ccw
     std::vector<Polygon> holes;  // cw
+    size_t clip_holes = 0;       // holes[0, clip_holes) came out of Clipper, the rest are isolated obstacles
   };
   // A convex obstacle whose grown ring meets nothing else (no other obstacle's grown shape, no
   // wall zone, no other terrain) needs no Boolean operation: it is a hole of the free space as it
   // stands. Only the rest go through Clipper; most obstacles of a scattered map are such.
   std::vector<char> isolated(map.obstacles.size(), 0);
+  std::vector<char> own_hole(map.obstacles.size(), 0);  // an isolated obstacle whose grown ring is a hole
   std::vector<geom::Box> ring_box(map.obstacles.size());
   {
     for (size_t i = 0; i < grown.size(); ++i) {
@@ -1489,10 +1795,15 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
         zone_boxes.push_back(geom::boundingBox(pc));
       }
     }
+    std::optional<BPolygon> domain_bp;  // the part's one ring, for strictlyInside
+    auto insideDomain = [&](const Vec2& q) {
+      if (!domain_bp) domain_bp = plainBoost(part.domain.front().front());
+      return bg::within(BPoint(q.x(), q.y()), *domain_bp);
+    };
     for (size_t i = 0; i < grown.size(); ++i) {
       if (!grown_box[i].overlaps(part_box)) continue;
       bool alone = isolated[i] && part.domain.size() == 1 && part.domain.front().size() == 1 &&
-                   geom::strictlyInside(grown[i].front().front(), part.domain.front().front());
+                   insideDomain(grown[i].front().front());
       for (size_t z = 0; alone && z < zone_boxes.size(); ++z)
         if (zone_boxes[z].overlaps(ring_box[i], 2 * eps)) alone = false;
       if (alone) {
@@ -1535,14 +1846,16 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     std::vector<std::vector<geom::Box>> clip_hole_boxes(comps.size());
     std::vector<size_t> clip_holes(comps.size(), 0);
     for (size_t c = first_comp; c < comps.size(); ++c) {
-      clip_holes[c] = comps[c].holes.size();
+      clip_holes[c] = comps[c].clip_holes = comps[c].holes.size();
       for (const Polygon& h : comps[c].holes) clip_hole_boxes[c].push_back(geom::boundingBox(h));
     }
+    std::vector<std::optional<BPolygon>> outer_bp(comps.size());  // comps' outer rings, for strictlyInside
     for (size_t i : direct) {
       const Vec2& probe = grown[i].front().front();
       Component* home = nullptr;
       for (size_t c = first_comp; c < comps.size() && !home; ++c) {
-        if (!geom::strictlyInside(probe, comps[c].outer)) continue;
+        if (!outer_bp[c]) outer_bp[c] = plainBoost(comps[c].outer);
+        if (!bg::within(BPoint(probe.x(), probe.y()), *outer_bp[c])) continue;
         bool in_hole = false;
         for (size_t h = 0; h < clip_holes[c] && !in_hole; ++h) {
           const geom::Box& hb = clip_hole_boxes[c][h];
@@ -1554,20 +1867,28 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       if (!home) throw fail("internal error: an isolated obstacle lies in no free-space component");
       Polygon hole = geom::counterClockwise(grown[i].front());
       std::reverse(hole.begin(), hole.end());
-      if (std::fabs(geom::signedArea(hole)) >= sliver) home->holes.push_back(std::move(hole));
+      if (std::fabs(geom::signedArea(hole)) >= sliver) {
+        home->holes.push_back(std::move(hole));
+        own_hole[i] = 1;
+      }
     }
   }
-  // Which obstacles merged into the border: those not inside a hole of the free space.
+  // Which obstacles merged into the border: those not inside a hole of the free space. An
+  // isolated obstacle's vertex lies inside its own grown ring, and no other obstacle's vertex
+  // does (the ring's box meets no other obstacle's): only Clipper's holes need a look.
   {
     std::vector<const Polygon*> holes_all;
-    bgi::rtree<BoxValue, bgi::quadratic<16>> hole_index;
+    std::vector<BoxValue> hole_boxes;
     for (const Component& c : comps)
-      for (const Polygon& h : c.holes) {
-        const geom::Box b = geom::boundingBox(h);
-        hole_index.insert({BBox(BPoint(b.min.x(), b.min.y()), BPoint(b.max.x(), b.max.y())), static_cast<int>(holes_all.size())});
-        holes_all.push_back(&h);
+      for (size_t hi = 0; hi < c.clip_holes; ++hi) {
+        const geom::Box b = geom::boundingBox(c.holes[hi]);
+        hole_boxes.push_back({BBox(BPoint(b.min.x(), b.min.y()), BPoint(b.max.x(), b.max.y())), static_cast<int>(holes_all.size())});
+        holes_all.push_back(&c.holes[hi]);
       }
-    for (const Obstacle& o : map.obstacles) {
+    const bgi::rtree<BoxValue, bgi::quadratic<16>> hole_index(hole_boxes.begin(), hole_boxes.end());  // packed
+    for (size_t oi = 0; oi < map.obstacles.size(); ++oi) {
+      if (own_hole[oi]) continue;
+      const Obstacle& o = map.obstacles[oi];
       const Vec2& v = o.polygon.front();
       std::vector<BoxValue> hits;
       hole_index.query(bgi::contains(BPoint(v.x(), v.y())), std::back_inserter(hits));
@@ -1584,9 +1905,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   auto lookupOrig = [&](const Vec2& v) {
     int id = origins.find(v);
     if (id >= 0) return id;
-    std::vector<PointValue> nn;
-    original_points.query(bgi::nearest(BPoint(v.x(), v.y()), 1), std::back_inserter(nn));
-    return nn.empty() ? -1 : nn.front().second;
+    return nearestOriginal(v);
   };
   // Rings as the Boolean operations left them, cleaned of their rounding debris: vertices
   // closer than `dup` merged, needle spikes (the ring doubling back on itself) removed.
@@ -1597,6 +1916,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     while (changed && q.size() >= 3) {
       changed = false;
       std::vector<Vec2> next;
+      next.reserve(q.size());
       for (const Vec2& v : q)
         if (next.empty() || (next.back() - v).norm() >= dup) next.push_back(v);
       while (next.size() > 1 && (next.back() - next.front()).norm() < dup) next.pop_back();
@@ -1605,7 +1925,9 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       for (size_t i = 0; q.size() >= 3 && i < q.size(); ++i) {
         const size_t n = q.size();
         const Vec2 a = q[(i + n - 1) % n] - q[i], b = q[(i + 1) % n] - q[i];
-        const double ang = std::fabs(std::atan2(cross(a, b), a.dot(b)));
+        const double c = cross(a, b), dt = a.dot(b);
+        if (dt < 0 || std::fabs(c) > 1e-6 * dt) continue;  // the angle is beyond 1e-6: no needle
+        const double ang = std::fabs(std::atan2(c, dt));
         if (ang < 1e-7) {  // a needle: a and b point the same way
           q.erase(q.begin() + static_cast<long>(i));
           changed = true;
@@ -1614,6 +1936,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       }
     }
     Ring ring;
+    ring.v.reserve(q.size());
     for (const Vec2& v : q) ring.v.push_back({v, lookupOrig(v), 0});
     ring.e.assign(ring.v.size(), REdge{kind, -1});
     return ring;
@@ -1684,7 +2007,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   t0 = Clock::now();
   std::vector<bool> alive(pieces.size(), true);
   // link -> (piece, edge) for both copies
-  std::vector<std::vector<std::pair<size_t, size_t>>> link_owner(static_cast<size_t>(next_link));
+  std::vector<LinkOwners> link_owner(static_cast<size_t>(next_link));
   auto index_piece = [&](size_t pi) {
     for (size_t k = 0; k < pieces[pi].e.size(); ++k)
       if (pieces[pi].e[k].link >= 0) link_owner[static_cast<size_t>(pieces[pi].e[k].link)].push_back({pi, k});
@@ -1705,8 +2028,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
         for (size_t k = 0; k < pieces[pi].e.size(); ++k) {
           const int l = pieces[pi].e[k].link;
           if (l < 0) continue;
-          auto& owners = link_owner[static_cast<size_t>(l)];
-          owners.erase(std::remove_if(owners.begin(), owners.end(), [&](const auto& o) { return o.first == pi; }), owners.end());
+          link_owner[static_cast<size_t>(l)].dropPiece(pi);
         }
       link_owner[link].clear();
       alive[pa] = alive[pb] = false;
@@ -1722,21 +2044,33 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
 
   // --- Meadows with their attributes (§1.2) ----------------------------------------------------
   std::vector<int> meadow_of(pieces.size(), -1);
+  out.meadows.reserve(static_cast<size_t>(std::count(alive.begin(), alive.end(), true)));
+  // A terrain's traversability and statistics, looked up when the terrain changes.
+  const std::string* looked_up = nullptr;
+  double traversability = 1.0;
+  std::optional<TerrainErrorStats> terrain_stats;
   for (size_t pi = 0; pi < pieces.size(); ++pi) {
     if (!alive[pi]) continue;
     meadow_of[pi] = static_cast<int>(out.meadows.size());
-    BuiltMeadow md;
+    BuiltMeadow& md = out.meadows.emplace_back();
     md.id = meadow_of[pi];
     md.component = pieces[pi].component;
     md.terrain = pieces[pi].terrain;
+    md.polygon.reserve(pieces[pi].v.size());
+    md.original_vertex.reserve(pieces[pi].v.size());
+    md.edges.reserve(pieces[pi].v.size());
     for (const RVertex& v : pieces[pi].v) {
       md.polygon.push_back(v.p);
       md.original_vertex.push_back(v.orig);
     }
-    auto tit = map.traversability.find(md.terrain);
-    md.traversability = tit != map.traversability.end() ? tit->second : 1.0;
-    md.stats = table3Stats(md.terrain);
-    out.meadows.push_back(std::move(md));
+    if (!looked_up || *looked_up != md.terrain) {
+      looked_up = &pieces[pi].terrain;
+      auto tit = map.traversability.find(md.terrain);
+      traversability = tit != map.traversability.end() ? tit->second : 1.0;
+      terrain_stats = table3Stats(md.terrain);
+    }
+    md.traversability = traversability;
+    md.stats = terrain_stats;
   }
   for (size_t pi = 0; pi < pieces.size(); ++pi) {
     if (!alive[pi]) continue;
@@ -1748,8 +2082,9 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       be.link_id = e.link;
       be.passable = e.link >= 0;
       if (e.link >= 0) {
-        for (const auto& [oq, ok] : link_owner[static_cast<size_t>(e.link)])
-          if (oq != pi && alive[oq]) be.neighbor = meadow_of[oq];
+        const LinkOwners& owners = link_owner[static_cast<size_t>(e.link)];
+        for (size_t j = 0; j < owners.size(); ++j)
+          if (owners[j].first != pi && alive[owners[j].first]) be.neighbor = meadow_of[owners[j].first];
         if (be.neighbor < 0) throw fail("internal: a passable link lost its twin");
       }
       md.edges.push_back(be);
@@ -2022,18 +2357,24 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   {
     std::vector<int> parent(out.meadows.size());
     std::iota(parent.begin(), parent.end(), 0);
-    std::function<int(int)> root = [&](int x) {
-      return parent[static_cast<size_t>(x)] == x ? x : parent[static_cast<size_t>(x)] = root(parent[static_cast<size_t>(x)]);
+    auto root = [&](int x) {
+      int r = x;
+      while (parent[static_cast<size_t>(r)] != r) r = parent[static_cast<size_t>(r)];
+      while (parent[static_cast<size_t>(x)] != r) x = std::exchange(parent[static_cast<size_t>(x)], r);
+      return r;
     };
     for (const BuiltMeadow& md : out.meadows)
       for (const BuiltEdge& e : md.edges)
         if (e.passable && e.neighbor >= 0) parent[static_cast<size_t>(root(md.id))] = root(e.neighbor);
-    std::set<int> roots;
-    for (const BuiltMeadow& md : out.meadows) roots.insert(root(md.id));
-    out.stats.components = static_cast<int>(roots.size());
-    for (BuiltMeadow& md : out.meadows) md.component = root(md.id);
-    std::map<int, int> renumber;
-    for (BuiltMeadow& md : out.meadows) md.component = renumber.emplace(md.component, static_cast<int>(renumber.size())).first->second;
+    // Numbered in the order their first meadows come.
+    std::vector<int> number(out.meadows.size(), -1);
+    int count = 0;
+    for (BuiltMeadow& md : out.meadows) {
+      int& k = number[static_cast<size_t>(root(md.id))];
+      if (k < 0) k = count++;
+      md.component = k;
+    }
+    out.stats.components = count;
   }
   out.stats.ms_total = msSince(t_start);
   return out;
