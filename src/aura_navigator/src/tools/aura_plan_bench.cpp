@@ -8,6 +8,7 @@
 //   aura_plan_bench [--sizes 10,30,100,200,300,1000] [--queries 50] [--ompl-queries 10]
 //                   [--ompl-time 0.1] [--corner arc|extend] [--repeat 3] [--seed 7]
 //                   [--methods a1_improved,exact_funnel,...]   (default: all; for profiling one)
+//                   [--dump FILE]   (every method's path per query, exact hex floats: to compare builds)
 #include "aura_navigator/navigator.h"
 
 #include "aura_cartographer/random_map.h"
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -58,6 +60,7 @@ int main(int argc, char** argv) {
   double ompl_time = 0.1;
   unsigned seed = 7;
   std::set<std::string> only;
+  std::string dump_file;
   ltm::BuildParams bp;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -81,6 +84,7 @@ int main(int argc, char** argv) {
       std::stringstream ss(next());
       for (std::string t; std::getline(ss, t, ',');) only.insert(t);
     }
+    else if (a == "--dump") dump_file = next();
     else if (a == "--corner") {
       const auto c = ltm::parseCornerMode(next());
       if (!c) return 2;
@@ -133,6 +137,11 @@ int main(int argc, char** argv) {
   if (!only.empty())
     methods.erase(std::remove_if(methods.begin(), methods.end(), [&](const Method& m) { return !only.count(m.name); }),
                   methods.end());
+  FILE* dump = nullptr;
+  if (!dump_file.empty() && !(dump = std::fopen(dump_file.c_str(), "w"))) {
+    std::cerr << "aura_plan_bench: cannot write " << dump_file << "\n";
+    return 2;
+  }
   std::cout << std::fixed;
   std::cout << "corner mode " << ltm::toString(bp.corner) << "; one core; " << queries << " queries per map (OMPL: "
             << ompl_queries << ", " << ompl_time << " s each); time = fastest of " << repeat << " runs\n";
@@ -185,6 +194,11 @@ int main(int argc, char** argv) {
           ts = std::min(ts, r.ms_search);
           ti = std::min(ti, r.ms_improve);
         }
+        if (dump) {
+          std::fprintf(dump, "%d %s %d %s %a", n, m.name.c_str(), q, nav::toString(best.status).c_str(), best.cost);
+          for (const Vec2& p : best.waypoints) std::fprintf(dump, " %a,%a", p.x(), p.y());
+          std::fprintf(dump, "\n");
+        }
         if (best.status != nav::Status::kOk) {
           std::cout << "  " << m.name << " query " << q << ": " << nav::toString(best.status) << ": " << best.reason << "\n";
           continue;
@@ -229,5 +243,6 @@ int main(int argc, char** argv) {
               << " queries (by " << std::setprecision(1) << 100 * mean(saving) << "% on average; text: 8, 7, 2%, L4355), dearer in "
               << dearer << "\n";
   }
+  if (dump) std::fclose(dump);
   return 0;
 }
