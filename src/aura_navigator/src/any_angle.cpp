@@ -131,7 +131,13 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     uint32_t gen = 0;
   };
   thread_local Scratch tls_scratch;
-  Scratch& scratch = tls_scratch;  // the thread-local's address once, not at every use
+  // The thread-local's address once, not at every use: the compiler otherwise takes a name
+  // bound to it for the thread-local itself and asks the dynamic linker for its address
+  // (__tls_get_addr) at every use inside the loop (7% of the search's instructions). The empty
+  // asm hides where the pointer came from.
+  Scratch* scratch_ptr = &tls_scratch;
+  asm("" : "+r"(scratch_ptr));
+  Scratch& scratch = *scratch_ptr;
   std::vector<Node>& nodes = scratch.nodes;
   nodes.clear();
   const size_t root_slots = 3 * mesh_points_.size();
