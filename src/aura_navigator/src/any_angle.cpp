@@ -68,6 +68,7 @@ void Navigator::buildMesh() {
         const Vec2& q = ms[m].polygon[(i + 1) % n];
         for (size_t j = 0; j < nb.edges.size(); ++j)
           if (nb.edges[j].neighbor == static_cast<int>(m) && (nb.polygon[j] - q).norm() < 1e-6) c[i].twin = static_cast<int>(j);
+        if (c[i].twin >= 0) c[i].go = c[i].through;
       } else {
         static_corner_[static_cast<size_t>(c[i].vertex)] = 1;
         static_corner_[static_cast<size_t>(c[(i + 1) % n].vertex)] = 1;
@@ -79,7 +80,9 @@ void Navigator::buildMesh() {
 std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Vec2& goal, const std::vector<double>& tau,
                                                       bool all_open, int* expanded) const {
   const auto& ms = meadows_->meadows;
-  auto open_meadow = [&](int m) { return m >= 0 && (all_open || std::isfinite(tau[static_cast<size_t>(m)])); };
+  // By value: asked for every edge the search looks through, it should not reload the flag.
+  const double* const tau_m = tau.data();
+  auto open_meadow = [all_open, tau_m](int m) { return m >= 0 && (all_open || std::isfinite(tau_m[m])); };
   // Corners: ends of impassable edges, and of edges into meadows closed for this mission.
   std::vector<char> closed_corner;
   if (!all_open) closed_corner = static_corner_;
@@ -100,7 +103,12 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       if (open_meadow(m)) g.push_back(m);
     return g;
   }();
-  auto holdsGoal = [&](int m) { return std::find(goal_in.begin(), goal_in.end(), m) != goal_in.end(); };
+  // Asked at every step: the goal is mostly in one meadow (several only on an edge or vertex).
+  const int goal_first = goal_in.empty() ? -3 : goal_in.front();
+  const bool goal_several = goal_in.size() > 1;
+  auto holdsGoal = [goal_first, goal_several, &goal_in](int m) {
+    return m == goal_first || (goal_several && std::find(goal_in.begin() + 1, goal_in.end(), m) != goal_in.end());
+  };
 
   struct Node {
     Vec2 root;
@@ -115,13 +123,15 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   struct Entry {
     double f;
     int id;
-    bool operator>(const Entry& o) const { return f != o.f ? f > o.f : id > o.id; }
+    // Least f first, then the earlier node: a total order (ids are unique), so any heap pops
+    // the open list in the same order.
+    bool before(const Entry& o) const { return f != o.f ? f < o.f : id < o.id; }
   };
   // Per-thread scratch reused across queries: the node store, the open list, and the best g per
   // corner and side (valid where its stamp is this query's generation), so a query allocates and
   // clears nothing the size of the map.
   struct Scratch {
-    std::vector<Node> nodes, succ;
+    std::vector<Node> nodes;
     std::vector<Entry> open;
     struct Best {
       double g;
@@ -147,9 +157,13 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     scratch.gen = 1;
   }
   const uint32_t gen = scratch.gen;
-  // The open list: a binary heap (std::greater: the least f on top) in the scratch's storage.
+  // The open list: a 4-ary heap (the least entry on top; shallower than a binary one, and a
+  // node's children side by side) in the scratch's storage.
   std::vector<Entry>& open = scratch.open;
   open.clear();
+  auto cmp = [](const Entry& a, const Entry& b) { return b.before(a); };
+  auto heap_push = [&open, cmp](const Entry& e) { open.push_back(e); std::push_heap(open.begin(), open.end(), cmp); };
+  auto heap_pop = [&open, cmp]() { std::pop_heap(open.begin(), open.end(), cmp); const Entry t = open.back(); open.pop_back(); return t; };
   // Root-level pruning, per corner and per side the path bends round it.
   auto best_root = [&](size_t k) { return scratch.best[k].stamp == gen ? scratch.best[k].g : kInf; };
   auto set_best_root = [&](size_t k, double g) {
@@ -174,8 +188,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   auto withF = [&](Node& n) { n.f = n.meadow == -2 ? n.g : n.g + heuristic(n.root, n.right, n.left); };
   auto queue = [&](const Node& n) {
     nodes.push_back(n);
-    open.push_back({n.f, static_cast<int>(nodes.size() - 1)});
-    std::push_heap(open.begin(), open.end(), std::greater<Entry>());
+    heap_push({n.f, static_cast<int>(nodes.size() - 1)});
   };
   auto push = [&](Node n) {
     withF(n);
@@ -194,7 +207,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     const Vec2 d = r - from;
     const double tol = turn != 0 ? 1e-9 * d.norm() : 0.0;
     for (size_t i = 0; i < n; ++i) {
-      if (!open_meadow(c[i].through) || c[i].twin < 0) continue;
+      if (!open_meadow(c[i].go)) continue;
       const size_t i1 = i + 1 < n ? i + 1 : 0;
       if (rv >= 0 && (c[i].vertex == rv || c[i1].vertex == rv)) continue;  // the root is an end of this edge
       const Vec2 &p = c[i].p, &q = c[i1].p;
@@ -240,10 +253,9 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     }
   if (expanded) *expanded = 0;
   while (!open.empty()) {
-    std::pop_heap(open.begin(), open.end(), std::greater<Entry>());
-    const Entry top = open.back();
-    open.pop_back();
-    const Node nd = nodes[static_cast<size_t>(top.id)];
+    const Entry top = heap_pop();
+    Node cur = nodes[static_cast<size_t>(top.id)];
+    const Node& nd = cur;
     // A better way to this node's root was found since it was made (goal nodes carry the whole
     // length in g, interval nodes the root's).
     if (nd.meadow != -2 && nd.root_vertex >= 0 &&
@@ -269,10 +281,8 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     // queue at every step. Either way the first goal node taken is optimal: going on early only
     // adds work, and goal nodes are always queued.
     const int self = top.id;
-    std::vector<Node>& succ = scratch.succ;
-    for (Node cur = nd;;) {
+    for (;;) {
     const Node& nd = cur;
-    succ.clear();
     const int m = nd.meadow;
     const Corner* c = &corners_[static_cast<size_t>(first_corner_[static_cast<size_t>(m)])];
     const size_t n = static_cast<size_t>(first_corner_[static_cast<size_t>(m) + 1] - first_corner_[static_cast<size_t>(m)]);
@@ -296,9 +306,13 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     // cone from the root through the interval (by orientation tests, clipped conservatively:
     // a point only just outside the cone is reached by bending at the corner instead).
     const Vec2 dR = nd.right - r, dL = nd.left - r;
+    // The successors: the first is held back (it may be the only one, and then carried on
+    // with); from the second on they are queued in order, the first before them.
+    int n_succ = 0;
+    Node first;
     for (size_t k = 1, e = ei; k < n; ++k) {  // the edges after the interval's, in order
       e = e + 1 < n ? e + 1 : 0;
-      if (!open_meadow(c[e].through) || c[e].twin < 0) continue;
+      if (!open_meadow(c[e].go)) continue;
       const Vec2 &p = c[e].p, &q = c[e + 1 < n ? e + 1 : 0].p;
       const Vec2 pq = q - p;
       double lo = 0.0, hi = 1.0;
@@ -317,18 +331,27 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       if (hi - lo < 1e-12) continue;
       const Vec2 R = p + lo * pq, L = p + hi * pq;
       if ((L - R).squaredNorm() < 1e-24) continue;
-      succ.push_back({r, nd.root_vertex, R, L, c[e].through, c[e].twin, nd.g, 0, nd.parent, nd.side});
-    }
-    if (succ.size() == 1 && !holdsGoal(succ.front().meadow)) {
-      withF(succ.front());
-      if (open.empty() || succ.front().f <= open.front().f + slack) {
-        cur = succ.front();
-        continue;
+      const Node x{r, nd.root_vertex, R, L, c[e].through, c[e].twin, nd.g, 0, nd.parent, nd.side};
+      if (n_succ == 0) {
+        first = x;
+      } else {
+        if (n_succ == 1) push(first);
+        push(x);
       }
-      queue(succ.front());
-      break;
+      ++n_succ;
     }
-    for (const Node& x : succ) push(x);
+    if (n_succ == 1) {
+      if (!holdsGoal(first.meadow)) {
+        withF(first);
+        if (open.empty() || first.f <= open.front().f + slack) {
+          cur = first;
+          continue;
+        }
+        queue(first);
+      } else {
+        push(first);
+      }
+    }
     break;
     }
   }

@@ -184,6 +184,7 @@ class Navigator {
     Vec2 p;            // polygon vertex i; edge i runs from it to the next corner
     int through = -1;  // the meadow beyond edge i when the edge is passable, else -1
     int twin = -1;     // edge i's index in that meadow, or -1
+    int go = -1;       // `through` when the edge has its twin (the exact search crosses it), else -1
     int vertex = -1;   // mesh vertex id of p
   };
   std::vector<Corner> corners_;
