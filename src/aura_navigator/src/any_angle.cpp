@@ -116,7 +116,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     Vec2 right, left;  // the interval, seen from the root (right clockwise of left)
     int meadow;        // the meadow beyond the interval; -2: the goal
     int edge;          // edge index of the interval in `meadow`
-    double g, f;
+    double g;          // of the path to the root (goal nodes: to the goal); f = g + h is the open list's
     int parent;        // node whose root precedes this root (-1: none)
     int side = 0;      // which way the path bends round its root corner (0 none, 1 right, 2 left)
   };
@@ -157,13 +157,21 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     scratch.gen = 1;
   }
   const uint32_t gen = scratch.gen;
-  // The open list: a 4-ary heap (the least entry on top; shallower than a binary one, and a
-  // node's children side by side) in the scratch's storage.
+  // The open list: a binary heap (the least entry on top) in the scratch's storage. (A 4-ary
+  // one took more instructions here: the list stays small.)
   std::vector<Entry>& open = scratch.open;
   open.clear();
-  auto cmp = [](const Entry& a, const Entry& b) { return b.before(a); };
-  auto heap_push = [&open, cmp](const Entry& e) { open.push_back(e); std::push_heap(open.begin(), open.end(), cmp); };
-  auto heap_pop = [&open, cmp]() { std::pop_heap(open.begin(), open.end(), cmp); const Entry t = open.back(); open.pop_back(); return t; };
+  auto later = [](const Entry& a, const Entry& b) { return b.before(a); };
+  auto heap_push = [&open, later](const Entry& e) {
+    open.push_back(e);
+    std::push_heap(open.begin(), open.end(), later);
+  };
+  auto heap_pop = [&open, later]() {
+    std::pop_heap(open.begin(), open.end(), later);
+    const Entry top = open.back();
+    open.pop_back();
+    return top;
+  };
   // Root-level pruning, per corner and per side the path bends round it.
   auto best_root = [&](size_t k) { return scratch.best[k].stamp == gen ? scratch.best[k].g : kInf; };
   auto set_best_root = [&](size_t k, double g) {
@@ -185,15 +193,12 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     if (a >= 0 && b >= 0) return (g - r).norm();
     return a < 0 ? (R - r).norm() + (g - R).norm() : (L - r).norm() + (g - L).norm();
   };
-  auto withF = [&](Node& n) { n.f = n.meadow == -2 ? n.g : n.g + heuristic(n.root, n.right, n.left); };
-  auto queue = [&](const Node& n) {
+  auto fOf = [&](const Node& n) { return n.meadow == -2 ? n.g : n.g + heuristic(n.root, n.right, n.left); };
+  auto queue = [&](const Node& n, double f) {
     nodes.push_back(n);
-    heap_push({n.f, static_cast<int>(nodes.size() - 1)});
+    heap_push({f, static_cast<int>(nodes.size() - 1)});
   };
-  auto push = [&](Node n) {
-    withF(n);
-    queue(n);
-  };
+  auto push = [&](const Node& n) { queue(n, fOf(n)); };
   // Nodes for every edge of meadow m seen from a root inside it or at its vertex rv.
   // turn: 0, or for a corner reached from `from`, the side (-1 right, +1 left) the path must
   // bend to round it; a taut path bends only that way, so of each edge only the part round the
@@ -203,7 +208,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     const Corner* c = &corners_[static_cast<size_t>(first_corner_[static_cast<size_t>(m)])];
     const size_t n = static_cast<size_t>(first_corner_[static_cast<size_t>(m) + 1] - first_corner_[static_cast<size_t>(m)]);
     const int side = turn < 0 ? 1 : turn > 0 ? 2 : 0;
-    if (holdsGoal(m)) push({r, rv, goal, goal, -2, -1, g + (goal - r).norm(), 0, parent, side});
+    if (holdsGoal(m)) push({r, rv, goal, goal, -2, -1, g + (goal - r).norm(), parent, side});
     const Vec2 d = r - from;
     const double tol = turn != 0 ? 1e-9 * d.norm() : 0.0;
     for (size_t i = 0; i < n; ++i) {
@@ -228,7 +233,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
           if ((L - R).squaredNorm() < 1e-24) continue;
         }
       }
-      push({r, rv, R, L, c[i].through, c[i].twin, g, 0, parent, side});
+      push({r, rv, R, L, c[i].through, c[i].twin, g, parent, side});
     }
   };
   // A corner becomes a root: every meadow round it, seen from it.
@@ -254,8 +259,11 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   if (expanded) *expanded = 0;
   while (!open.empty()) {
     const Entry top = heap_pop();
-    Node cur = nodes[static_cast<size_t>(top.id)];
-    const Node& nd = cur;
+    // The node taken, and the one it carries on with through a meadow that lets it out one way
+    // only: two slots used in turn, so that going on copies nothing.
+    Node slot_a = nodes[static_cast<size_t>(top.id)], slot_b;
+    Node *now = &slot_a, *next = &slot_b;
+    const Node& nd = slot_a;
     // A better way to this node's root was found since it was made (goal nodes carry the whole
     // length in g, interval nodes the root's).
     if (nd.meadow != -2 && nd.root_vertex >= 0 &&
@@ -282,7 +290,8 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     // adds work, and goal nodes are always queued.
     const int self = top.id;
     for (;;) {
-    const Node& nd = cur;
+    const Node& nd = *now;
+    Node& first = *next;
     const int m = nd.meadow;
     const Corner* c = &corners_[static_cast<size_t>(first_corner_[static_cast<size_t>(m)])];
     const size_t n = static_cast<size_t>(first_corner_[static_cast<size_t>(m) + 1] - first_corner_[static_cast<size_t>(m)]);
@@ -300,7 +309,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     if (holdsGoal(m)) {
       const double a = cross(nd.right - r, goal - r), b = cross(goal - r, nd.left - r);
       const double tol = 1e-12 * (goal - r).norm();
-      if (a >= -tol && b >= -tol) push({r, nd.root_vertex, goal, goal, -2, -1, nd.g + (goal - r).norm(), 0, nd.parent, nd.side});
+      if (a >= -tol && b >= -tol) push({r, nd.root_vertex, goal, goal, -2, -1, nd.g + (goal - r).norm(), nd.parent, nd.side});
     }
     // Project the interval across m: on each edge of the far boundary, the part inside the
     // cone from the root through the interval (by orientation tests, clipped conservatively:
@@ -309,7 +318,6 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     // The successors: the first is held back (it may be the only one, and then carried on
     // with); from the second on they are queued in order, the first before them.
     int n_succ = 0;
-    Node first;
     for (size_t k = 1, e = ei; k < n; ++k) {  // the edges after the interval's, in order
       e = e + 1 < n ? e + 1 : 0;
       if (!open_meadow(c[e].go)) continue;
@@ -331,23 +339,22 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       if (hi - lo < 1e-12) continue;
       const Vec2 R = p + lo * pq, L = p + hi * pq;
       if ((L - R).squaredNorm() < 1e-24) continue;
-      const Node x{r, nd.root_vertex, R, L, c[e].through, c[e].twin, nd.g, 0, nd.parent, nd.side};
       if (n_succ == 0) {
-        first = x;
+        first = {r, nd.root_vertex, R, L, c[e].through, c[e].twin, nd.g, nd.parent, nd.side};
       } else {
         if (n_succ == 1) push(first);
-        push(x);
+        push({r, nd.root_vertex, R, L, c[e].through, c[e].twin, nd.g, nd.parent, nd.side});
       }
       ++n_succ;
     }
     if (n_succ == 1) {
       if (!holdsGoal(first.meadow)) {
-        withF(first);
-        if (open.empty() || first.f <= open.front().f + slack) {
-          cur = first;
+        const double f = fOf(first);
+        if (open.empty() || f <= open.front().f + slack) {
+          std::swap(now, next);
           continue;
         }
-        queue(first);
+        queue(first, f);
       } else {
         push(first);
       }
