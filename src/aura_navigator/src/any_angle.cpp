@@ -35,6 +35,7 @@ void Navigator::buildMesh() {
     size_t operator()(const Key& k) const { return std::hash<long long>()(k.x * 1000003LL) ^ std::hash<long long>()(k.y); }
   };
   std::unordered_map<Key, int, Hash> ids;
+  std::vector<std::vector<int>> vertex_meadows;  // per mesh vertex, flattened at the end
   const auto& ms = meadows_->meadows;
   first_corner_.assign(ms.size() + 1, 0);
   for (size_t m = 0; m < ms.size(); ++m) first_corner_[m + 1] = first_corner_[m] + static_cast<int>(ms[m].polygon.size());
@@ -51,14 +52,14 @@ void Navigator::buildMesh() {
         id = static_cast<int>(mesh_points_.size());
         ids.emplace(k, id);
         mesh_points_.push_back(v);
-        vertex_meadows_.emplace_back();
+        vertex_meadows.emplace_back();
         static_corner_.push_back(0);
       } else {
         id = it->second;
       }
       c[i].p = v;
       c[i].vertex = id;
-      vertex_meadows_[static_cast<size_t>(id)].push_back(static_cast<int>(m));
+      vertex_meadows[static_cast<size_t>(id)].push_back(static_cast<int>(m));
     }
     for (size_t i = 0; i < n; ++i) {
       const auto& e = ms[m].edges[i];
@@ -74,6 +75,12 @@ void Navigator::buildMesh() {
         static_corner_[static_cast<size_t>(c[(i + 1) % n].vertex)] = 1;
       }
     }
+  }
+  vertex_meadow_first_.assign(1, 0);
+  vertex_meadow_list_.clear();
+  for (const auto& list : vertex_meadows) {
+    vertex_meadow_list_.insert(vertex_meadow_list_.end(), list.begin(), list.end());
+    vertex_meadow_first_.push_back(static_cast<int>(vertex_meadow_list_.size()));
   }
 }
 
@@ -243,8 +250,10 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     const size_t slot = 3 * static_cast<size_t>(v) + (turn < 0 ? 1 : turn > 0 ? 2 : 0);
     if (g >= best_root(slot) - 1e-12) return;
     set_best_root(slot, g);
-    for (int m : vertex_meadows_[static_cast<size_t>(v)])
+    for (int k = vertex_meadow_first_[static_cast<size_t>(v)]; k < vertex_meadow_first_[static_cast<size_t>(v) + 1]; ++k) {
+      const int m = vertex_meadow_list_[static_cast<size_t>(k)];
       if (open_meadow(m)) fromRoot(pv, v, m, g, parent, from, turn);
+    }
   };
 
   // 1% of the straight-line distance: about the best on the benchmark maps (0.5-2% alike).

@@ -190,7 +190,9 @@ class Navigator {
   std::vector<Corner> corners_;
   std::vector<int> first_corner_;                 // per meadow, and one past the end
   std::vector<Vec2> mesh_points_;
-  std::vector<std::vector<int>> vertex_meadows_;  // per mesh vertex: meadows having it
+  // Per mesh vertex, the meadows having it: vertex_meadow_list_[vertex_meadow_first_[v] ..
+  // vertex_meadow_first_[v+1]-1], in increasing id (one array: no list to chase per vertex).
+  std::vector<int> vertex_meadow_first_, vertex_meadow_list_;
   std::vector<char> static_corner_;               // per mesh vertex: an end of an impassable edge
   // A* search nodes on the portals, per (variant, set-back), made once and kept.
   struct SlotSet {
