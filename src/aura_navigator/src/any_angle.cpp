@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <unordered_map>
@@ -127,25 +128,34 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     int parent;        // node whose root precedes this root (-1: none)
     int side = 0;      // which way the path bends round its root corner (0 none, 1 right, 2 left)
   };
+  // An open-list entry: f and the node's id in one 128-bit key, f's bits above the id's. f is
+  // never negative (lengths), and the bits of doubles >= 0 order as the doubles do, so the keys
+  // order as (f, id): least f first, then the earlier node. A total order (ids are unique), so
+  // any heap pops the open list in the same order; one integer comparison, which the heap's
+  // choice between two children makes without a branch to mispredict.
   struct Entry {
-    double f;
-    int id;
-    // Least f first, then the earlier node: a total order (ids are unique), so any heap pops
-    // the open list in the same order.
-    bool before(const Entry& o) const { return f != o.f ? f < o.f : id < o.id; }
+    unsigned __int128 key;
+    static Entry of(double f, int id) {
+      uint64_t bits;
+      std::memcpy(&bits, &f, sizeof bits);
+      return {(static_cast<unsigned __int128>(bits) << 32) | static_cast<uint32_t>(id)};
+    }
+    double f() const {
+      const uint64_t bits = static_cast<uint64_t>(key >> 32);
+      double v;
+      std::memcpy(&v, &bits, sizeof v);
+      return v;
+    }
+    int id() const { return static_cast<int>(static_cast<uint32_t>(key)); }
   };
   // Per-thread scratch reused across queries: the node store, the open list, and the best g per
-  // corner and side (valid where its stamp is this query's generation), so a query allocates and
-  // clears nothing the size of the map.
+  // corner and side (infinite between queries: a query puts back what it set, so it allocates
+  // and clears nothing the size of the map, and the array is half the size stamps made it).
   struct Scratch {
     std::vector<Node> nodes;
     std::vector<Entry> open;
-    struct Best {
-      double g;
-      uint32_t stamp;
-    };
-    std::vector<Best> best;  // stamp and value side by side: one cache line per look-up
-    uint32_t gen = 0;
+    std::vector<double> best;
+    std::vector<uint32_t> touched;  // the slots of `best` this query set
   };
   thread_local Scratch tls_scratch;
   // The thread-local's address once, not at every use: the compiler otherwise takes a name
@@ -158,31 +168,54 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   std::vector<Node>& nodes = scratch.nodes;
   nodes.clear();
   const size_t root_slots = 3 * mesh_points_.size();
-  if (scratch.best.size() < root_slots) scratch.best.resize(root_slots, {0.0, 0});
-  if (++scratch.gen == 0) {  // wrapped: old stamps could match again
-    for (auto& b : scratch.best) b.stamp = 0;
-    scratch.gen = 1;
-  }
-  const uint32_t gen = scratch.gen;
-  // The open list: a binary heap (the least entry on top) in the scratch's storage. (A 4-ary
-  // one took more instructions here: the list stays small.)
+  if (scratch.best.size() < root_slots) scratch.best.resize(root_slots, kInf);
+  struct PutBack {  // however the query ends
+    Scratch& s;
+    ~PutBack() {
+      for (uint32_t k : s.touched) s.best[k] = kInf;
+      s.touched.clear();
+    }
+  } put_back{scratch};
+  // The open list: a binary heap (the least key on top) in the scratch's storage.
   std::vector<Entry>& open = scratch.open;
   open.clear();
-  auto later = [](const Entry& a, const Entry& b) { return b.before(a); };
-  auto heap_push = [&open, later](const Entry& e) {
+  auto heap_push = [&open](const Entry e) {
+    size_t i = open.size();
     open.push_back(e);
-    std::push_heap(open.begin(), open.end(), later);
+    Entry* h = open.data();
+    while (i > 0) {
+      const size_t up = (i - 1) / 2;
+      if (!(e.key < h[up].key)) break;
+      h[i] = h[up];
+      i = up;
+    }
+    h[i] = e;
   };
-  auto heap_pop = [&open, later]() {
-    std::pop_heap(open.begin(), open.end(), later);
-    const Entry top = open.back();
+  auto heap_pop = [&open]() {
+    Entry* h = open.data();
+    const Entry top = h[0];
+    const size_t n = open.size() - 1;  // the last entry, h[n], fills the hole
+    const Entry last = h[n];
+    size_t i = 0;
+    for (;;) {
+      size_t c = 2 * i + 1;
+      if (c >= n) break;
+      // The lesser child; h[c + 1] exists (at worst it is `last`) and counts only below n.
+      c += static_cast<size_t>((c + 1 < n) & (h[c + 1].key < h[c].key));
+      if (!(h[c].key < last.key)) break;
+      h[i] = h[c];
+      i = c;
+    }
+    h[i] = last;
     open.pop_back();
     return top;
   };
   // Root-level pruning, per corner and per side the path bends round it.
-  auto best_root = [&](size_t k) { return scratch.best[k].stamp == gen ? scratch.best[k].g : kInf; };
+  double* const best = scratch.best.data();
+  auto best_root = [best](size_t k) { return best[k]; };
   auto set_best_root = [&](size_t k, double g) {
-    scratch.best[k] = {g, gen};
+    if (best[k] == kInf) scratch.touched.push_back(static_cast<uint32_t>(k));
+    best[k] = g;
   };
 
   // h: the shortest way from the root through the interval to the goal (goal reflected when
@@ -203,7 +236,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
   auto fOf = [&](const Node& n) { return n.meadow == -2 ? n.g : n.g + heuristic(n.root, n.right, n.left); };
   auto queue = [&](const Node& n, double f) {
     nodes.push_back(n);
-    heap_push({f, static_cast<int>(nodes.size() - 1)});
+    heap_push(Entry::of(f, static_cast<int>(nodes.size() - 1)));
   };
   auto push = [&](const Node& n) { queue(n, fOf(n)); };
   // Nodes for every edge of meadow m seen from a root inside it or at its vertex rv.
@@ -223,13 +256,8 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       const size_t i1 = i + 1 < n ? i + 1 : 0;
       if (rv >= 0 && (c[i].vertex == rv || c[i1].vertex == rv)) continue;  // the root is an end of this edge
       const Vec2 &p = c[i].p, &q = c[i1].p;
-      // The root on this edge otherwise (collinear corners); the bound by |x| + |y| >= the length
-      // spares the square root where the root is plainly off the edge's line.
-      const Vec2 pq = q - p;
-      const double off = std::fabs(cross(pq, r - p));
-      if (off <= 1e-12 * (std::fabs(pq.x()) + std::fabs(pq.y())) + 1e-15 && off <= 1e-12 * pq.norm() + 1e-15) continue;
       Vec2 R = p, L = q;  // seen from inside m, p -> q (counter-clockwise) runs right to left
-      if (turn != 0) {
+      if (turn != 0) {  // first: it turns down most edges
         const double cp = cross(d, p - r) * turn, cq = cross(d, q - r) * turn;
         if (cp <= tol && cq <= tol) continue;  // nothing of it round the corner
         if (cp < -tol || cq < -tol) {
@@ -240,6 +268,11 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
           if ((L - R).squaredNorm() < 1e-24) continue;
         }
       }
+      // The root on this edge otherwise (collinear corners); the bound by |x| + |y| >= the length
+      // spares the square root where the root is plainly off the edge's line.
+      const Vec2 pq = q - p;
+      const double off = std::fabs(cross(pq, r - p));
+      if (off <= 1e-12 * (std::fabs(pq.x()) + std::fabs(pq.y())) + 1e-15 && off <= 1e-12 * pq.norm() + 1e-15) continue;
       push({r, rv, R, L, c[i].through, c[i].twin, g, parent, side});
     }
   };
@@ -270,7 +303,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     const Entry top = heap_pop();
     // The node taken, and the one it carries on with through a meadow that lets it out one way
     // only: two slots used in turn, so that going on copies nothing.
-    Node slot_a = nodes[static_cast<size_t>(top.id)], slot_b;
+    Node slot_a = nodes[static_cast<size_t>(top.id())], slot_b;
     Node *now = &slot_a, *next = &slot_b;
     const Node& nd = slot_a;
     // A better way to this node's root was found since it was made (goal nodes carry the whole
@@ -281,7 +314,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     if (expanded) ++*expanded;
     if (nd.meadow == -2) {
       std::vector<Vec2> path{goal};
-      for (int k = top.id; k >= 0; k = nodes[static_cast<size_t>(k)].parent) {
+      for (int k = top.id(); k >= 0; k = nodes[static_cast<size_t>(k)].parent) {
         const Node& x = nodes[static_cast<size_t>(k)];
         if ((path.back() - x.root).norm() > 1e-12) path.push_back(x.root);
       }
@@ -297,7 +330,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     // optimum (1,000-obstacle maps); with none at all, nodes would bounce in and out of the
     // queue at every step. Either way the first goal node taken is optimal: going on early only
     // adds work, and goal nodes are always queued.
-    const int self = top.id;
+    const int self = top.id();
     for (;;) {
     const Node& nd = *now;
     Node& first = *next;
@@ -334,7 +367,14 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
       const Vec2 pq = q - p;
       double lo = 0.0, hi = 1.0;
       // cross(dR, x - r) >= 0 and cross(x - r, dL) >= 0 for x = p + u (q - p).
+      // false: nothing of the edge is left. Where the sign of c0 + u c1 is one at both ends
+      // (c0 and the rounded c0 + c1 share it, and then so do the exact values), the bound it
+      // would compute leaves [lo, hi] as it is (both >= 0) or empty (both < 0): the edge is
+      // kept or dropped without dividing, as the division would have it.
       auto clip = [&](double c0, double c1) {  // c0 + u c1 >= 0
+        const double c_end = c0 + c1;
+        if (c0 >= 0 && c_end >= 0) return true;
+        if (c0 < 0 && c_end < 0) return false;
         if (std::fabs(c1) < 1e-300) {
           if (c0 < 0) hi = -1.0;
         } else if (c1 > 0) {
@@ -342,9 +382,9 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
         } else {
           hi = std::min(hi, -c0 / c1);
         }
+        return true;
       };
-      clip(cross(dR, p - r), cross(dR, pq));
-      clip(cross(p - r, dL), cross(pq, dL));
+      if (!clip(cross(dR, p - r), cross(dR, pq)) || !clip(cross(p - r, dL), cross(pq, dL))) continue;
       if (hi - lo < 1e-12) continue;
       const Vec2 R = p + lo * pq, L = p + hi * pq;
       if ((L - R).squaredNorm() < 1e-24) continue;
@@ -359,7 +399,7 @@ std::optional<std::vector<Vec2>> Navigator::anyAngle(const Vec2& start, const Ve
     if (n_succ == 1) {
       if (!holdsGoal(first.meadow)) {
         const double f = fOf(first);
-        if (open.empty() || f <= open.front().f + slack) {
+        if (open.empty() || f <= open.front().f() + slack) {
           std::swap(now, next);
           continue;
         }
