@@ -27,6 +27,7 @@ target_include_directories(aura_nav PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGE
 target_include_directories(aura_nav SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(aura_nav ${catkin_LIBRARIES} ${OMPL_LIBRARIES})
 target_compile_options(aura_nav PRIVATE ${AURA_WARNINGS})
+# The exact search at -O3 (4% fewer instructions; no fast-math, so the same arithmetic and paths).
 set_source_files_properties(src/any_angle.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 
 foreach(t aura_plan aura_plan_bench)
