@@ -57,11 +57,23 @@ def main():
     def cpu():
         f = open('/proc/%d/stat' % pid).read().split(')')[1].split()
         return (int(f[11]) + int(f[12])) / os.sysconf('SC_CLK_TCK')
-    c0, w0, m0 = cpu(), time.time(), count[0]
+    def run_ns():
+        # The scheduler's own count of every thread's time on a CPU (ns): exact, where /proc/PID/stat's
+        # utime + stime are sampled at the tick (4 ms at 250 Hz), a poor measure of a thread that
+        # runs for tens of microseconds a hundred times a second in step with it.
+        total = 0
+        for t in os.listdir('/proc/%d/task' % pid):
+            try:
+                total += int(open('/proc/%d/task/%s/schedstat' % (pid, t)).read().split()[0])
+            except (OSError, IndexError, ValueError):
+                pass
+        return total * 1e-9
+    c0, r0, w0, m0 = cpu(), run_ns(), time.time(), count[0]
     time.sleep(secs)
-    c1, w1, m1 = cpu(), time.time(), count[0]
+    c1, r1, w1, m1 = cpu(), run_ns(), time.time(), count[0]
     print('== the node%s: %d SIs, control_rate 100 Hz' % (' without a simulator (wall clock)' if wall else ', simulator in real time', n))
-    print('motor commands: %.1f per s of wall time; CPU %.2f%% of one core' % ((m1 - m0) / (w1 - w0), 100 * (c1 - c0) / (w1 - w0)))
+    print('motor commands: %.1f per s of wall time; CPU %.2f%% of one core (scheduler run time), %.2f%% (/proc/PID/stat ticks)'
+          % ((m1 - m0) / (w1 - w0), 100 * (r1 - r0) / (w1 - w0), 100 * (c1 - c0) / (w1 - w0)))
 
 
 if __name__ == '__main__':

@@ -37,11 +37,18 @@ target_link_libraries(motor_schema_manager aura_schemas ${catkin_LIBRARIES})
 add_dependencies(motor_schema_manager ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 target_compile_options(motor_schema_manager PRIVATE ${AURA_WARNINGS})
 
+# bench/schema_cycle.sh part 4: a bare 100 Hz MotorCommand publisher, the floor under the node's figure.
+add_executable(aura_publish_floor src/tools/aura_publish_floor.cpp)
+target_include_directories(aura_publish_floor PRIVATE ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+target_link_libraries(aura_publish_floor ${catkin_LIBRARIES})
+add_dependencies(aura_publish_floor ${catkin_EXPORTED_TARGETS})
+target_compile_options(aura_publish_floor PRIVATE ${AURA_WARNINGS})
+
 add_executable(aura_schema_bench src/tools/aura_schema_bench.cpp)
 target_link_libraries(aura_schema_bench aura_schemas)
 target_compile_options(aura_schema_bench PRIVATE ${AURA_WARNINGS})
 
-install(TARGETS aura_schemas aura_field aura_schema_bench motor_schema_manager
+install(TARGETS aura_schemas aura_field aura_schema_bench aura_publish_floor motor_schema_manager
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -44,6 +44,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -53,8 +54,11 @@ using namespace aura::schema;
 
 namespace {
 
+enum class Kind { kMoveAhead, kMoveToGoal, kAvoidStatic, kAvoidMoving, kStayOnPath, kNoise, kFollow, kDelay };
+
 struct Instance {
   aura_msgs::SchemaInstantiation msg;
+  Kind kind = Kind::kMoveAhead;
   std::map<std::string, double> p;
   std::unique_ptr<Noise> noise;
   std::unique_ptr<PathYield> yield;
@@ -63,9 +67,40 @@ struct Instance {
   double waited = 0;  // s held up (impatient waiting)
   double leader_bearing = NAN;  // rad, map frame: where follow-the-leader last saw its leader
   double missing = 0;           // s follow-the-leader has not seen its leader
+  // The slot fillers the control cycle reads, looked up once at instantiation (p does not
+  // change afterwards), each with the default the cycle has always used.
+  struct Slots {
+    double gain = 1.0, impatience = 0.0, held_speed = 0.3, max_gain = 0.0, arrive = 0.1524, duration = 5.0;
+    bool has_max_gain = false;  // else 2 x the scaled gain
+    double sphere = 0.0;        // 0.9144 bound to find-obstacle, 0.762 on the ring
+    double radius = 0.0;
+    bool has_radius = false;  // else the ring's minimum range
+    bool strongest = false;
+    int spread = 2;
+    double well = 0.9144, abandon = 2.4384, lost_time = 1.0, width = 1.8288, off_path_gain = 2.0;
+  } s;
   double get(const std::string& k, double def) const {
     const auto it = p.find(k);
     return it == p.end() ? def : it->second;
+  }
+  void fillSlots() {
+    s.gain = get("gain", 1.0);
+    s.impatience = get("impatience", 0.0);
+    s.held_speed = get("held_speed", 0.3);
+    s.has_max_gain = p.count("max_gain") > 0;
+    s.max_gain = get("max_gain", 0.0);
+    s.arrive = get("arrive", 0.1524);
+    s.duration = get("duration", 5.0);
+    s.sphere = get("sphere_of_influence", binding ? 0.9144 : 0.762);
+    s.has_radius = p.count("radius") > 0;
+    s.radius = get("radius", 0.0);
+    s.strongest = get("strongest", 0) > 0.5;
+    s.spread = static_cast<int>(get("spread", 2));
+    s.well = get("well", 0.9144);
+    s.abandon = get("abandon", 2.4384);
+    s.lost_time = get("lost_time", 1.0);
+    s.width = get("width", 1.8288);
+    s.off_path_gain = get("off_path_gain", 2.0);
   }
 };
 
@@ -75,7 +110,7 @@ const std::vector<std::string> kPercepts = {"", "sonar", "encoder", "odometry", 
 
 class MotorSchemaManager {
  public:
-  MotorSchemaManager(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_), reconfigure_(pnh) {
+  MotorSchemaManager(ros::NodeHandle& nh, ros::NodeHandle& pnh) : reconfigure_(pnh) {
     pnh.param("control_rate", rate_, rate_);
     pnh.param("v_unit", v_unit_, v_unit_);
     pnh.param("v_max", v_max_, v_max_);
@@ -86,6 +121,13 @@ class MotorSchemaManager {
     pnh.param("robot_frame", robot_frame_, robot_frame_);
     pnh.param("map_frame", map_frame_, map_frame_);
     pnh.param("lockstep", lockstep_, lockstep_);
+    pnh.param("display_rate", display_rate_, display_rate_);
+    // tf on this thread, in the loop's spinOnce: a listener thread of its own would wake 100
+    // times a second (its 10 ms queue wait) for a pose that changes at most once a cycle. In
+    // lockstep the listener keeps its thread, as before: tf is taken in as soon as it comes.
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_, nh, lockstep_);
+    // Every transform added bumps the generation; a lookup is repeated only when it has moved.
+    tf_changed_ = tf_._addTransformsChangedListener([this] { tf_generation_.fetch_add(1); });
     motor_pub_ = nh.advertise<aura_msgs::MotorCommand>("motor_command", 10);
     vectors_pub_ = nh.advertise<aura_msgs::SchemaVectors>("aura/schema_vectors", 10);
     status_pub_ = nh.advertise<aura_msgs::SchemaStatus>("aura/schema_status", 10, true);
@@ -148,7 +190,8 @@ class MotorSchemaManager {
       return;
     }
     for (const auto& m : c->instantiations) {
-      if (std::find(kTypes.begin(), kTypes.end(), m.schema) == kTypes.end()) {
+      const auto type = std::find(kTypes.begin(), kTypes.end(), m.schema);
+      if (type == kTypes.end()) {
         ROS_ERROR("motor_schema_manager: SI '%s': unknown schema '%s'; refused", m.id.c_str(), m.schema.c_str());
         continue;
       }
@@ -164,6 +207,7 @@ class MotorSchemaManager {
       }
       auto in = std::make_unique<Instance>();
       in->msg = m;
+      in->kind = static_cast<Kind>(type - kTypes.begin());
       for (const auto& kv : m.parameters) in->p[kv.name] = kv.value;
       if (m.schema == "noise")
         in->noise = std::make_unique<Noise>(in->get("gain", 0.3), static_cast<int>(in->get("persistence", 5)), in->get("jitter", 0.0),
@@ -182,6 +226,7 @@ class MotorSchemaManager {
         bp.horizon = in->get("horizon", bp.horizon);
         in->binding = std::make_unique<ObstacleBinding>(bp);
       }
+      in->fillSlots();
       in->created = ros::Time::now();
       ROS_INFO("motor_schema_manager: SI '%s' (%s) instantiated", m.id.c_str(), m.schema.c_str());
       sis_[m.id] = std::move(in);
@@ -213,26 +258,39 @@ class MotorSchemaManager {
   }
 
   // find-obstacle's tracks in the map frame; stale ones are not used.
-  std::vector<Percept> percepts(const ros::Time& now) {
-    std::vector<Percept> out;
-    if (!percepts_msg_ || (now - percepts_msg_->header.stamp).toSec() > scan_max_age_) return out;
+  // (into out, emptied first; the tracks' frame's transform kept as the pose's is)
+  void percepts(const ros::Time& now, std::vector<Percept>* out_) {
+    std::vector<Percept>& out = *out_;
+    out.clear();
+    if (!percepts_msg_ || (now - percepts_msg_->header.stamp).toSec() > scan_max_age_) return;
     double c = 1, s = 0, tx = 0, ty = 0;
     const std::string& frame = percepts_msg_->header.frame_id;
     if (!frame.empty() && frame != map_frame_) {
-      try {
-        const auto t = tf_.lookupTransform(map_frame_, frame, ros::Time(0));
-        tf2::Quaternion q(t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w);
-        double r, pi, yaw;
-        tf2::Matrix3x3(q).getRPY(r, pi, yaw);
-        c = std::cos(yaw);
-        s = std::sin(yaw);
-        tx = t.transform.translation.x;
-        ty = t.transform.translation.y;
-      } catch (const tf2::TransformException& e) {
-        ROS_WARN_THROTTLE(5, "motor_schema_manager: perceived obstacles in '%s' cannot be put in '%s': %s", frame.c_str(),
-                          map_frame_.c_str(), e.what());
-        return out;
+      const uint64_t gen = tf_generation_.load();
+      if (!percept_tf_valid_ || gen != percept_tf_gen_ || frame != percept_tf_frame_) {
+        try {
+          const auto t = tf_.lookupTransform(map_frame_, frame, ros::Time(0));
+          tf2::Quaternion q(t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w);
+          double r, pi, yaw;
+          tf2::Matrix3x3(q).getRPY(r, pi, yaw);
+          percept_tf_[0] = std::cos(yaw);
+          percept_tf_[1] = std::sin(yaw);
+          percept_tf_[2] = t.transform.translation.x;
+          percept_tf_[3] = t.transform.translation.y;
+          percept_tf_frame_ = frame;
+          percept_tf_gen_ = gen;
+          percept_tf_valid_ = true;
+        } catch (const tf2::TransformException& e) {
+          percept_tf_valid_ = false;
+          ROS_WARN_THROTTLE(5, "motor_schema_manager: perceived obstacles in '%s' cannot be put in '%s': %s", frame.c_str(),
+                            map_frame_.c_str(), e.what());
+          return;
+        }
       }
+      c = percept_tf_[0];
+      s = percept_tf_[1];
+      tx = percept_tf_[2];
+      ty = percept_tf_[3];
     }
     for (const auto& o : percepts_msg_->obstacles) {
       if (!std::isfinite(o.position.x) || !std::isfinite(o.position.y) || !std::isfinite(o.certainty)) continue;
@@ -244,39 +302,61 @@ class MotorSchemaManager {
       q.certainty = std::clamp(o.certainty, 0.0, 1.0);
       out.push_back(q);
     }
-    return out;
   }
 
+  // The robot's pose in the map frame. tf's answer for the latest data (ros::Time(0)) changes
+  // only when a transform is added, so the last one is kept until then; a failed lookup is not
+  // kept, and is tried again next cycle.
   bool pose(Vec2* p, double* yaw) {
-    try {
-      const auto t = tf_.lookupTransform(map_frame_, robot_frame_, ros::Time(0));
-      *p = Vec2(t.transform.translation.x, t.transform.translation.y);
-      tf2::Quaternion q(t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w);
-      double r, pi;
-      tf2::Matrix3x3(q).getRPY(r, pi, *yaw);
-      return true;
-    } catch (const tf2::TransformException& e) {
-      ROS_WARN_THROTTLE(5, "motor_schema_manager: no robot pose (%s -> %s): %s", map_frame_.c_str(), robot_frame_.c_str(), e.what());
-      return false;
+    const uint64_t gen = tf_generation_.load();
+    if (!pose_valid_ || gen != pose_gen_) {
+      try {
+        const auto t = tf_.lookupTransform(map_frame_, robot_frame_, ros::Time(0));
+        pose_p_ = Vec2(t.transform.translation.x, t.transform.translation.y);
+        tf2::Quaternion q(t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w);
+        double r, pi;
+        tf2::Matrix3x3(q).getRPY(r, pi, pose_yaw_);
+        pose_gen_ = gen;
+        pose_valid_ = true;
+      } catch (const tf2::TransformException& e) {
+        pose_valid_ = false;
+        ROS_WARN_THROTTLE(5, "motor_schema_manager: no robot pose (%s -> %s): %s", map_frame_.c_str(), robot_frame_.c_str(), e.what());
+        return false;
+      }
     }
+    *p = pose_p_;
+    *yaw = pose_yaw_;
+    return true;
   }
+
+  // One line of a cycle's account: an SI's vector, or a bound SI's child's, in the order of
+  // aura/schema_vectors. The messages that list them (vectors, status, markers) are made from
+  // these only when they go out.
+  struct Entry {
+    const Instance* in;     // the SI (of a child: the SI bound to the track)
+    bool child;
+    uint32_t percept;       // a child's track
+    Output out;
+    bool active;
+    double certainty;
+    Vec2 drawn;             // the rviz arrow: normal units, map frame
+  };
+
+  static std::string entryId(const Entry& e) { return e.child ? e.in->msg.id + "/" + std::to_string(e.percept) : e.in->msg.id; }
 
   void cycle(const ros::TimerEvent&) {
     std::lock_guard<std::mutex> l(mu_);
     const ros::Time now = ros::Time::now();
-    aura_msgs::SchemaStatus status;
-    status.header.stamp = now;
     aura_msgs::MotorCommand cmd;
     cmd.header.stamp = now;
     cmd.header.frame_id = robot_frame_;
+    entries_.clear();
     if (sis_.empty()) {
       // Idle: one stop when the last SI goes, then silence, so that other motor sources (a
       // teleoperator, a test) are not overridden; the vehicle interface's deadman holds it.
-      status.status = aura_msgs::SchemaStatus::IDLE;
-      status.reason = "no schema instantiated";
       if (!idle_ || lockstep_) motor_pub_.publish(cmd);
       idle_ = true;
-      publishStatus(status);
+      publishStatus(now, aura_msgs::SchemaStatus::IDLE, "no schema instantiated", 0.0);
       return;
     }
     idle_ = false;
@@ -286,95 +366,103 @@ class MotorSchemaManager {
       motor_pub_.publish(cmd);  // stand still until the pose comes
       return;
     }
-    // The ring in the map frame; stale scans are not used (digest §8.8).
-    std::vector<SonarReturn> returns;
+    // The ring in the map frame; stale scans are not used (digest §8.8). Kept while neither the
+    // scan nor the heading changes.
     double scan_min = 0.2743, scan_max = 7.7724;
     if (scan_ && (now - scan_->header.stamp).toSec() <= scan_max_age_) {
       scan_min = scan_->min_range;
       scan_max = scan_->max_range;
-      for (size_t i = 0; i < scan_->ranges.size() && i < scan_->angles.size(); ++i) {
-        const double r = scan_->ranges[i];
-        if (!std::isfinite(r)) continue;
-        const double a = yaw + scan_->angles[i];
-        returns.push_back({r, Vec2(std::cos(a), std::sin(a))});
+      if (returns_of_ != scan_ || !(returns_yaw_ == yaw)) {
+        returns_.clear();
+        for (size_t i = 0; i < scan_->ranges.size() && i < scan_->angles.size(); ++i) {
+          const double r = scan_->ranges[i];
+          if (!std::isfinite(r)) continue;
+          const double a = yaw + scan_->angles[i];
+          returns_.push_back({r, Vec2(std::cos(a), std::sin(a))});
+        }
+        returns_of_ = scan_;
+        returns_yaw_ = yaw;
       }
+    } else {
+      returns_.clear();
+      returns_of_.reset();
     }
-    std::vector<Output> outs;
-    aura_msgs::SchemaVectors vec;
-    vec.header.stamp = now;
-    vec.header.frame_id = robot_frame_;
     const double c = std::cos(-yaw), s = std::sin(-yaw);
     auto toRobot = [&](const Vec2& w) { return Vec2(c * w.x() - s * w.y(), s * w.x() + c * w.y()); };
     bool goal_done = false, delayed = false;
-    std::vector<std::string> expired;
+    expired_.clear();
     const double dt = last_cycle_.isZero() ? 0.0 : std::max(0.0, (now - last_cycle_).toSec());
     last_cycle_ = now;
     // find-obstacle's tracks, in the map frame, only when some SI is bound to them.
     const bool bound = std::any_of(sis_.begin(), sis_.end(), [](const auto& kv) { return kv.second->binding != nullptr; });
-    const std::vector<Percept> seen = bound ? percepts(now) : std::vector<Percept>();
-    std::vector<std::pair<std::string, Vec2>> drawn;
+    if (bound) {
+      percepts(now, &seen_);
+    } else {
+      seen_.clear();
+    }
     // The avoid SIs' push, for the yield protocol's restore test.
     Vec2 avoid_push = Vec2::Zero();
-    std::vector<Instance*> paths;
-    for (auto& [id, in] : sis_) {
+    paths_.clear();
+    outs_.clear();
+    for (auto it = sis_.begin(); it != sis_.end(); ++it) {
+      const std::string& id = it->first;
+      Instance* in = it->second.get();
       const auto& m = in->msg;
+      const auto& sl = in->s;
       Output o;
       bool active = true;
-      if (m.schema == "move_ahead" || m.schema == "move_to_goal") {
+      if (in->kind == Kind::kMoveAhead || in->kind == Kind::kMoveToGoal) {
         // Impatient waiting: held up (slower than held_speed normal units), the gain grows.
-        const double rate = in->get("impatience", 0.0);
-        in->waited = last_speed_norm_ < in->get("held_speed", 0.3) ? in->waited + dt : 0.0;
-        const double G0 = in->get("gain", 1.0) * (m.schema == "move_ahead" ? scale_.ahead_gain_scale : scale_.goal_gain_scale);
-        const double G = rate > 0 ? impatientGain(G0, in->waited, rate, in->get("max_gain", 2.0 * G0)) : G0;
-        if (m.schema == "move_ahead") {
+        const double rate = sl.impatience;
+        in->waited = last_speed_norm_ < sl.held_speed ? in->waited + dt : 0.0;
+        const double G0 = sl.gain * (in->kind == Kind::kMoveAhead ? scale_.ahead_gain_scale : scale_.goal_gain_scale);
+        const double G = rate > 0 ? impatientGain(G0, in->waited, rate, sl.has_max_gain ? sl.max_gain : 2.0 * G0) : G0;
+        if (in->kind == Kind::kMoveAhead) {
           o = moveAhead(m.heading, G);
         } else {
-          o = moveToGoal(p, Vec2(m.goal.x, m.goal.y), G, in->get("arrive", 0.1524));
+          o = moveToGoal(p, Vec2(m.goal.x, m.goal.y), G, sl.arrive);
           if (o.done) goal_done = true;
         }
-      } else if (m.schema == "temporal_delay") {
+      } else if (in->kind == Kind::kDelay) {
         // Patient waiting: no motion until the interval has passed, then the SI goes.
-        if (temporalDelayHolds((now - in->created).toSec(), in->get("duration", 5.0))) {
+        if (temporalDelayHolds((now - in->created).toSec(), sl.duration)) {
           delayed = true;
         } else {
-          expired.push_back(id);
+          expired_.push_back(it);
         }
       } else if (in->binding) {
         // Bound to find-obstacle: a child SI per track, gated by its certainty.
         BindingParams bp = in->binding->params();
-        bp.gain = in->get("gain", 1.0) * scale_.avoid_gain_scale;
-        bp.sphere = in->get("sphere_of_influence", 0.9144) * scale_.sphere_scale;
+        bp.gain = sl.gain * scale_.avoid_gain_scale;
+        bp.sphere = sl.sphere * scale_.sphere_scale;
         in->binding->setParams(bp);
-        const auto st = in->binding->update(seen, p, last_vel_world_);
+        const auto st = in->binding->update(seen_, p, last_vel_world_);
         for (uint32_t ph : st.phantoms)
           ROS_DEBUG("motor_schema_manager: '%s/%u': its percept was a phantom; both SIs deinstantiated, no output ever (Fig. 51)",
                    id.c_str(), ph);
         for (const auto& ch : st.children) {
-          const std::string cid = id + "/" + std::to_string(ch.percept);
           if (ch.active) {
-            outs.push_back(ch.out);
+            outs_.push_back(ch.out);
             avoid_push += ch.out.v;
           }
-          addVector(&vec, cid, m.schema, ch.out, ch.active, toRobot, ch.certainty);
-          drawn.push_back({cid, ch.out.infinite ? Vec2(ch.out.v * v_max_norm_) : ch.out.v});
+          entries_.push_back({in, true, ch.percept, ch.out, ch.active, ch.certainty, ch.out.infinite ? Vec2(ch.out.v * v_max_norm_) : ch.out.v});
         }
         continue;
-      } else if (m.schema == "avoid_static_obstacle") {
-        const double R = in->get("radius", scan_min), S = in->get("sphere_of_influence", 0.762) * scale_.sphere_scale;
-        o = avoidSonar(returns, R, S, in->get("gain", 1.0) * scale_.avoid_gain_scale,
-                       in->get("strongest", 0) > 0.5 ? SonarCombine::kMax : SonarCombine::kSum);
+      } else if (in->kind == Kind::kAvoidStatic) {
+        const double R = sl.has_radius ? sl.radius : scan_min, S = sl.sphere * scale_.sphere_scale;
+        o = avoidSonar(returns_, R, S, sl.gain * scale_.avoid_gain_scale, sl.strongest ? SonarCombine::kMax : SonarCombine::kSum);
         avoid_push += o.v;
-      } else if (m.schema == "stay_on_path") {
-        paths.push_back(in.get());
+      } else if (in->kind == Kind::kStayOnPath) {
+        paths_.push_back(in);
         continue;  // after the avoid SIs: its yield needs their push
-      } else if (m.schema == "noise") {
+      } else if (in->kind == Kind::kNoise) {
         o = in->noise->step();
         o.v *= scale_.noise_gain_scale;
-      } else if (m.schema == "follow_the_leader") {
+      } else if (in->kind == Kind::kFollow) {
         // The nearest reading within +-spread transducers of where the leader was last seen (at
         // first: ahead). Not of the body's heading: a synchro-drive turns its ring with its wheels,
         // so backing out of the well would turn the spread away from the leader.
-        const int spread = static_cast<int>(in->get("spread", 2));
+        const int spread = sl.spread;
         double best = 1e300;
         Vec2 dir(1, 0);
         if (scan_) {
@@ -399,38 +487,32 @@ class MotorSchemaManager {
             }
           }
         }
-        o = followTheLeader(best, dir, in->get("gain", 1.0) * scale_.follow_gain_scale, in->get("well", 0.9144),
-                            in->get("abandon", 2.4384), scan_min);
+        o = followTheLeader(best, dir, sl.gain * scale_.follow_gain_scale, sl.well, sl.abandon, scan_min);
         // A leader unseen for a scan or two (the ring turning with the wheels, a glancing echo) is
         // waited for, standing, for lost_time before it is given up (not in the text).
         in->missing = o.lost ? in->missing + dt : 0.0;
-        if (o.lost && in->missing < in->get("lost_time", 1.0)) o = Output();
-        active = !(o.lost && in->missing >= in->get("lost_time", 1.0));
+        if (o.lost && in->missing < sl.lost_time) o = Output();
+        active = !(o.lost && in->missing >= sl.lost_time);
         if (!o.lost) in->leader_bearing = std::atan2(dir.y(), dir.x());
       }
-      outs.push_back(o);
-      addVector(&vec, id, m.schema, o, active, toRobot);
-      drawn.push_back({id, o.infinite ? Vec2(o.v * v_max_norm_) : o.v});
+      outs_.push_back(o);
+      entries_.push_back({in, false, 0, o, active, 1.0, o.infinite ? Vec2(o.v * v_max_norm_) : o.v});
     }
     bool blocked = false;
-    for (Instance* in : paths) {
+    for (Instance* in : paths_) {
       const auto& m = in->msg;
+      const auto& sl = in->s;
       const Vec2 a(m.path_start.x, m.path_start.y), b(m.path_end.x, m.path_end.y);
       const auto st = in->yield->update(stall_.stalled(), avoid_push, b - a);
       if (st.yielded) ROS_INFO("motor_schema_manager: '%s' yields: the path is blocked (Fig. 49)", m.id.c_str());
       if (st.restored) ROS_INFO("motor_schema_manager: '%s' restores its field: the obstacle is passed", m.id.c_str());
       if (st.blocked) blocked = true;
       const double k = st.scale * scale_.path_gain_scale;
-      const Output o = stayOnPath(p, a, b, in->get("width", 1.8288), in->get("gain", 1.0) * k, in->get("off_path_gain", 2.0) * k);
-      outs.push_back(o);
-      addVector(&vec, m.id, m.schema, o, true, toRobot);
-      drawn.push_back({m.id, o.v});
+      const Output o = stayOnPath(p, a, b, sl.width, sl.gain * k, sl.off_path_gain * k);
+      outs_.push_back(o);
+      entries_.push_back({in, false, 0, o, true, 1.0, o.v});
     }
-    for (const auto& id : expired) {
-      ROS_INFO("motor_schema_manager: '%s': the delay is over; deinstantiated", id.c_str());
-      sis_.erase(id);
-    }
-    Sum sum = combine(outs, v_max_norm_);
+    Sum sum = combine(outs_, v_max_norm_);
     if (goal_done || blocked || delayed) sum = Sum();  // the stop-when, a hall that will not yield, a delay
     const MotionCommand mc = toCommand(sum, v_unit_, v_max_);
     const Vec2 vel_world = mc.stop ? Vec2::Zero() : Vec2(mc.speed * std::cos(mc.heading), mc.speed * std::sin(mc.heading));
@@ -440,59 +522,72 @@ class MotorSchemaManager {
     cmd.velocity.x = vel.x();
     cmd.velocity.y = vel.y();
     motor_pub_.publish(cmd);
-    const Vec2 sum_robot = toRobot(sum.v * v_unit_);
-    vec.sum.x = sum_robot.x();
-    vec.sum.y = sum_robot.y();
-    if (vectors_pub_.getNumSubscribers() > 0) vectors_pub_.publish(vec);
-    const bool stalled = stall_.update(sum.v);
-    status.speed = mc.stop ? 0.0 : mc.speed;
-    for (const auto& v : vec.vectors) (v.active ? status.active_ids : status.waiting_ids).push_back(v.id);
-    if (goal_done) {
-      status.status = aura_msgs::SchemaStatus::GOAL_REACHED;
-      status.reason = "move-to-goal's stop-when fired";
-    } else if (blocked) {
-      status.status = aura_msgs::SchemaStatus::BLOCKED;
-      status.reason = "a stay-on-path that may not yield is blocked: a new route is needed";
-    } else if (delayed) {
-      status.status = aura_msgs::SchemaStatus::RUNNING;
-      status.reason = "temporal delay: waiting patiently";
-    } else if (stalled) {
-      status.status = aura_msgs::SchemaStatus::STALLED;
-      status.reason = "speed below the floor: a potential-field minimum";
-    } else {
-      status.status = aura_msgs::SchemaStatus::RUNNING;
+    if (vectors_pub_.getNumSubscribers() > 0) {
+      aura_msgs::SchemaVectors vec;
+      vec.header.stamp = now;
+      vec.header.frame_id = robot_frame_;
+      vec.vectors.reserve(entries_.size());
+      for (const Entry& e : entries_) {
+        aura_msgs::SchemaVector v;
+        v.id = entryId(e);
+        v.schema = e.in->msg.schema;
+        const Vec2 r = toRobot((e.out.infinite ? Vec2(e.out.v * v_max_norm_) : e.out.v) * v_unit_);
+        v.vector.x = r.x();
+        v.vector.y = r.y();
+        v.certainty = e.certainty;
+        v.active = e.active;
+        vec.vectors.push_back(std::move(v));
+      }
+      const Vec2 sum_robot = toRobot(sum.v * v_unit_);
+      vec.sum.x = sum_robot.x();
+      vec.sum.y = sum_robot.y();
+      vectors_pub_.publish(vec);
     }
-    publishStatus(status);
-    // For rviz, at most 10 Hz and only when someone looks.
-    if (marker_pub_.getNumSubscribers() > 0 && (now - last_markers_).toSec() >= 0.1) {
-      publishMarkers(p, drawn, sum.v, now);
+    const bool stalled = stall_.update(sum.v);
+    uint8_t st = aura_msgs::SchemaStatus::RUNNING;
+    const char* reason = "";
+    if (goal_done) {
+      st = aura_msgs::SchemaStatus::GOAL_REACHED;
+      reason = "move-to-goal's stop-when fired";
+    } else if (blocked) {
+      st = aura_msgs::SchemaStatus::BLOCKED;
+      reason = "a stay-on-path that may not yield is blocked: a new route is needed";
+    } else if (delayed) {
+      reason = "temporal delay: waiting patiently";
+    } else if (stalled) {
+      st = aura_msgs::SchemaStatus::STALLED;
+      reason = "speed below the floor: a potential-field minimum";
+    }
+    publishStatus(now, st, reason, mc.stop ? 0.0 : mc.speed);
+    // For rviz, at most display_rate Hz and only when someone looks.
+    if (marker_pub_.getNumSubscribers() > 0 && (display_rate_ <= 0 || (now - last_markers_).toSec() >= 1.0 / display_rate_)) {
+      publishMarkers(p, sum.v, now);
       last_markers_ = now;
     }
+    for (const auto& e : expired_) {
+      ROS_INFO("motor_schema_manager: '%s': the delay is over; deinstantiated", e->first.c_str());
+      sis_.erase(e);
+    }
+    entries_.clear();  // they point into sis_
   }
 
-  template <class F>
-  void addVector(aura_msgs::SchemaVectors* vec, const std::string& id, const std::string& schema, const Output& o, bool active,
-                 const F& toRobot, double certainty = 1.0) {
-    aura_msgs::SchemaVector v;
-    v.id = id;
-    v.schema = schema;
-    const Vec2 r = toRobot((o.infinite ? Vec2(o.v * v_max_norm_) : o.v) * v_unit_);
-    v.vector.x = r.x();
-    v.vector.y = r.y();
-    v.certainty = certainty;
-    v.active = active;
-    vec->vectors.push_back(v);
-  }
-
-  void publishStatus(const aura_msgs::SchemaStatus& s) {
-    if (s.status != last_status_ || s.reason != last_reason_ || ++status_count_ % static_cast<int>(std::max(1.0, rate_)) == 0) {
+  // On a change of status or reason, else once a second (every control_rate cycles): latched,
+  // for whoever joins late. The SIs' ids are listed only in a status that goes out.
+  void publishStatus(const ros::Time& now, uint8_t st, const char* reason, double speed) {
+    if (st != last_status_ || last_reason_ != reason || ++status_count_ % static_cast<int>(std::max(1.0, rate_)) == 0) {
+      aura_msgs::SchemaStatus s;
+      s.header.stamp = now;
+      s.status = st;
+      s.reason = reason;
+      s.speed = speed;
+      for (const Entry& e : entries_) (e.active ? s.active_ids : s.waiting_ids).push_back(entryId(e));
       status_pub_.publish(s);
-      last_status_ = s.status;
-      last_reason_ = s.reason;
+      last_status_ = st;
+      last_reason_ = reason;
     }
   }
 
-  void publishMarkers(const Vec2& p, const std::vector<std::pair<std::string, Vec2>>& drawn, const Vec2& sum, const ros::Time& now) {
+  void publishMarkers(const Vec2& p, const Vec2& sum, const ros::Time& now) {
     visualization_msgs::MarkerArray ma;
     visualization_msgs::Marker del;
     del.action = visualization_msgs::Marker::DELETEALL;
@@ -523,17 +618,38 @@ class MotorSchemaManager {
       ma.markers.push_back(m);
     };
     int k = 0;
-    for (const auto& [id, v] : drawn) {
-      if (v.norm() < 1e-6) continue;
-      arrow(k++, "si/" + id, v, 0.95, 0.6, 0.1, 0.05);
+    for (const Entry& e : entries_) {
+      if (e.drawn.norm() < 1e-6) continue;
+      arrow(k++, "si/" + entryId(e), e.drawn, 0.95, 0.6, 0.1, 0.05);
     }
     if (sum.norm() > 1e-6) arrow(k++, "sum", sum, 0.1, 0.8, 0.2, 0.09);
     marker_pub_.publish(ma);
   }
 
+  using SiMap = std::map<std::string, std::unique_ptr<Instance>>;
   std::mutex mu_;
+  std::atomic<uint64_t> tf_generation_{0};  // transforms added to tf_ so far
   tf2_ros::Buffer tf_;
-  tf2_ros::TransformListener tf_listener_;
+  boost::signals2::scoped_connection tf_changed_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  // The last good lookups (pose(), percepts()) and the tf generation they were made at.
+  bool pose_valid_ = false;
+  uint64_t pose_gen_ = 0;
+  Vec2 pose_p_ = Vec2::Zero();
+  double pose_yaw_ = 0;
+  bool percept_tf_valid_ = false;
+  uint64_t percept_tf_gen_ = 0;
+  std::string percept_tf_frame_;
+  double percept_tf_[4] = {1, 0, 0, 0};  // cos, sin of the yaw, x, y
+  // The cycle's working lists, kept so that their storage is reused from cycle to cycle.
+  std::vector<SonarReturn> returns_;
+  aura_msgs::SonarScan::ConstPtr returns_of_;  // the scan returns_ was made from, at returns_yaw_
+  double returns_yaw_ = NAN;
+  std::vector<Percept> seen_;
+  std::vector<Output> outs_;
+  std::vector<Entry> entries_;
+  std::vector<Instance*> paths_;
+  std::vector<SiMap::iterator> expired_;
   ros::Publisher motor_pub_, vectors_pub_, status_pub_, marker_pub_;
   ros::Subscriber cmd_sub_, scan_sub_, percept_sub_;
   dynamic_reconfigure::Server<aura_schema_manager::MotorSchemaManagerConfig> reconfigure_;
@@ -542,7 +658,7 @@ class MotorSchemaManager {
   Vec2 last_vel_world_ = Vec2::Zero();
   double last_speed_norm_ = 0;
   ros::Time last_cycle_;
-  std::map<std::string, std::unique_ptr<Instance>> sis_;
+  SiMap sis_;
   aura_msgs::SonarScan::ConstPtr scan_;
   StallMonitor stall_;
   bool goal_reported_ = false;
@@ -560,6 +676,7 @@ class MotorSchemaManager {
   double scan_max_age_ = 1.0;    // s
   std::string robot_frame_ = "base_footprint", map_frame_ = "map";
   bool lockstep_ = false;
+  double display_rate_ = 10.0;  // Hz: aura/schema_markers at most this often (0: every cycle)
 };
 
 }  // namespace
