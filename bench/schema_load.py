@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Loads the motor schema manager with N SIs and measures it (bench/schema_cycle.sh): the motor
-commands it sends per second of wall time and its share of a core (/proc/PID/stat).
-  schema_load.py N SECONDS PID [--wall]   (--wall: no simulator; a static pose and a 7 Hz ring from here)"""
+commands it sends per second of wall time and its share of a core (the scheduler's run time of
+all its threads, and /proc/PID/stat's tick-sampled utime + stime beside it).
+  schema_load.py N SECONDS PID [--wall] [--title=TEXT]
+    --wall: no simulator; a static pose and a 7 Hz ring from here
+    --title: the heading printed (default: the node, the SIs, the rate)
 import math
 import os
 import sys
@@ -71,7 +74,9 @@ def main():
     c0, r0, w0, m0 = cpu(), run_ns(), time.time(), count[0]
     time.sleep(secs)
     c1, r1, w1, m1 = cpu(), run_ns(), time.time(), count[0]
-    print('== the node%s: %d SIs, control_rate 100 Hz' % (' without a simulator (wall clock)' if wall else ', simulator in real time', n))
+    title = [a[len('--title='):] for a in sys.argv if a.startswith('--title=')]
+    print('== ' + (title[0] if title else 'the node%s: %d SIs, control_rate 100 Hz' % (
+        ' without a simulator (wall clock)' if wall else ', simulator in real time', n)))
     print('motor commands: %.1f per s of wall time; CPU %.2f%% of one core (scheduler run time), %.2f%% (/proc/PID/stat ticks)'
           % ((m1 - m0) / (w1 - w0), 100 * (r1 - r0) / (w1 - w0), 100 * (c1 - c0) / (w1 - w0)))
 
