@@ -4,7 +4,7 @@ commands it sends per second of wall time and its share of a core (the scheduler
 all its threads, and /proc/PID/stat's tick-sampled utime + stime beside it).
   schema_load.py N SECONDS PID [--wall] [--title=TEXT]
     --wall: no simulator; a static pose and a 7 Hz ring from here
-    --title: the heading printed (default: the node, the SIs, the rate)
+    --title: the heading printed (default: the node, the SIs, the rate)"""
 import math
 import os
 import sys

@@ -9,3 +9,4 @@ stall_time: 2.5        # s below it before a stall is reported: one HARV sonar c
 scan_max_age: 1.0      # s: older sonar scans are not used (digest §8.8)
 robot_frame: base_footprint
 map_frame: map
+display_rate: 10.0     # Hz: aura/schema_markers (rviz) at most this often (0: every cycle), only while someone listens

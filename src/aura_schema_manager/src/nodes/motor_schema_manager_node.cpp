@@ -6,7 +6,11 @@
 //   publishes  motor_command        aura_msgs/MotorCommand (the summed, bounded vector: F28)
 //              aura/schema_vectors  aura_msgs/SchemaVectors (every SI's vector and the sum)
 //              aura/schema_status   aura_msgs/SchemaStatus (goal reached, stalled, blocked, idle: F15)
-//              aura/schema_markers  visualization_msgs/MarkerArray (an arrow per active SI and one for the sum)
+//              aura/schema_markers  visualization_msgs/MarkerArray (an arrow per active SI and one for the sum,
+//                                   at most ~display_rate Hz, 10 by default, and only while someone listens)
+// The display and status topics are made only when they go out (vectors: while subscribed;
+// status: on a change, else once a second); the pose is looked up again only when tf has changed.
+// Issue 6's figures: bench/schema_cycle.sh; the same outputs as before: bench/schema_equal.sh.
 // Every control cycle (~control_rate, simulated time) each SI computes its vector at the robot's
 // pose (tf map -> ~robot_frame), move-robot sums and bounds them (2.0 normal units, L2360) and
 // turns the sum into a velocity (v_unit m/s per unit, at most v_max: 0.3 and 0.4 ft/s, L3589).
@@ -187,6 +191,7 @@ class MotorSchemaManager {
     if (c->action == aura_msgs::SchemaCommand::REPLACE_ALL) sis_.clear();
     if (c->action == aura_msgs::SchemaCommand::REMOVE) {
       for (const auto& id : c->remove_ids) sis_.erase(id);
+      reindex();
       return;
     }
     for (const auto& m : c->instantiations) {
@@ -231,6 +236,7 @@ class MotorSchemaManager {
       ROS_INFO("motor_schema_manager: SI '%s' (%s) instantiated", m.id.c_str(), m.schema.c_str());
       sis_[m.id] = std::move(in);
     }
+    reindex();
     goal_reported_ = false;
     stall_.reset();
   }
@@ -329,6 +335,17 @@ class MotorSchemaManager {
     return true;
   }
 
+  // The SIs in sis_'s order, for the cycle to walk (a vector, not the tree), and whether any is
+  // bound to find-obstacle; made again whenever sis_ changes.
+  void reindex() {
+    order_.clear();
+    bound_ = false;
+    for (auto it = sis_.begin(); it != sis_.end(); ++it) {
+      order_.push_back(it);
+      bound_ = bound_ || it->second->binding != nullptr;
+    }
+  }
+
   // One line of a cycle's account: an SI's vector, or a bound SI's child's, in the order of
   // aura/schema_vectors. The messages that list them (vectors, status, markers) are made from
   // these only when they go out.
@@ -394,8 +411,7 @@ class MotorSchemaManager {
     const double dt = last_cycle_.isZero() ? 0.0 : std::max(0.0, (now - last_cycle_).toSec());
     last_cycle_ = now;
     // find-obstacle's tracks, in the map frame, only when some SI is bound to them.
-    const bool bound = std::any_of(sis_.begin(), sis_.end(), [](const auto& kv) { return kv.second->binding != nullptr; });
-    if (bound) {
+    if (bound_) {
       percepts(now, &seen_);
     } else {
       seen_.clear();
@@ -404,7 +420,7 @@ class MotorSchemaManager {
     Vec2 avoid_push = Vec2::Zero();
     paths_.clear();
     outs_.clear();
-    for (auto it = sis_.begin(); it != sis_.end(); ++it) {
+    for (const SiMap::iterator it : order_) {
       const std::string& id = it->first;
       Instance* in = it->second.get();
       const auto& m = in->msg;
@@ -568,6 +584,7 @@ class MotorSchemaManager {
       ROS_INFO("motor_schema_manager: '%s': the delay is over; deinstantiated", e->first.c_str());
       sis_.erase(e);
     }
+    if (!expired_.empty()) reindex();
     entries_.clear();  // they point into sis_
   }
 
@@ -650,6 +667,8 @@ class MotorSchemaManager {
   std::vector<Entry> entries_;
   std::vector<Instance*> paths_;
   std::vector<SiMap::iterator> expired_;
+  std::vector<SiMap::iterator> order_;  // reindex()
+  bool bound_ = false;
   ros::Publisher motor_pub_, vectors_pub_, status_pub_, marker_pub_;
   ros::Subscriber cmd_sub_, scan_sub_, percept_sub_;
   dynamic_reconfigure::Server<aura_schema_manager::MotorSchemaManagerConfig> reconfigure_;
