@@ -342,6 +342,9 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
             min_clear = min(min_clear, clearance(p, shapes, radius))
         seen = len(truth)
     sim_time = (rospy.Time.now() - t0).to_sec()
+    # Freeze what the callbacks collect (they keep running while the picture is drawn).
+    truth, collisions, routes, failures, legs, decisions = (list(truth), list(collisions), list(routes), list(failures),
+                                                             list(legs), list(decisions))
     if reason is None:
         # The terminal state can arrive before the result message: give it a moment.
         end = time.monotonic() + 10.0
@@ -376,8 +379,14 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
         meadows = json.load(open(mj))
     except (subprocess.CalledProcessError, OSError, ValueError):
         pass
-    draw(os.path.join(out, 'trajectory.png'), w, meadows, truth, [r for r in routes if r.legs], failures, collisions,
-         goal, result)
+    with open(os.path.join(out, 'result.json'), 'w') as f:  # again at the end, with the wall time
+        json.dump(result, f, indent=1)
+    try:
+        draw(os.path.join(out, 'trajectory.png'), w, meadows, truth, [r for r in routes if r.legs], failures, collisions,
+             goal, result)
+    except Exception as e:  # the picture must not cost the result
+        result['plot_error'] = '%s: %s' % (type(e).__name__, e)
+        say('trajectory.png not drawn: %s' % result['plot_error'])
     rospy.signal_shutdown('done')
     return result
 

@@ -42,6 +42,7 @@ class Scenario(unittest.TestCase):
         self.assertIn('grass', r['reason'])
         self.assertEqual(r['collisions'], 0)
         self.assertLess(r['path_length_m'], 0.5, 'it never set off')
+        self.assertNotIn('plot_error', r)
         self.assertTrue(os.path.getsize(os.path.join(out, 'trajectory.png')) > 10000)
 
     def test_the_lawn_is_crossed_to_the_goal(self):
@@ -54,6 +55,7 @@ class Scenario(unittest.TestCase):
         self.assertGreater(r['path_length_m'], 12.0)  # 42 ft from start to goal
         self.assertGreater(r['min_clearance_m'], 0.0)
         self.assertGreater(r['sim_time_s'], 60.0)
+        self.assertNotIn('plot_error', r)
         self.assertTrue(os.path.getsize(os.path.join(out, 'trajectory.png')) > 10000)
         with open(os.path.join(out, 'decisions.txt')) as f:
             decisions = f.read()

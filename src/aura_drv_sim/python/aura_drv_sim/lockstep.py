@@ -39,7 +39,13 @@ class LockstepClient:
         """Allow `seconds` of simulated time and wait for them to pass."""
         until = rospy.Time.now() + rospy.Duration(seconds)
         self.hold(until)
-        rospy.sleep(until - rospy.Time.now())
+        # Wait for `until` itself, not for a duration: rospy.sleep(d) re-reads the clock and
+        # waits for that + d, so a /clock arriving between the two reads made it wait past the
+        # hold, for a time the simulator would never reach (a 5 s lockstep timeout each time).
+        cond = rospy.rostime.get_rostime_cond()
+        while not rospy.is_shutdown() and rospy.Time.now() < until:
+            with cond:
+                cond.wait(0.1)
 
     @contextlib.contextmanager
     def released(self):
