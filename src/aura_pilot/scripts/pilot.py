@@ -78,6 +78,12 @@ class Pilot:
         self.progress_distance = rospy.get_param('~progress_distance', 0.3)
         self.progress_window = rospy.get_param('~progress_window', 60.0)
         self.local_attempts = rospy.get_param('~local_attempts', 2)  # local reorientations per route leg
+        # An intermediate leg's end is a waypoint, not a goal: it is reached once the robot is
+        # within pass_radius of it and has passed it (crossed the perpendicular through it) or
+        # has come no closer for pass_patience s (avoid-static-obstacle holds the robot off a
+        # waypoint next to a corner). Beyond the text; the last leg still needs move-to-goal's arrival.
+        self.pass_radius = rospy.get_param('~pass_radius', 1.5)
+        self.pass_patience = rospy.get_param('~pass_patience', 15.0)
         self.map_frame = rospy.get_param('~map_frame', 'map')
         self.robot_frame = rospy.get_param('~robot_frame', 'base_footprint')
         self.velocity = 0.12192  # m/s until the blackboard says otherwise (L3589)
@@ -263,6 +269,13 @@ class Pilot:
                 d = math.hypot(leg.end.x - p[0], leg.end.y - p[1])
                 if self.best is None or d < self.best - self.progress_distance:
                     self.best, self.best_time = d, now
+                if self.cur + 1 < len(self.items) and d < self.pass_radius:
+                    ux, uy = leg.end.x - leg.start.x, leg.end.y - leg.start.y
+                    passed = (p[0] - leg.end.x) * ux + (p[1] - leg.end.y) * uy >= 0
+                    if passed or (now - self.best_time).to_sec() > self.pass_patience:
+                        self.say('leg end passed %.1f m off (%s): the next leg' % (d, 'crossed it' if passed else 'no closer for %.0f s' % self.pass_patience))
+                        self.item_done()
+                        return
             if self.stalled_since is not None and (now - self.stalled_since).to_sec() > self.stop_patience:
                 self.trouble('the robot stopped short of the goal for %.0f s (a potential-field minimum)' % self.stop_patience)
             elif (now - self.best_time).to_sec() > self.progress_window:
