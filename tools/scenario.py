@@ -206,6 +206,11 @@ def main():
                 p.wait()
 
     wall0 = time.monotonic()
+
+    def on_term(signum, _frame):  # killed: take the master and the launch down too
+        raise SystemExit('scenario: stopped by signal %d' % signum)
+    signal.signal(signal.SIGTERM, on_term)
+    signal.signal(signal.SIGHUP, on_term)
     try:
         procs.append(subprocess.Popen(['roscore', '-p', str(port)], stdout=log, stderr=subprocess.STDOUT, env=env,
                                       start_new_session=True))
