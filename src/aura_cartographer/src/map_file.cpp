@@ -769,7 +769,7 @@ WorldFile parseWorldUnguarded(const std::string& yaml_text, const std::string& f
       for (size_t i = 0; i < ms.size(); ++i) {
         const YAML::Node mv = ms[i];
         const std::string e = entryName("moving_obstacles", i, mv);
-        if (!r.mapping(mv, e, {"radius", "waypoints", "speed"}, {"shape", "name", "loop", "height", "start_time", "stop_at_end"}))
+        if (!r.mapping(mv, e, {"radius", "waypoints", "speed"}, {"shape", "name", "loop", "height", "start_time", "stop_at_end", "yield_distance"}))
           continue;
         MovingObstacle o;
         o.name = "moving_" + std::to_string(i);
@@ -815,6 +815,10 @@ WorldFile parseWorldUnguarded(const std::string& yaml_text, const std::string& f
         if (mv["stop_at_end"]) {
           auto st = r.boolean(mv["stop_at_end"], e + ".stop_at_end");
           if (st) o.stop_at_end = *st; else ok = false;
+        }
+        if (mv["yield_distance"]) {
+          auto y = r.nonNegative(mv["yield_distance"], e + ".yield_distance");
+          if (y) o.yield_distance = *y * s; else ok = false;
         }
         if (!ok) continue;
         o.radius = *rad * s;
@@ -1094,7 +1098,7 @@ void writeWorldJson(const WorldFile& w, std::ostream& out) {
     out << ", \"radius\": " << o.radius << ", \"speed\": " << o.speed
         << ", \"loop\": " << (o.loop ? "true" : "false") << ", \"height\": " << o.height
         << ", \"start_time\": " << o.start_time << ", \"stop_at_end\": " << (o.stop_at_end ? "true" : "false")
-        << ", \"waypoints\": ";
+        << ", \"yield_distance\": " << o.yield_distance << ", \"waypoints\": ";
     jsonPolygon(out, o.waypoints);
     out << "}";
   }

@@ -288,7 +288,7 @@ TEST_F(WorldRules, ValidWorldLoadsWithItsMap) {
       "map: map.yaml\nrobot_start: {x: 5, y: 5, yaw_deg: 90}\ngoal: {x: 90, y: 40}\n"
       "unmodeled_obstacles:\n  - {shape: circle, center: [40, 40], radius: 1, height: 3}\n"
       "  - {name: crate, shape: polygon, polygon: [[30, 30], [32, 30], [32, 32]]}\n"
-      "moving_obstacles:\n  - {shape: circle, radius: 1, waypoints: [[80, 5], [80, 45]], speed: 2, loop: false}\n");
+      "moving_obstacles:\n  - {shape: circle, radius: 1, waypoints: [[80, 5], [80, 45]], speed: 2, loop: false, yield_distance: 1}\n");
   const WorldFile w = loadWorld(path);
   EXPECT_EQ(w.map.obstacles.size(), 1u);
   EXPECT_NEAR(w.robot_start.x, 5 * 0.3048, 1e-12);
@@ -301,6 +301,7 @@ TEST_F(WorldRules, ValidWorldLoadsWithItsMap) {
   ASSERT_EQ(w.moving_obstacles.size(), 1u);
   EXPECT_NEAR(w.moving_obstacles[0].speed, 2 * 0.3048, 1e-12);
   EXPECT_FALSE(w.moving_obstacles[0].loop);
+  EXPECT_NEAR(w.moving_obstacles[0].yield_distance, 0.3048, 1e-12);
 }
 TEST_F(WorldRules, WorldUnitsMayDifferFromTheMap) {
   const WorldFile w = loadWorld(world("map: map.yaml\nunits: meters\nrobot_start: {x: 2, y: 2}\n"));
@@ -359,4 +360,6 @@ TEST_F(WorldRules, MovingObstacleRules) {
                 {"moving_obstacles[0].start_time"});
   expectRefused("map: map.yaml\nrobot_start: {x: 5, y: 5}\nmoving_obstacles:\n  - {radius: 1, waypoints: [[40, 40]], speed: 1, stop_at_end: 3}\n",
                 {"moving_obstacles[0].stop_at_end", "true or false"});
+  expectRefused("map: map.yaml\nrobot_start: {x: 5, y: 5}\nmoving_obstacles:\n  - {radius: 1, waypoints: [[40, 40]], speed: 1, yield_distance: -1}\n",
+                {"moving_obstacles[0].yield_distance"});
 }

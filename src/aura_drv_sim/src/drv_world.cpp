@@ -40,6 +40,7 @@ struct DrvWorld::Impl {
   WorldParams params;
   double mass = 0.0;
   double body_height = 0.0;
+  double body_radius = 0.0;
   dWorldID world = nullptr;
   dSpaceID space = nullptr;
   dJointGroupID contacts = nullptr;
@@ -136,6 +137,7 @@ DrvWorld::DrvWorld(const ltm::WorldFile& w, const RobotModel& robot, const World
   dWorldSetGravity(m.world, 0, 0, 0);  // the Plane2D joint holds the body on the floor
   dWorldSetERP(m.world, 0.8);
   dWorldSetCFM(m.world, 1e-6);
+  dWorldSetContactMaxCorrectingVel(m.world, params.max_correcting_velocity);
   m.space = dHashSpaceCreate(nullptr);
   m.contacts = dJointGroupCreate(0);
 
@@ -170,6 +172,7 @@ DrvWorld::DrvWorld(const ltm::WorldFile& w, const RobotModel& robot, const World
   // The robot: the URDF's body cylinder and mass.
   m.mass = robot.mass;
   m.body_height = robot.body_height;
+  m.body_radius = robot.body_radius;
   m.robot = dBodyCreate(m.world);
   dMass mass;
   dMassSetCylinderTotal(&mass, robot.mass, 3, robot.body_radius, robot.body_height);
@@ -217,9 +220,15 @@ void DrvWorld::setBodyVelocity(double forward, double lateral, double yaw_rate, 
 
 void DrvWorld::step(double dt) {
   Impl& m = *impl_;
-  // Moving obstacles walk their waypoints at their speed, kinematically.
+  // Moving obstacles walk their waypoints at their speed, kinematically; one that yields waits
+  // while its step would bring it within its yield distance of the robot's body.
+  const dReal* rp = dBodyGetPosition(m.robot);
+  const Eigen::Vector2d robot_xy(rp[0], rp[1]);
   for (Mover& k : m.movers) {
     Eigen::Vector2d vel = Eigen::Vector2d::Zero();
+    const Eigen::Vector2d before = k.position;
+    const size_t target_before = k.target;
+    const int direction_before = k.direction;
     const bool done = k.spec.stop_at_end && k.target + 1 == k.spec.waypoints.size() &&
                       (k.position - k.spec.waypoints.back()).norm() < 1e-9 && k.spec.waypoints.size() > 1;
     if (k.spec.waypoints.size() > 1 && time_ >= k.spec.start_time && !done) {
@@ -245,6 +254,16 @@ void DrvWorld::step(double dt) {
           vel = d / dist * k.spec.speed;
           left = 0.0;
         }
+      }
+    }
+    if (k.spec.yield_distance > 0) {
+      const double keep = k.spec.radius + m.body_radius + k.spec.yield_distance;
+      const double now_d = (k.position - robot_xy).norm(), was_d = (before - robot_xy).norm();
+      if (now_d < keep && now_d < was_d) {  // it would close in: it stands where it was
+        k.position = before;
+        k.target = target_before;
+        k.direction = direction_before;
+        vel.setZero();
       }
     }
     dBodySetPosition(k.body, k.position.x(), k.position.y(), 0.5 * k.spec.height);

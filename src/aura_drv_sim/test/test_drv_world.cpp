@@ -186,3 +186,61 @@ TEST(DrvWorld, AnOpenBorderIsNoWall) {
   DrvWorld walled(room(), drvModel());
   EXPECT_EQ(walled.cast({8, 5, 0.76}, {0, -1}, 10.0).object, "border");
 }
+
+// A walker (kinematic: nothing stops it) squeezes the standing robot against a cone. ODE undoes
+// the penetration at most at max_correcting_velocity: the robot is pushed aside, not thrown (it
+// was thrown at 35 m/s before the bound, and 250 m off the GRC map outdoors).
+namespace {
+ltm::WorldFile squeeze() {
+  ltm::WorldFile w = room();
+  w.map.obstacles.clear();
+  w.unmodeled_obstacles.resize(1);
+  w.unmodeled_obstacles[0].radius = 0.183;
+  w.unmodeled_obstacles[0].center = {8.0 - 0.457 - 0.183 - 0.02, 4.85};  // just behind the robot, a little off its line
+  w.moving_obstacles[0].waypoints = {{14, 5.1}, {2, 5.1}};
+  w.moving_obstacles[0].radius = 0.24;
+  w.moving_obstacles[0].speed = 0.61;  // 2 ft/s, the GRC pedestrian
+  w.robot_start = {8.0, 5.0, 0.0};
+  return w;
+}
+}  // namespace
+
+TEST(DrvWorld, ARobotSqueezedByAWalkerIsPushedNotThrown) {
+  DrvWorld world(squeeze(), drvModel());
+  double vmax = 0;
+  bool walker = false;
+  for (int i = 0; i < 15000; ++i) {  // 30 s: the walker passes through where the robot stood
+    world.setBodyVelocity(0.0, 0.0, 0.0, false);
+    world.step(0.002);
+    vmax = std::max(vmax, world.robotVelocity().head<2>().norm());
+    for (const auto& c : world.newContacts()) walker = walker || c.other == "walker";
+  }
+  EXPECT_TRUE(walker) << "the walker does not yield: it hits the robot";
+  EXPECT_LT(vmax, 0.61 + 0.5 + 0.05) << "no faster than the walker plus the correcting bound";
+  EXPECT_LT((Eigen::Vector2d(world.robotPose().x, world.robotPose().y) - Eigen::Vector2d(8, 5)).norm(), 1.5);
+}
+
+TEST(DrvWorld, AYieldingWalkerWaitsForTheRobot) {
+  ltm::WorldFile w = squeeze();
+  w.moving_obstacles[0].yield_distance = 0.3;
+  DrvWorld world(w, drvModel());
+  for (int i = 0; i < 15000; ++i) {
+    world.setBodyVelocity(0.0, 0.0, 0.0, false);
+    world.step(0.002);
+    for (const auto& c : world.newContacts()) ADD_FAILURE() << "contact with " << c.other;
+  }
+  const double gap = world.movingObstaclePositions()[0].x() - 8.0 - 0.24 - drvModel().body_radius;
+  EXPECT_GT(gap, 0.25) << "it stopped short of the robot";
+  EXPECT_LT(gap, 0.31);
+  EXPECT_NEAR(world.robotPose().x, 8.0, 1e-6);
+  // The robot steps aside (north, off the walker's line): the walker walks on past it.
+  for (int i = 0; i < 2000; ++i) {
+    world.setBodyVelocity(0.0, 0.5, 0.0, false);
+    world.step(0.002);
+  }
+  for (int i = 0; i < 5000; ++i) {
+    world.setBodyVelocity(0.0, 0.0, 0.0, false);
+    world.step(0.002);
+  }
+  EXPECT_LT(world.movingObstaclePositions()[0].x(), 7.0) << "it went on once the way was clear";
+}

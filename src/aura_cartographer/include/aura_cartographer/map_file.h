@@ -96,6 +96,9 @@ struct MovingObstacle {
   double height = 0.0;  // m
   double start_time = 0.0;      // s of simulated time it stands at its first waypoint (a door that opens later)
   bool stop_at_end = false;     // stays at its last waypoint once there (a leader who stops)
+  // m: > 0, it waits while a step would bring it closer than this to the robot's body (a
+  // pedestrian who stops for the robot); 0, it walks on whatever is in its way.
+  double yield_distance = 0.0;
 };
 
 struct WorldFile {

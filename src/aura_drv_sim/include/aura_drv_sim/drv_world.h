@@ -25,6 +25,10 @@ struct WorldParams {
   double emergency_force = 1.0e5;     // N: killdrive stops the body within one step
   double contact_friction = 0.3;      // robot against walls
   double contact_release_time = 0.25; // s apart before touching the same thing counts again
+  // m/s: the fastest ODE may push two bodies apart to undo a penetration. Without a bound a robot
+  // squeezed between a walking (kinematic, infinitely heavy) pedestrian and a cone was thrown
+  // out at 35 m/s and, outdoors where no wall stops it, 250 m off the map.
+  double max_correcting_velocity = 0.5;
 };
 
 struct ContactEvent {
