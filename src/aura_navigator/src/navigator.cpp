@@ -1261,17 +1261,71 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     return r;
   }
   const double grow = meadows_->robot_radius + meadows_->safety_margin;
+  std::vector<std::pair<Vec2, double>> obstacles_now;  // the blockers as obstacles (re-decomposition)
   for (const auto& [c, rad] : o.blockers) {
-    const double r_grown = rad + grow;
+    double r_grown = rad + grow;
     if (!std::isfinite(c.x()) || !std::isfinite(c.y()) || !(rad >= 0)) continue;
-    if ((start - c).norm() < r_grown) continue;  // the robot stands there: drop it
     if (o.known_tolerance > 0 && nearMapped(c, rad + o.known_tolerance)) continue;  // the map has it
+    // The robot stands within the grown disc (it was stopped there, close to what blocked it):
+    // shrink the disc to leave the start just outside, so that a path may leave but not cross it;
+    // only a disc the robot stands in with its centre (a track on the robot itself) is dropped.
+    const double to_start = (start - c).norm();
+    if (to_start < r_grown + 1e-6) {
+      if (to_start <= rad + 1e-6) continue;
+      r_grown = to_start - 1e-6;
+    }
+    // The obstacle itself for the re-decomposition: what is left of it once grown by r + m
+    // (a little less, so the start stays in free space); none when the robot stands on it.
+    const double r_obst = std::min(rad, to_start - grow - 2e-3);
+    if (r_obst > 0.02) obstacles_now.push_back({c, r_obst});
     if ((goal - c).norm() < r_grown) {
       r.status = Status::kNoPath;
       r.reason = "goal is blocked by an obstacle seen at " + fmt(c);
       return r;
     }
     im.blockers.push_back({c, r_grown});
+  }
+  if (o.redecompose && !im.blockers.empty() && map_) {
+    // L2057-2063: the obstacles STM holds go into the map, the free space is decomposed again
+    // and the path planned over the new meadows. The mapped obstacles keep their names; the new
+    // ones are stm_<i>, each a 12-gon circumscribing its disc.
+    auto local = std::make_shared<ltm::MapFile>(*map_);
+    for (size_t i = 0; i < obstacles_now.size(); ++i) {
+      const auto& [c, rad] = obstacles_now[i];
+      ltm::Obstacle ob;
+      ob.name = "stm_" + std::to_string(i);
+      ob.height = 1.0;
+      const double R = rad / std::cos(M_PI / 12);
+      for (int k = 0; k < 12; ++k) ob.polygon.push_back(c + R * Vec2(std::cos(2 * M_PI * k / 12), std::sin(2 * M_PI * k / 12)));
+      local->obstacles.push_back(ob);
+    }
+    try {
+      auto data = std::make_shared<const ltm::MeadowMapData>(ltm::buildMeadowMap(*local, meadows_->params));
+      Navigator sub(data, local);
+      sub.setReportUnits(report_scale_, report_unit_);
+      PlanOptions so = o;
+      so.blockers.clear();
+      PathResult rr = sub.plan(start, goal, so);
+      rr.redecomposed = true;
+      rr.redecomposed_meadows = static_cast<int>(data->meadows.size());
+      if (rr.status == Status::kOk) {
+        // The legs through this navigator's meadows (the route names them for the pilot and the
+        // meadow instantiator): the same segments walked over the standing map.
+        bool walked = true;
+        for (size_t i = 0; i + 1 < rr.waypoints.size(); ++i) {
+          const SegmentWalk w = walk(rr.waypoints[i], rr.waypoints[i + 1], tau);
+          if (!w.clear) walked = false;
+          rr.leg_meadows[i] = w.meadows;
+        }
+        if (walked) return rr;
+      } else if (rr.status == Status::kNoPath) {
+        return rr;
+      }
+      // An invalid start or goal in the new map (an obstacle STM holds too close to it): the
+      // standing meadows with the discs kept out, below.
+    } catch (const ltm::BuildError&) {
+      // The map with them cannot be decomposed: the standing meadows with the discs, below.
+    }
   }
   if (o.funnel && o.channel == "exact") {
     // Uniform traversability over the open meadows: the exact interval search gives the

@@ -399,6 +399,71 @@ TEST(Navigator, ReplansAroundReportedObstacles) {
   EXPECT_NE(at_goal.reason.find("blocked"), std::string::npos) << at_goal.reason;
 }
 
+// The robot stopped close to what blocked it stands inside the obstacle's grown disc: the disc
+// shrinks to leave it just outside, and the path still goes round (it was dropped, and the
+// local detour went straight through the bench that stopped the robot on the GRC mission).
+TEST(Navigator, ABlockerTheRobotStandsNextToIsStillPlannedAround) {
+  Fixture f = loadFile("umass_grc_outdoor.yaml");
+  PlanOptions o;
+  const auto first = f.nav->plan(ft(20, 10), ft(270, 100), o);
+  ASSERT_EQ(first.status, Status::kOk) << first.reason;
+  size_t longest = 0;
+  for (size_t i = 0; i + 1 < first.waypoints.size(); ++i)
+    if ((first.waypoints[i + 1] - first.waypoints[i]).norm() > (first.waypoints[longest + 1] - first.waypoints[longest]).norm())
+      longest = i;
+  const Vec2 a = first.waypoints[longest], b = first.waypoints[longest + 1];
+  const Vec2 u = (b - a).normalized();
+  const Vec2 c = 0.5 * (a + b);
+  const double rad = 0.3, gap = 0.8;  // the robot 0.8 m short of the obstacle's centre
+  ASSERT_LT(gap, rad + f.meadows->robot_radius + f.meadows->safety_margin) << "the start must be inside the grown disc";
+  const Vec2 start = c - gap * u;
+  o.blockers = {{c, rad}};
+  const auto r = f.nav->plan(start, b, o);
+  ASSERT_EQ(r.status, Status::kOk) << r.reason;
+  for (size_t i = 0; i + 1 < r.waypoints.size(); ++i) {
+    const Vec2 p = r.waypoints[i], d = r.waypoints[i + 1] - p;
+    const double t = std::clamp((c - p).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    EXPECT_GE((p + t * d - c).norm(), gap - 3e-3) << "leg " << i << " goes through the obstacle the robot stands next to";
+  }
+  EXPECT_GT(r.waypoints.size(), 2u) << "not the straight line through it";
+}
+
+// Local path reorientation as the text has it (L2057-2063): the obstacles STM holds go into the
+// map and the free space is decomposed again. A crate on a sidewalk across a lawn sits on the
+// midpoints of the sidewalk's long edges, the only links A*-1 has between sidewalk and grass:
+// with the discs merely kept out of the standing meadows there is no A*-1 route; over the new
+// meadows there is one, round the crate on the grass, clear of it by r + m.
+TEST(Navigator, BlockersAreDecomposedIntoTheMapAgain) {
+  ltm::MapFile m = ltm::loadMap(std::string(AURA_ROOT) + "/src/aura_pilot/test/data/sidewalk_lawn.yaml");
+  Fixture f = load(m);
+  PlanOptions o;
+  const Vec2 crate = ft(34.5, 15.5), start = ft(28, 15), goal = ft(64, 15);
+  o.blockers = {{crate - Vec2(0, 0.3), 0.45}, {crate + Vec2(0, 0.3), 0.45}};
+  o.redecompose = false;
+  const auto kept_out = f.nav->plan(start, goal, o);
+  EXPECT_EQ(kept_out.status, Status::kNoPath) << "A*-1 over the standing meadows has no way round";
+  o.redecompose = true;
+  const auto r = f.nav->plan(start, goal, o);
+  ASSERT_EQ(r.status, Status::kOk) << r.reason;
+  EXPECT_TRUE(r.redecomposed);
+  EXPECT_GT(r.redecomposed_meadows, static_cast<int>(f.meadows->meadows.size()));
+  const double clear = 0.45 + f.meadows->robot_radius + f.meadows->safety_margin;
+  for (size_t i = 0; i + 1 < r.waypoints.size(); ++i) {
+    const Vec2 p = r.waypoints[i], d = r.waypoints[i + 1] - p;
+    for (const auto& [c, rad] : o.blockers) {
+      const double t = std::clamp((c - p).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      EXPECT_GE((p + t * d - c).norm(), clear - 1e-6) << "leg " << i;
+    }
+  }
+  // The legs name the standing map's meadows, in passable free space.
+  ASSERT_EQ(r.leg_meadows.size() + 1, r.waypoints.size());
+  for (const auto& lm : r.leg_meadows) {
+    ASSERT_FALSE(lm.empty());
+    for (int id : lm) EXPECT_LT(id, static_cast<int>(f.meadows->meadows.size()));
+  }
+  expectInPassableMeadows(*f.nav, f.nav->traversability(o), r.waypoints);
+}
+
 // The OMPL baseline plans the same configuration space with the same collision checking.
 TEST(Navigator, OmplBaselineStaysInTheSameFreeSpace) {
   ltm::BuildParams bp;

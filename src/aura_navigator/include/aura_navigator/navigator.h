@@ -68,9 +68,15 @@ struct PlanOptions {
   unsigned ompl_seed = 1;        // OMPL's random seed (taken once per process)
   std::set<std::string> impassable_terrain;    // mission-planner override (L1066-1070)
   // Obstacles reported from short-term memory (discs: centre, radius, m), grown by r + m like the
-  // map's: no arc or improved segment may come closer. One that holds the start is dropped (the
-  // robot stands there); one that holds the goal makes the goal unreachable.
+  // map's: no arc or improved segment may come closer. One the robot stands within is shrunk to
+  // leave it just outside (dropped only when it stands in its disc itself); one that holds the
+  // goal makes the goal unreachable.
   std::vector<std::pair<Vec2, double>> blockers;
+  // How blockers are planned round: true (the text's local path reorientation, L2057-2063) adds
+  // them to the map as obstacles (12-gons round the discs) and decomposes the free space again,
+  // so that meadows and their links go round them; false, or when that map cannot be built,
+  // the standing meadows are searched with every node and segment kept out of the grown discs.
+  bool redecompose = true;
   // A blocker whose disc comes within this many metres of a mapped obstacle or the border is
   // taken for that obstacle or wall seen again by the sonar (long-term memory has it already)
   // and dropped; 0 = keep every blocker (the default).
@@ -106,6 +112,10 @@ struct PathResult {
   double ms_search = 0.0, ms_improve = 0.0;
   double start_moved = 0.0;  // m the start was moved by PlanOptions::start_snap (0: not moved)
   std::string start_note;    // why it was moved, in words
+  // Planned over a re-decomposition with the blockers as obstacles (PlanOptions::redecompose);
+  // leg_meadows and leg_cost still name this navigator's own meadows.
+  bool redecomposed = false;
+  int redecomposed_meadows = 0;
 };
 
 // Meadows crossed by a straight segment, and its cost, if it stays in passable free space.
