@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace aura {
 namespace ltm {
@@ -20,6 +21,37 @@ void StmGrid::reanchor(const Vector2d& centre, double yaw) {
   yaw_ = yaw;
   std::fill(logodds_.begin(), logodds_.end(), 0.0f);
   std::fill(known_.begin(), known_.end(), 0);
+}
+
+void StmGrid::shift(int dx, int dy) {
+  if (dx == 0 && dy == 0) return;
+  const int w = p_.width, h = p_.height;
+  std::vector<float> lo(logodds_.size(), 0.0f);
+  std::vector<uint8_t> kn(known_.size(), 0);
+  for (int y = 0; y < h; ++y) {
+    const int oy = y + dy;  // the old cell now at (x, y)
+    if (oy < 0 || oy >= h) continue;
+    for (int x = 0; x < w; ++x) {
+      const int ox = x + dx;
+      if (ox < 0 || ox >= w) continue;
+      lo[static_cast<size_t>(y * w + x)] = logodds_[static_cast<size_t>(oy * w + ox)];
+      kn[static_cast<size_t>(y * w + x)] = known_[static_cast<size_t>(oy * w + ox)];
+    }
+  }
+  logodds_.swap(lo);
+  known_.swap(kn);
+  const double c = std::cos(yaw_), s = std::sin(yaw_);
+  centre_ += Vector2d(c * dx - s * dy, s * dx + c * dy) * p_.resolution;
+}
+
+bool StmGrid::follow(const Vector2d& p, int lo_x, int hi_x, int lo_y, int hi_y, int keep_x, int keep_y) {
+  const Vector2d d = p - originCorner();
+  const double c = std::cos(yaw_), s = std::sin(yaw_);
+  const int x = static_cast<int>(std::floor((c * d.x() + s * d.y()) / p_.resolution));
+  const int y = static_cast<int>(std::floor((-s * d.x() + c * d.y()) / p_.resolution));
+  if (x >= lo_x && x < hi_x && y >= lo_y && y < hi_y) return false;
+  shift(x - keep_x, y - keep_y);
+  return true;
 }
 
 Vector2d StmGrid::originCorner() const {
@@ -118,7 +150,7 @@ std::vector<int8_t> StmGrid::occupancyView() const {
   return out;
 }
 
-std::vector<StmObstacle> StmGrid::obstacles(double threshold) const {
+std::vector<StmObstacle> StmGrid::obstacles(double threshold, int tile) const {
   std::vector<StmObstacle> out;
   std::vector<uint8_t> seen(logodds_.size(), 0);
   for (int y = 0; y < p_.height; ++y)
@@ -141,19 +173,27 @@ std::vector<StmObstacle> StmGrid::obstacles(double threshold) const {
             stack.push_back({nx, ny});
           }
       }
-      StmObstacle o;
-      o.cells = static_cast<int>(cells.size());
-      Vector2d sum(0, 0);
-      double vsum = 0;
-      for (const auto& [cx, cy] : cells) {
-        sum += cellCentre(cx, cy);
-        vsum += value(cx, cy);
+      std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> parts;
+      if (tile > 0) {
+        for (const auto& c : cells) parts[{c.first / tile, c.second / tile}].push_back(c);
+      } else {
+        parts[{0, 0}] = cells;
       }
-      o.centre = sum / static_cast<double>(cells.size());
-      for (const auto& [cx, cy] : cells) o.radius = std::max(o.radius, (cellCentre(cx, cy) - o.centre).norm());
-      o.radius += 0.5 * std::sqrt(2.0) * p_.resolution;
-      o.certainty = vsum / static_cast<double>(cells.size());
-      out.push_back(o);
+      for (const auto& [key, part] : parts) {
+        StmObstacle o;
+        o.cells = static_cast<int>(part.size());
+        Vector2d sum(0, 0);
+        double vsum = 0;
+        for (const auto& [cx, cy] : part) {
+          sum += cellCentre(cx, cy);
+          vsum += value(cx, cy);
+        }
+        o.centre = sum / static_cast<double>(part.size());
+        for (const auto& [cx, cy] : part) o.radius = std::max(o.radius, (cellCentre(cx, cy) - o.centre).norm());
+        o.radius += 0.5 * std::sqrt(2.0) * p_.resolution;
+        o.certainty = vsum / static_cast<double>(part.size());
+        out.push_back(o);
+      }
     }
   return out;
 }

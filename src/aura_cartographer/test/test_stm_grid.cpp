@@ -120,3 +120,63 @@ TEST(StmGrid, MovesWithEachLegAndReportsItsObstacles) {
   g.reanchor(Vector2d(30, 5), 0.0);
   EXPECT_TRUE(g.obstacles().empty());
 }
+
+// A leg longer than the grid: the grid slides by whole cells with the robot and keeps what it
+// saw where old and new overlap (the GRC mission's 31.5 m first leg ran off the 64 ft grid, so
+// STM never held the bench that blocked its end).
+TEST(StmGrid, SlidesWithTheRobotAndKeepsWhatItHolds) {
+  StmGrid g;
+  g.reanchor(Vector2d(0, 0), 0.0);
+  const Vector2d wall(8.5 * kFt, 0.05);
+  for (int k = 0; k < 5; ++k) g.addReading(Vector2d(0, 0), 0.0, 8.5 * kFt);
+  int ix, iy;
+  ASSERT_TRUE(g.cellOf(wall, &ix, &iy));
+  const double before = g.value(ix, iy);
+  EXPECT_GT(before, 0.5);
+  const Vector2d far(40 * kFt, 0);  // beyond the grid's front edge (32 ft from its centre)
+  EXPECT_FALSE(g.cellOf(far, &ix, &iy));
+  // In the middle band: no slide.
+  EXPECT_FALSE(g.follow(Vector2d(5 * kFt, 0), 0, 48, 16, 48, 16, 32));
+  // Past three quarters: it slides so that the robot is 16 cells from the back edge.
+  EXPECT_TRUE(g.follow(Vector2d(20.5 * kFt, 0.01), 0, 48, 16, 48, 16, 32));
+  ASSERT_TRUE(g.cellOf(Vector2d(20.5 * kFt, 0.01), &ix, &iy));
+  EXPECT_EQ(ix, 16);
+  EXPECT_EQ(iy, 32);
+  ASSERT_TRUE(g.cellOf(wall, &ix, &iy)) << "the wall is still on the grid";
+  EXPECT_FLOAT_EQ(g.value(ix, iy), before) << "and still holds what it held";
+  EXPECT_TRUE(g.cellOf(far, &ix, &iy)) << "what lies ahead is on it now";
+  EXPECT_FALSE(g.known(ix, iy));
+  ASSERT_TRUE(g.cellOf(Vector2d(-20 * kFt, 0), &ix, &iy) == false) << "what lay behind is gone";
+  // A rotated grid slides along its own axes.
+  StmGrid r;
+  r.reanchor(Vector2d(10, 5), M_PI / 2);
+  for (int k = 0; k < 5; ++k) r.addReading(Vector2d(10, 5), M_PI / 2, 8.5 * kFt);
+  ASSERT_TRUE(r.cellOf(Vector2d(10.01, 5 + 8.5 * kFt + 0.05), &ix, &iy));
+  const double rv = r.value(ix, iy);
+  EXPECT_TRUE(r.follow(Vector2d(10, 5 + 20.5 * kFt), 0, 48, 16, 48, 16, 32));
+  ASSERT_TRUE(r.cellOf(Vector2d(10.01, 5 + 8.5 * kFt + 0.05), &ix, &iy));
+  EXPECT_FLOAT_EQ(r.value(ix, iy), rv);
+}
+
+// Obstacles in parts: a wall read along its length is a row of small discs, each within its
+// 3 x 3 cell square, together covering every occupied cell; whole groups without a tile.
+TEST(StmGrid, AWallIsReportedAsARowOfSmallParts) {
+  StmGrid g;
+  g.reanchor(Vector2d(0, 0), 0.0);
+  // A wall 6 ft north of the robot, x from -12 to 12 ft, read straight up from points under it.
+  for (double x = -12; x <= 12; x += 0.5)
+    for (int k = 0; k < 4; ++k) g.addReading(Vector2d(x * kFt, 0), M_PI / 2, 6.2 * kFt);
+  const auto whole = g.obstacles(0.5);
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_GT(whole[0].radius, 10 * kFt) << "one disc as wide as the wall is long";
+  const auto parts = g.obstacles(0.5, 3);
+  ASSERT_GE(parts.size(), 8u);
+  int cells = 0;
+  for (const auto& o : parts) {
+    // cell centres at most two diagonals from the centroid, plus half a cell's diagonal
+    EXPECT_LE(o.radius, 2.5 * std::sqrt(2.0) * kFt + 1e-9);
+    EXPECT_NEAR(o.centre.y(), 6.2 * kFt, 1.0 * kFt) << "on the wall";
+    cells += o.cells;
+  }
+  EXPECT_EQ(cells, whole[0].cells) << "every occupied cell in some part";
+}

@@ -44,6 +44,14 @@ class StmGrid {
   // along `yaw`.
   void reanchor(const Eigen::Vector2d& centre, double yaw);
 
+  // Slides the grid by whole cells along its own axes (dx, dy cells), keeping what it holds
+  // where the old and new grids overlap; cells it moves onto are unknown. Beyond the text: its
+  // 64 x 64 ft grid (A24) is shorter than many legs, so it follows the robot along a long leg.
+  void shift(int dx, int dy);
+  // Shifts the grid so that `p` (map frame) sits at cell (keep_x, keep_y) when it lies outside
+  // [lo_x, hi_x) x [lo_y, hi_y) in cells; returns whether it moved.
+  bool follow(const Eigen::Vector2d& p, int lo_x, int hi_x, int lo_y, int hi_y, int keep_x, int keep_y);
+
   // One reading from a transducer at `origin` (map frame) pointing along `bearing` (rad, map).
   // Returns false (and counts it) for a reading that is not a finite non-negative number.
   bool addReading(const Eigen::Vector2d& origin, double bearing, double range);
@@ -61,8 +69,12 @@ class StmGrid {
   Eigen::Vector2d originCorner() const;
   double yaw() const { return yaw_; }
 
-  // Connected groups (8-neighbour) of cells with value >= threshold (A26: +0.5).
-  std::vector<StmObstacle> obstacles(double threshold = 0.5) const;
+  // Connected groups (8-neighbour) of cells with value >= threshold (A26: +0.5). With tile > 0
+  // each group is cut into its parts within tile x tile cell squares of the grid (beyond the
+  // text): a wall seen along its length is then a row of small discs on the wall, which the
+  // planner can tell from the map's own wall, rather than one disc as wide as the wall is long
+  // that swallows the way beside it.
+  std::vector<StmObstacle> obstacles(double threshold = 0.5, int tile = 0) const;
 
   const StmGridParams& params() const { return p_; }
   long dropped() const { return dropped_; }

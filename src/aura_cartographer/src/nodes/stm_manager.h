@@ -1,9 +1,12 @@
 // The cartographer's STM manager (L2002-2004): the sonar occupancy grid of short-term memory,
 // fed by every ring scan, anchored to the current leg (re-anchored when the pilot starts a leg,
-// L1977), published for rviz and for the pilot's local replanning.
+// L1977), sliding with the robot along a leg longer than itself (beyond the text), published for
+// rviz and for the pilot's local replanning.
 //   subscribes sonar/scan, aura/route, aura/leg_status
 //   publishes  aura/stm/occupancy  nav_msgs/OccupancyGrid (latched, ~publish_rate)
-//              aura/stm/obstacles  aura_msgs/PerceivedObstacles (the cells at or above +0.5, A26)
+//              aura/stm/obstacles  aura_msgs/PerceivedObstacles (the cells at or above +0.5, A26,
+//                                  in parts of at most ~stm_piece_cells squared cells, without
+//                                  the parts the map already holds: walls and mapped obstacles)
 #pragma once
 
 #include "aura_cartographer/stm_grid.h"
@@ -20,6 +23,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <cmath>
+#include <functional>
 
 namespace aura {
 namespace carto {
@@ -32,6 +36,8 @@ class StmManager {
     pnh.param("stm_height", p.height, p.height);
     pnh.param("stm_resolution", p.resolution, p.resolution);
     pnh.param("stm_threshold", threshold_, threshold_);
+    pnh.param("stm_piece_cells", piece_cells_, piece_cells_);
+    pnh.param("stm_known_tolerance", known_tolerance_, known_tolerance_);
     pnh.param("sonar_ring_radius", ring_radius_, ring_radius_);
     pnh.param("map_frame", map_frame_, map_frame_);
     double rate = 1.0;
@@ -44,6 +50,11 @@ class StmManager {
     leg_sub_ = nh.subscribe("aura/leg_status", 10, &StmManager::onLeg, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / std::max(0.1, rate)), &StmManager::publish, this);
   }
+
+  // What long-term memory holds (the cartographer's map): a part of an STM obstacle within
+  // ~stm_known_tolerance of it is that wall or obstacle seen again, and is not reported on
+  // aura/stm/obstacles (the grid keeps it). Without it every part is reported.
+  void setKnown(std::function<bool(const Eigen::Vector2d&, double)> known) { known_ = std::move(known); }
 
  private:
   void onRoute(const aura_msgs::Route::ConstPtr& r) { route_ = r; }
@@ -91,6 +102,12 @@ class StmManager {
       grid_.reanchor(Eigen::Vector2d(x, y), yaw);
       anchored_ = true;
     }
+    // A leg longer than the grid: once the robot is within a quarter of the grid of its front
+    // or side edges (or behind it), the grid slides (whole cells, keeping what it holds) to put
+    // the robot a quarter in from the back edge, on the centre line.
+    const int w = grid_.params().width, h = grid_.params().height;
+    if (grid_.follow(Eigen::Vector2d(x, y), 0, w - w / 4, h / 4, h - h / 4, w / 4, h / 2))
+      ROS_DEBUG("cartographer: STM grid slid with the robot to (%.2f, %.2f)", x, y);
     for (size_t i = 0; i < s->ranges.size() && i < s->angles.size(); ++i) {
       const double bearing = yaw + s->angles[i];
       const Eigen::Vector2d origin(x + ring_radius_ * std::cos(bearing), y + ring_radius_ * std::sin(bearing));
@@ -127,7 +144,8 @@ class StmManager {
     aura_msgs::PerceivedObstacles obs;
     obs.header = g.header;
     uint32_t id = 0;
-    for (const auto& ob : grid_.obstacles(threshold_)) {
+    for (const auto& ob : grid_.obstacles(threshold_, piece_cells_)) {
+      if (known_ && known_(ob.centre, ob.radius + known_tolerance_)) continue;
       aura_msgs::PerceivedObstacle p;
       p.header = g.header;
       p.id = id++;
@@ -148,6 +166,9 @@ class StmManager {
   bool anchored_ = false, dirty_ = false;
   long dropped_reported_ = 0;
   double threshold_ = 0.5;       // A26: cells at or above +0.5 are obstacles
+  int piece_cells_ = 3;          // obstacles reported in parts of at most 3 x 3 cells (0: whole groups)
+  double known_tolerance_ = 0.3; // m: a part this close to what the map holds is the map's
+  std::function<bool(const Eigen::Vector2d&, double)> known_;
   double ring_radius_ = 0.4572;  // m: the transducers on the 1.5 ft body (L4359)
   std::string map_frame_ = "map";
   ros::Publisher grid_pub_, obstacles_pub_;
