@@ -188,13 +188,30 @@ class MotorSchemaManager {
  private:
   void onCommand(const aura_msgs::SchemaCommand::ConstPtr& c) {
     std::lock_guard<std::mutex> l(mu_);
-    if (c->action == aura_msgs::SchemaCommand::REPLACE_ALL) sis_.clear();
+    // REPLACE_ALL states the whole set: an SI it repeats exactly (same id, schema, binding,
+    // parameters, goal and path) keeps running with its state (a yielded stay-on-path stays
+    // yielded, noise keeps its stream), so that a pilot may restate its set at any time, as the
+    // latched command a restarted manager reads must.
+    std::map<std::string, std::unique_ptr<Instance>> kept;
+    if (c->action == aura_msgs::SchemaCommand::REPLACE_ALL) {
+      for (const auto& m : c->instantiations) {
+        auto it = sis_.find(m.id);
+        if (it != sis_.end() && it->second->msg == m) kept[m.id] = std::move(it->second);
+      }
+      sis_.clear();
+    }
     if (c->action == aura_msgs::SchemaCommand::REMOVE) {
       for (const auto& id : c->remove_ids) sis_.erase(id);
       reindex();
       return;
     }
+    bool changed = c->action != aura_msgs::SchemaCommand::REPLACE_ALL || kept.size() != c->instantiations.size();
     for (const auto& m : c->instantiations) {
+      if (auto k = kept.find(m.id); k != kept.end()) {
+        sis_[m.id] = std::move(k->second);
+        continue;
+      }
+      changed = true;
       const auto type = std::find(kTypes.begin(), kTypes.end(), m.schema);
       if (type == kTypes.end()) {
         ROS_ERROR("motor_schema_manager: SI '%s': unknown schema '%s'; refused", m.id.c_str(), m.schema.c_str());
@@ -237,6 +254,7 @@ class MotorSchemaManager {
       sis_[m.id] = std::move(in);
     }
     reindex();
+    if (!changed) return;  // the same set restated: nothing new to report or to watch
     goal_reported_ = false;
     stall_.reset();
   }
