@@ -167,7 +167,9 @@ class StmManager {
   long dropped_reported_ = 0;
   double threshold_ = 0.5;       // A26: cells at or above +0.5 are obstacles
   int piece_cells_ = 3;          // obstacles reported in parts of at most 3 x 3 cells (0: whole groups)
-  double known_tolerance_ = 0.3; // m: a part this close to what the map holds is the map's
+  // m: a part this close to what the map holds is the map's (the arc a reading marks spreads
+  // 0.22 m per metre of range either side of the wall it came from: 12.5 deg half-cone)
+  double known_tolerance_ = 0.45;
   std::function<bool(const Eigen::Vector2d&, double)> known_;
   double ring_radius_ = 0.4572;  // m: the transducers on the 1.5 ft body (L4359)
   std::string map_frame_ = "map";
