@@ -1,7 +1,8 @@
 # The pilot's rule base (Ch. IV §6.2, L2053; the leg-3 example of L1066-1145; digest ch5
 # §1.2-1.4). Every rule whose `if` holds fires, in order; a later SI replaces an earlier one of
 # the same id; `remove` drops ids. Facts: terrain, kind, leg_width, leg_length, leg_heading,
-# crosses_transition_zone, first_leg, last_leg, obstacles_seen, leg_index, local_detour. SI units (m, rad).
+# crosses_transition_zone, first_leg, last_leg, obstacles_seen, leg_index, local_detour, stalled (the
+# rules are chosen again, and what is new added, when move-robot reports a stall). SI units (m, rad).
 # leg_width is the width of the way the leg runs along, walls to walls within the leg's terrain
 # (the navigator's Leg.width); a way wider than 15 ft is open ground whatever its surface.
 terrain_kinds:
@@ -15,6 +16,16 @@ rules:
     if: {}
     add:
       - {id: avoid, schema: avoid_static_obstacle, params: {sphere_of_influence: 0.9144, gain: 1.0}}
+  # Out of doors, the sidewalk leg of Fig. 51. Tracks slower than 1 ft/s are not taken for
+  # moving: a wall's track slides along with the robot driving past it at 0.4 ft/s (the GRC
+  # pedestrian walks at 2 ft/s). Not in halls: there the tracks of the walls at a hall's mouth
+  # jump from beam to beam as the robot turns into it, read as fast movers and stalled the
+  # robot at the mouth (measured on the blocked-hall mission).
+  - name: "dynamic obstacles - evasive action within 5 ft of any moving obstacle, 40% (Fig. 51, L2287-2288)"
+    if: {kind: [sidewalk, path, open, road]}
+    add:
+      - {id: avoid_moving, schema: avoid_moving_obstacle, perceptual_schema: find_obstacle, certainty_threshold: 0.4,
+         params: {sphere_of_influence: 1.524, gain: 1.0, horizon: 5.0, min_speed: 0.3}}
   - name: "head for the leg's end by dead reckoning (encoder move-to-goal, Ch. VIII §2.4)"
     if: {}
     add:
@@ -32,10 +43,11 @@ rules:
     add:
       - {id: path, schema: stay_on_path, params: {width: $leg_width, gain: 1.0, off_path_gain: 2.0, yield: 1}}
       - {id: noise, schema: noise, params: {gain: 0.2, persistence: 25}}
-  - name: "hall - stay in it, never yield, report the blockage (L2200-2210)"
+  - name: "hall - stay in it, never yield, report the blockage (L2200-2210); the hall-following avoid, sphere 2.5 ft (Ch. VIII 2.3)"
     if: {kind: [hall], crosses_transition_zone: false, leg_width_above: 0.9144, leg_width_below: 4.572}
     add:
       - {id: path, schema: stay_on_path, params: {width: $leg_width, gain: 1.0, off_path_gain: 2.0, yield: 0}}
+      - {id: avoid, schema: avoid_static_obstacle, params: {sphere_of_influence: 0.762, gain: 1.0}}
   - name: "narrow way or doorway - the door-entry avoid (sphere 2.5 ft, gain 0.7, L3611)"
     if: {leg_width_below: 1.524}   # 5 ft: a door for the 3 ft DRV (the text's 4.8 ft effective width)
     add:
@@ -59,3 +71,7 @@ rules:
     add:
       - {id: to_goal, schema: move_to_goal, params: {gain: 1.0, arrive: 0.1524}}
     remove: [noise]
+  - name: "stalled on a plateau - a noise SI pushes the robot off it (Fig. 50, L2265-2272)"
+    if: {stalled: true}
+    add:
+      - {id: noise, schema: noise, params: {gain: 0.2, persistence: 25}}

@@ -60,8 +60,11 @@ class Item:
     """One leg the pilot drives: a leg of the global route, or a detour leg of a local path
     reorientation standing in for the rest of one (route_leg: its index in the route)."""
 
-    def __init__(self, leg, route_leg, local=False):
+    def __init__(self, leg, route_leg, local=False, through=None):
+        # through: the last route leg this item's detour reaches the end of (a detour that
+        # skips a blocked waypoint completes the legs it stood in for).
         self.leg, self.route_leg, self.local = leg, route_leg, local
+        self.through = route_leg if through is None else through
 
 
 class Pilot:
@@ -78,12 +81,20 @@ class Pilot:
         self.progress_distance = rospy.get_param('~progress_distance', 0.3)
         self.progress_window = rospy.get_param('~progress_window', 60.0)
         self.local_attempts = rospy.get_param('~local_attempts', 2)  # local reorientations per route leg
+        # A local path reorientation heads for the next waypoint instead of this leg's end when
+        # that end is the trouble: the robot is held off it within skip_radius, or an obstacle
+        # STM holds lies within end_clearance (robot radius + margin, 2 ft) of it. Beyond the text.
+        self.skip_radius = rospy.get_param('~skip_radius', 3.0)
+        self.end_clearance = rospy.get_param('~end_clearance', 0.6096)
         # An intermediate leg's end is a waypoint, not a goal: it is reached once the robot is
         # within pass_radius of it and has passed it (crossed the perpendicular through it) or
         # has come no closer for pass_patience s (avoid-static-obstacle holds the robot off a
         # waypoint next to a corner). Beyond the text; the last leg still needs move-to-goal's arrival.
         self.pass_radius = rospy.get_param('~pass_radius', 1.5)
         self.pass_patience = rospy.get_param('~pass_patience', 15.0)
+        # What the rules add for a stall (Fig. 50's noise) stays until the robot has moved for
+        # stall_hold s on end (it would stall again at once if it went at the first step).
+        self.stall_hold = rospy.get_param('~stall_hold', 20.0)
         self.map_frame = rospy.get_param('~map_frame', 'map')
         self.robot_frame = rospy.get_param('~robot_frame', 'base_footprint')
         self.velocity = 0.12192  # m/s until the blackboard says otherwise (L3589)
@@ -91,6 +102,7 @@ class Pilot:
         self.route, self.items, self.cur, self.leg_start, self.deadline = None, [], -1, None, None
         self.stalled_since, self.obstacles, self.running_seen = None, [], False
         self.best, self.best_time, self.attempts = None, None, {}
+        self.sis, self.leg_sis, self.stall_sis, self.moving_since = set(), [], set(), None
         self.tf = tf2_ros.Buffer(rospy.Duration(10.0))
         tf2_ros.TransformListener(self.tf)
         self.plan = rospy.ServiceProxy('aura/plan_path', PlanPath)
@@ -127,6 +139,7 @@ class Pilot:
         with self.lock:
             if self.route is not None and r.id == self.route.id:
                 return
+            first_seen = self.route is None
             self.route = r
             self.attempts = {}
             if not r.legs:
@@ -137,19 +150,44 @@ class Pilot:
                 return
             self.items = [Item(l, i) for i, l in enumerate(r.legs)]
             self.say('route %d deposited: %d legs, %.1f m' % (r.id, len(r.legs), r.length))
-            self.start_item(0)
+            k = self.resume_leg(r) if first_seen else 0
+            if k:
+                self.say('picking route %d up at leg %d, the leg nearest the robot (this pilot started mid-route)' % (r.id, k))
+            self.start_item(k)
+
+    def resume_leg(self, r):
+        """A pilot (re)started while a route is out (the route is latched): the leg whose segment
+        lies nearest the robot, so that a respawned pilot does not drive back to the start."""
+        p = self.pose()
+        if p is None:
+            return 0
+
+        def dist(leg):
+            ax, ay, bx, by = leg.start.x, leg.start.y, leg.end.x, leg.end.y
+            vx, vy = bx - ax, by - ay
+            L2 = vx * vx + vy * vy
+            t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((p[0] - ax) * vx + (p[1] - ay) * vy) / L2))
+            return math.hypot(p[0] - (ax + t * vx), p[1] - (ay + t * vy))
+        return min(range(len(r.legs)), key=lambda i: (dist(r.legs[i]), -i))
 
     def near(self, leg):
         return [o for o in self.obstacles if near_segment(o.position, leg.start, leg.end, self.corridor + o.radius)]
 
+    def leg_facts(self, k, stalled=False):
+        it = self.items[k]
+        leg = it.leg
+        return self.rules.facts({'start': (leg.start.x, leg.start.y), 'end': (leg.end.x, leg.end.y), 'terrain': leg.terrain,
+                                 'width': leg.width, 'length': leg.length,
+                                 'crosses_transition_zone': leg.crosses_transition_zone}, k, len(self.items),
+                                len(self.near(leg)), it.local, stalled)
+
     def start_item(self, k):
         it = self.items[k]
         leg = it.leg
-        facts = self.rules.facts({'start': (leg.start.x, leg.start.y), 'end': (leg.end.x, leg.end.y), 'terrain': leg.terrain,
-                                  'width': leg.width, 'length': leg.length,
-                                  'crosses_transition_zone': leg.crosses_transition_zone}, k, len(self.items),
-                                 len(self.near(leg)), it.local)
+        facts = self.leg_facts(k)
         sis, fired = self.rules.choose(facts)
+        self.sis, self.leg_sis = {t['id'] for t in sis}, sis
+        self.stall_sis, self.moving_since = set(), None
         self.cur, self.leg_start = k, rospy.Time.now()
         budget = leg.length / max(1e-3, self.speed_fraction * self.velocity)
         self.deadline = self.leg_start + rospy.Duration(self.deadline_factor * budget + self.deadline_slack)
@@ -175,7 +213,8 @@ class Pilot:
         it = self.items[self.cur]
         last_of_leg = self.cur + 1 >= len(self.items) or self.items[self.cur + 1].route_leg != it.route_leg
         if last_of_leg:
-            self.send(it.route_leg, LegStatus.COMPLETE, 'goal of the leg reached' + (' (after a local detour)' if it.local else ''))
+            for j in range(it.route_leg, it.through + 1):
+                self.send(j, LegStatus.COMPLETE, 'goal of the leg reached' + (' (after a local detour)' if it.local else ''))
         else:
             self.say('detour leg %d for leg %d done' % (self.cur, it.route_leg))
         if self.cur + 1 < len(self.items):
@@ -191,29 +230,49 @@ class Pilot:
         n = self.attempts.get(it.route_leg, 0)
         if local_first and n < self.local_attempts:
             self.attempts[it.route_leg] = n + 1
-            detour, why = self.reorient(it)
+            detour, why, through = self.reorient(it)
             if detour:
                 self.send(it.route_leg, LegStatus.REPLANNING_LOCALLY, '%s: local path reorientation %d: %d detour legs, %.1f m'
                           % (reason, n + 1, len(detour), sum(l.length for l in detour)))
-                self.say('leg %d: %s; local path reorientation %d round %d obstacles from STM: %d detour legs to the end of the leg'
-                         % (it.route_leg, reason, n + 1, len(self.near(it.leg)), len(detour)))
-                # The detour stands in for the rest of this route leg (its other detour legs too).
+                self.say('leg %d: %s; local path reorientation %d round %d obstacles from STM: %d detour legs to the end of %s'
+                         % (it.route_leg, reason, n + 1, len(self.near(it.leg)), len(detour),
+                            'the leg' if through == it.route_leg else 'leg %d (%s)' % (through, self.skip_why)))
+                # The detour stands in for the rest of the route legs it reaches the end of.
                 k = self.cur
-                while k + 1 < len(self.items) and self.items[k + 1].route_leg == it.route_leg:
+                while k + 1 < len(self.items) and self.items[k + 1].route_leg <= through:
                     k += 1
-                self.items[self.cur:k + 1] = [Item(l, it.route_leg, True) for l in detour]
+                self.items[self.cur:k + 1] = [Item(l, it.route_leg, True, through) for l in detour]
                 self.start_item(self.cur)
                 return
             self.say('leg %d: %s; no local path reorientation: %s' % (it.route_leg, reason, why))
             reason = '%s; no local route (%s)' % (reason, why)
         self.fail(reason)
 
+    def target_leg(self, it, p):
+        """The route leg whose end a local path reorientation heads for: this one, or the next
+        when this leg's end is itself the trouble (held off it, or an STM obstacle on it)."""
+        j = it.through
+        self.skip_why = ''
+        while j + 1 < len(self.route.legs):
+            end = self.route.legs[j].end
+            if math.hypot(end.x - p[0], end.y - p[1]) < self.skip_radius:
+                self.skip_why = 'held off the waypoint of leg %d %.1f m away' % (j, math.hypot(end.x - p[0], end.y - p[1]))
+            else:
+                on = [o for o in self.obstacles if math.hypot(o.position.x - end.x, o.position.y - end.y) < o.radius + self.end_clearance]
+                if not on:
+                    break
+                self.skip_why = 'an obstacle STM holds lies on the waypoint of leg %d' % j
+            j += 1
+        return j
+
     def reorient(self, it):
-        """A local route from the robot to the end of the route leg round the STM obstacles near it."""
+        """A local route from the robot to the end of the route leg (or a later one, target_leg)
+        round the STM obstacles near it."""
         p = self.pose()
         if p is None:
-            return None, 'no pose of the robot (tf %s -> %s)' % (self.map_frame, self.robot_frame)
-        end = self.route.legs[it.route_leg].end
+            return None, 'no pose of the robot (tf %s -> %s)' % (self.map_frame, self.robot_frame), it.through
+        through = self.target_leg(it, p)
+        end = self.route.legs[through].end
         req = PlanPathRequest()
         req.start.header.frame_id = req.goal.header.frame_id = self.map_frame
         req.start.pose.position.x, req.start.pose.position.y = p
@@ -228,10 +287,10 @@ class Pilot:
             self.plan.wait_for_service(2.0)
             res = self.plan(req)
         except (rospy.ServiceException, rospy.ROSException) as e:
-            return None, 'the navigator does not answer (%s)' % e
+            return None, 'the navigator does not answer (%s)' % e, through
         if res.status != res.OK or not res.route.legs:
-            return None, res.reason or 'no path'
-        return list(res.route.legs), ''
+            return None, res.reason or 'no path', through
+        return list(res.route.legs), '', through
 
     def fail(self, reason):
         it = self.items[self.cur]
@@ -253,10 +312,37 @@ class Pilot:
             elif s.status == SchemaStatus.BLOCKED:
                 self.trouble('blocked: ' + s.reason, local_first=False)
             elif s.status == SchemaStatus.STALLED:
+                self.moving_since = None
                 if self.stalled_since is None:
                     self.stalled_since = s.header.stamp
+                    self.on_stall(True)
             elif s.status == SchemaStatus.RUNNING:
                 self.stalled_since = None
+                if self.stall_sis:
+                    if self.moving_since is None:
+                        self.moving_since = s.header.stamp
+                    elif (s.header.stamp - self.moving_since).to_sec() > self.stall_hold:
+                        self.on_stall(False)
+
+    def on_stall(self, stalled):
+        """The rules again with the stall as a fact: what they add now is instantiated while the
+        stall lasts (Fig. 50's noise) and removed once the robot moves again (L2272). The whole
+        set is restated (REPLACE_ALL): the SIs it repeats keep running with their state, and the
+        latched command stays the truth for a schema manager that restarts."""
+        leg = self.items[self.cur].leg
+        if stalled:
+            sis, fired = self.rules.choose(self.leg_facts(self.cur, stalled=True))
+            new = [t for t in sis if t['id'] not in self.sis]
+            if new:
+                self.stall_sis = {t['id'] for t in new}
+                self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL,
+                                                   instantiations=[to_si(t, leg) for t in self.leg_sis + new]))
+                self.say('stalled on leg %d: %s added (%s)' % (self.items[self.cur].route_leg, ', '.join(sorted(self.stall_sis)),
+                                                              fired[-1] if fired else ''))
+        elif self.stall_sis:
+            self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL, instantiations=[to_si(t, leg) for t in self.leg_sis]))
+            self.say('moving again on leg %d: %s removed' % (self.items[self.cur].route_leg, ', '.join(sorted(self.stall_sis))))
+            self.stall_sis = set()
 
     def on_timer(self, _):
         with self.lock:

@@ -28,6 +28,27 @@ class ShippedRules(unittest.TestCase):
                 sis, _ = self.choose(leg(t, tz=tz))
                 self.assertEqual(sis['avoid']['schema'], 'avoid_static_obstacle', t)
                 self.assertIn('to_goal', sis)
+                # Fig. 51: evasive action within 5 ft of any dynamic obstacle, threshold 40% (L2288),
+                # out of doors.
+                if t == 'tile':
+                    self.assertNotIn('avoid_moving', sis)
+                    continue
+                self.assertEqual(sis['avoid_moving']['schema'], 'avoid_moving_obstacle', t)
+                self.assertEqual(sis['avoid_moving']['perceptual_schema'], 'find_obstacle')
+                self.assertAlmostEqual(sis['avoid_moving']['certainty_threshold'], 0.4)
+                self.assertAlmostEqual(sis['avoid_moving']['params']['sphere_of_influence'], 5 * 0.3048)
+
+    def test_a_stall_adds_noise(self):
+        # Fig. 50 (L2265-2272): the noise SI for a robot stalled on a plateau, on any leg, even
+        # the goal approach that otherwise has none.
+        l = leg('concrete', width=2.0)
+        sis, _ = self.rb.choose(self.rb.facts(l, 2, 3, 0))
+        self.assertNotIn('noise', sis and {s['id'] for s in sis})
+        stalled, fired = self.rb.choose(self.rb.facts(l, 2, 3, 0, stalled=True))
+        ids = {s['id'] for s in stalled}
+        self.assertIn('noise', ids)
+        self.assertTrue(any('Fig. 50' in f for f in fired), fired)
+        self.assertEqual(ids - {'noise'}, {s['id'] for s in sis})
 
     def test_sidewalk_yields_hall_does_not(self):
         side, _ = self.choose(leg('concrete', width=2.0))
@@ -39,6 +60,7 @@ class ShippedRules(unittest.TestCase):
         hall, _ = self.choose(leg('tile', width=2.4))
         self.assertEqual(hall['path']['params']['yield'], 0.0)
         self.assertNotIn('noise', hall)
+        self.assertAlmostEqual(hall['avoid']['params']['sphere_of_influence'], 2.5 * 0.3048)  # Ch. VIII 2.3
 
     def test_open_terrain_has_noise_and_no_path(self):
         sis, _ = self.choose(leg('grass', width=20.0))

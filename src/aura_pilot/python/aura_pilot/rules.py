@@ -30,7 +30,7 @@ SCHEMAS = ('move_ahead', 'move_to_goal', 'avoid_static_obstacle', 'avoid_moving_
            'follow_the_leader', 'temporal_delay')
 PERCEPTS = ('', 'sonar', 'encoder', 'odometry', 'find_obstacle')
 FACTS = ('terrain', 'kind', 'leg_width', 'leg_length', 'leg_heading', 'crosses_transition_zone', 'first_leg',
-         'last_leg', 'obstacles_seen', 'leg_index', 'local_detour')
+         'last_leg', 'obstacles_seen', 'leg_index', 'local_detour', 'stalled')
 NUMERIC = ('leg_width', 'leg_length', 'leg_heading', 'obstacles_seen', 'leg_index')
 
 
@@ -45,10 +45,11 @@ class RuleBase:
         self.source = source
 
     # --- facts ---------------------------------------------------------------------------
-    def facts(self, leg, index, count, obstacles_seen=0, local_detour=False):
+    def facts(self, leg, index, count, obstacles_seen=0, local_detour=False, stalled=False):
         """The fact base of one leg. leg: dict with start, end (x, y in m), terrain, width,
         length, crosses_transition_zone. local_detour: the leg is part of a local path
-        reorientation round what blocked a leg of the global route (L2057-2063)."""
+        reorientation round what blocked a leg of the global route (L2057-2063). stalled: move-robot
+        reports the robot stalled on this leg (Fig. 50's plateau, L2265-2272)."""
         terrain = leg.get('terrain', '')
         first = terrain.split('|')[0]
         kind = self.terrain_kinds.get(first, 'open')
@@ -65,6 +66,7 @@ class RuleBase:
             'obstacles_seen': int(obstacles_seen),
             'leg_index': index,
             'local_detour': bool(local_detour),
+            'stalled': bool(stalled),
         }
 
     # --- inference -----------------------------------------------------------------------
