@@ -42,5 +42,6 @@
   <node if="$(eval bool(arg('record')))" pkg="rosbag" type="record" name="record"
         args="-O $(arg record) /clock /tf /tf_static /drv_sim/ground_truth /drv_sim/collisions /odom /sonar/scan
               /aura/route /aura/leg_status /aura/schema_command /aura/schema_status /aura/pilot/decisions
-              /aura/motor_command /aura/panic /aura/perceived_obstacles /aura/stm/meadows /aura/navigate/result"/>
+              /aura/motor_command /aura/panic /aura/perceived_obstacles /aura/stm/obstacles /aura/stm/occupancy /aura/stm/meadows
+              /aura/schema_vectors /aura/navigate/result"/>
 </launch>

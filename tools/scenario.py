@@ -166,6 +166,8 @@ def main():
     ap.add_argument('--quiet', action='store_true', help='no progress lines')
     ap.add_argument('--localization', default='ground_truth', choices=['ground_truth', 'odometry'])
     ap.add_argument('--wall-limit', type=float, default=3600.0, help='wall-clock guard, s (default 3600)')
+    ap.add_argument('--kill-pilot-at', type=float, default=None, metavar='S',
+                    help='kill the pilot S simulated seconds after the goal is sent (roslaunch respawns it)')
     a = ap.parse_args()
 
     world = os.path.abspath(a.world)
@@ -327,6 +329,7 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     min_clear = float('inf')
     seen = 0
     reason = None
+    killed = None
     while True:
         state = client.get_state()
         if state not in (GoalStatus.PENDING, GoalStatus.ACTIVE):
@@ -342,6 +345,12 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
         if not alive():
             reason = 'the launch ended early (see %s/ros.log)' % out
             break
+        if a.kill_pilot_at is not None and killed is None and (rospy.Time.now() - t0).to_sec() >= a.kill_pilot_at:
+            # The pilot dies mid-mission (rosnode kill: it exits as a killed node does); roslaunch
+            # respawns it and it must pick the mission up from the latched route.
+            killed = round((rospy.Time.now() - t0).to_sec(), 2)
+            kp = subprocess.run(['rosnode', 'kill', '/pilot'], capture_output=True, text=True)
+            say('pilot killed at %.1f s simulated: %s' % (killed, (kp.stdout + kp.stderr).strip().splitlines()[-1:]))
         lock.sleep(0.5)
         for p in truth[seen:]:
             min_clear = min(min_clear, clearance(p, shapes, radius))
@@ -374,6 +383,8 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
               'world': w['source_file'], 'map': map_path, 'goal_m': [round(goal[0], 4), round(goal[1], 4)],
               'seed': a.seed, 'localization': a.localization, 'leg_failures': [why for _, why in failures],
               'local_reorientations': sum(1 for s in legs if s.status == LegStatus.REPLANNING_LOCALLY)}
+    if killed is not None:
+        result['pilot_killed_at_s'] = killed
     with open(os.path.join(out, 'decisions.txt'), 'w') as f:
         f.write('\n'.join(decisions) + '\n')
     meadows = {}

@@ -17,8 +17,16 @@ ROOT = os.path.normpath(os.path.join(HERE, '..', '..', '..'))
 RUNNER = os.path.join(ROOT, 'tools', 'scenario.py')
 MOAT = os.path.join(HERE, 'data', 'w_grass_moat.yaml')
 YARD = os.path.join(HERE, 'data', 'w_pilot_yard.yaml')
+HALL = os.path.join(HERE, 'data', 'w_blocked_hall.yaml')
+SIDEWALK = os.path.join(HERE, 'data', 'w_blocked_sidewalk.yaml')
+GRC = os.path.join(ROOT, 'src', 'aura_drv_sim', 'worlds', 'grc_mission.yaml')
 FIELDS = ('success', 'reason', 'sim_time_s', 'wall_time_s', 'path_length_m', 'collisions', 'min_clearance_m', 'replans',
           'legs_completed', 'final_error_m')
+
+
+def schemas(decision):
+    """The SI ids of a pilot decision line ('...; schemas: avoid, to_goal, path; deadline 90 s')."""
+    return decision.split('; schemas: ')[-1].split(';')[0].split(', ')
 
 
 def run(world, *args):
@@ -71,8 +79,8 @@ class Scenario(unittest.TestCase):
         with open(os.path.join(out, 'decisions.txt')) as f:
             decisions = f.read().splitlines()
         legs = [d for d in decisions if '; rules: ' in d]
-        self.assertTrue(any('schemas: avoid, to_goal, path' in d for d in legs), 'a stay-on-path leg on the concrete way')
-        self.assertTrue(all('avoid' in d.split('; schemas: ')[-1] for d in legs), 'avoid-static-obstacle on every leg')
+        self.assertTrue(any('path' in schemas(d) for d in legs), 'a stay-on-path leg on the concrete way')
+        self.assertTrue(all('avoid' in schemas(d) for d in legs), 'avoid-static-obstacle on every leg')
         # The cone traps the fields: the pilot either detours locally or fails the leg upward.
         self.assertTrue(r['local_reorientations'] + r['replans'] >= 1, 'nothing noticed the trap')
         self.assertEqual(len(r['leg_failures']), r['replans'], 'every failed leg was replanned')
@@ -80,3 +88,54 @@ class Scenario(unittest.TestCase):
 
 if __name__ == '__main__':
     unittest.main()
+
+    def test_a_blocked_sidewalk_is_bypassed_by_yielding(self):
+        rc, r, out = run(SIDEWALK, '--timeout', '1500')
+        self.assertEqual(rc, 0, '%s; see %s' % (r['reason'], out))
+        self.assertEqual(r['collisions'], 0)
+        self.assertEqual(r['replans'], 0, 'the sidewalk yields: no new route')
+        self.assertLess(r['final_error_m'], 0.5)
+        with open(os.path.join(out, 'ros.log')) as f:
+            log = f.read()
+        self.assertIn("'path' yields: the path is blocked", log, 'stay-on-path yielded (Fig. 49)')
+        with open(os.path.join(out, 'decisions.txt')) as f:
+            legs = [d for d in f.read().splitlines() if '; rules: ' in d]
+        self.assertTrue(legs and 'sidewalk' in legs[0] and 'path' in schemas(legs[0]), legs[:1])
+
+    def test_a_blocked_hall_is_replanned_through_the_other_hall(self):
+        rc, r, out = run(HALL, '--timeout', '2500')
+        self.assertEqual(rc, 0, '%s; see %s' % (r['reason'], out))
+        self.assertEqual(r['collisions'], 0)
+        self.assertGreaterEqual(r['replans'], 1, 'the hall does not yield: a new route')
+        self.assertTrue(any('blocked' in f for f in r['leg_failures']), r['leg_failures'])
+        self.assertLess(r['final_error_m'], 0.5)
+        # Round the offices by the north hall: at least the long way (~120 ft) was driven.
+        self.assertGreater(r['path_length_m'], 30.0)
+
+    def test_the_grc_demo_mission(self):
+        rc, r, out = run(GRC, '--impassable', 'grass', '--timeout', '4000')
+        self.assertEqual(rc, 0, '%s; see %s' % (r['reason'], out))
+        self.assertEqual(r['collisions'], 0)
+        self.assertLess(r['final_error_m'], 0.5)
+        self.assertGreater(r['min_clearance_m'], 0.0)
+        with open(os.path.join(out, 'decisions.txt')) as f:
+            legs = [d for d in f.read().splitlines() if '; rules: ' in d]
+        self.assertTrue(all('avoid_moving' in schemas(d) for d in legs), 'avoid-moving-obstacle on every outdoor leg (Fig. 51)')
+
+    def test_the_pilot_killed_mid_mission_is_respawned_and_goes_on(self):
+        # rosnode kill at 100 s simulated, mid-leg; roslaunch respawns it (respawn="true"), it
+        # reads the latched route and picks it up at the leg nearest the robot.
+        rc, r, out = run(SIDEWALK, '--timeout', '1500', '--kill-pilot-at', '100')
+        self.assertEqual(r.get('pilot_killed_at_s'), 100.0, 'the pilot was killed')
+        self.assertEqual(r['collisions'], 0)
+        with open(os.path.join(out, 'decisions.txt')) as f:
+            decisions = f.read().splitlines()
+        starts = [d for d in decisions if d.startswith('rule base ')]
+        self.assertGreaterEqual(len(starts), 2, 'a second pilot came up: %s' % starts)
+        # The mission resumes to the goal, or fails cleanly with a reason; the rest never crashed.
+        if r['success']:
+            self.assertEqual(rc, 0)
+            self.assertLess(r['final_error_m'], 0.5)
+        else:
+            self.assertTrue(r['reason'])
+        self.assertNotIn('the launch ended early', r['reason'])
