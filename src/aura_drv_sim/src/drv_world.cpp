@@ -288,7 +288,16 @@ void DrvWorld::step(double dt) {
   const dReal* pos = dBodyGetPosition(m.robot);
   dBodySetPosition(m.robot, pos[0], pos[1], 0.5 * m.body_height);
 
-  time_ += dt;
+  // Time as a count of equal steps, not a running sum: summed 2 ms steps drift below round
+  // instants (521.279999999 s after 260,640 steps), and lockstep clients waiting for a round
+  // instant waited for ever.
+  if (dt != step_dt_) {
+    time_base_ = time_;
+    step_dt_ = dt;
+    steps_ = 0;
+  }
+  ++steps_;
+  time_ = time_base_ + static_cast<double>(steps_) * step_dt_;
   new_contacts_.clear();
   std::set<std::string> now;
   for (auto& kv : m.touching_now) {

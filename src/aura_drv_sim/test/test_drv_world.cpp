@@ -244,3 +244,19 @@ TEST(DrvWorld, AYieldingWalkerWaitsForTheRobot) {
   }
   EXPECT_LT(world.movingObstaclePositions()[0].x(), 7.0) << "it went on once the way was clear";
 }
+
+// Simulated time is a count of steps: 100,000 steps of 2 ms are 200 s to the last bit that a
+// clock in nanoseconds shows (a running sum drifted below round instants, and lockstep clients
+// waiting for one waited until the timeout).
+TEST(DrvWorld, TimeIsACountOfStepsAndDoesNotDrift) {
+  ltm::WorldFile w = room();
+  w.moving_obstacles.clear();
+  DrvWorld world(w, drvModel());
+  double sum = 0.0;
+  for (int i = 0; i < 100000; ++i) {
+    world.step(0.002);
+    sum += 0.002;
+  }
+  EXPECT_NEAR(world.time(), 200.0, 1e-12);
+  EXPECT_GT(std::fabs(sum - 200.0), 1e-12) << "a running sum does drift (what the count replaces)";
+}

@@ -73,6 +73,8 @@ class DrvWorld : public RayCaster {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   double time_ = 0.0;
+  double time_base_ = 0.0, step_dt_ = 0.0;  // time_ = time_base_ + steps_ * step_dt_
+  long steps_ = 0;
   std::vector<ContactEvent> new_contacts_;
   std::set<std::string> touching_;
 };

@@ -42,8 +42,13 @@ class LockstepClient:
         # Wait for `until` itself, not for a duration: rospy.sleep(d) re-reads the clock and
         # waits for that + d, so a /clock arriving between the two reads made it wait past the
         # hold, for a time the simulator would never reach (a 5 s lockstep timeout each time).
+        # With 1 us of slack: the simulator's clock is a sum of 2 ms steps that drifts below
+        # round instants (521.279999999 for 521.28); it stops at the last step the hold allows,
+        # and a wait for the round instant itself never ended (the 5 s lockstep timeouts seen at
+        # the same simulated times, 521, 563, 605 s, run after run).
         cond = rospy.rostime.get_rostime_cond()
-        while not rospy.is_shutdown() and rospy.Time.now() < until:
+        until_ = until - rospy.Duration(0, 1000)
+        while not rospy.is_shutdown() and rospy.Time.now() < until_:
             with cond:
                 cond.wait(0.1)
 

@@ -190,11 +190,13 @@ class DrvSim {
                "encoders will not answer every lockstep tick and runs may not repeat", lockstep_period_, odom_period_);
     publishClock();
     publishState();  // the state at t = 0, which lockstep consumers answer first
+    // The schedules below compare sums of periods with a sum of physics steps: both drift by
+    // ~1e-9 s over ten minutes, so they are compared with 1 us of slack (a step is 2 ms).
     while (ros::ok()) {
       const double t = world_->time();
       if (max_sim_time_ > 0 && t >= max_sim_time_) break;
       ros::spinOnce();
-      if (lockstep_ && t + 1e-9 >= next_lockstep) {
+      if (lockstep_ && t + 1e-6 >= next_lockstep) {
         waitForConsumers(ros::Time(t), true);
         next_lockstep += lockstep_period_;
       } else if (lockstep_ && held(t)) {
@@ -202,7 +204,7 @@ class DrvSim {
       }
 
       // Sonar: bank `bank` fires now; its echoes are in after its ping, then the next bank.
-      if (t + 1e-9 >= next_bank) {
+      if (t + 1e-6 >= next_bank) {
         const double period = fireBank(bank, t);
         next_bank = t + period;
         bank = (bank + 1) % banks_.size();
@@ -211,15 +213,15 @@ class DrvSim {
       stepPhysics();
 
       const double now = world_->time();
-      if (now + 1e-9 >= next_clock) {
+      if (now + 1e-6 >= next_clock) {
         publishClock();
         next_clock += clock_period_;
       }
-      if (now + 1e-9 >= next_odom) {
+      if (now + 1e-6 >= next_odom) {
         publishState();
         next_odom += odom_period_;
       }
-      if (now + 1e-9 >= next_viz) {
+      if (now + 1e-6 >= next_viz) {
         publishViz();
         next_viz += 0.2;
       }
@@ -302,9 +304,13 @@ class DrvSim {
         for (const auto& kv : lockstep_stamps_) all = all && lockstep_heard_.count(kv.first) && kv.second >= t;
       all = all && !held(t.toSec());
       if (all) return;
-      // The first state may have gone out before the consumers subscribed: repeat it.
-      if (t.isZero() && ros::WallTime::now() > republish) {
-        publishState();
+      // The first state may have gone out before the consumers subscribed: repeat it. Later,
+      // repeat the clock while waiting: a waiting consumer or client that missed this instant's
+      // /clock would otherwise wait for it until the timeout (5 s runs of silence were seen at
+      // the same simulated instants run after run).
+      if (ros::WallTime::now() > republish) {
+        if (t.isZero()) publishState();
+        else publishClock();
         republish = ros::WallTime::now() + ros::WallDuration(0.2);
       }
       if (ros::WallTime::now() > give_up) {

@@ -168,7 +168,11 @@ class MotorSchemaManager {
           ros::WallDuration(0.001).sleep();
           continue;
         }
-        if (now + 1e-9 >= next) {
+        // 1 us of slack: the simulator's clock is a sum of 2 ms steps and drifts below the
+        // period's multiples (605.799999999 s for 605.8); with 1 ns the cycle owed at such an
+        // instant was skipped, the vehicle interface waited for it and the simulation stood
+        // for its 5 s lockstep timeout, again and again, after ~520 s simulated.
+        if (now + 1e-6 >= next) {
           cycle(ros::TimerEvent());
           next = (std::floor(now / period + 1e-6) + 1.0) * period;
         } else {
