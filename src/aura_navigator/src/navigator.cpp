@@ -1262,10 +1262,17 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   }
   const double grow = meadows_->robot_radius + meadows_->safety_margin;
   std::vector<std::pair<Vec2, double>> obstacles_now;  // the blockers as obstacles (re-decomposition)
-  for (const auto& [c, rad] : o.blockers) {
+  for (const auto& [c, rad_seen] : o.blockers) {
+    if (!std::isfinite(c.x()) || !std::isfinite(c.y()) || !(rad_seen >= 0)) continue;
+    if (o.known_tolerance > 0 && nearMapped(c, rad_seen + o.known_tolerance)) continue;  // the map has it
+    if ((goal - c).norm() < rad_seen + grow) {
+      r.status = Status::kNoPath;
+      r.reason = "goal is blocked by an obstacle seen at " + fmt(c);
+      return r;
+    }
+    // The extra room (blocker_margin), at most what leaves the goal outside.
+    const double rad = std::max(rad_seen, std::min(rad_seen + std::max(0.0, o.blocker_margin), (goal - c).norm() - grow - 2e-3));
     double r_grown = rad + grow;
-    if (!std::isfinite(c.x()) || !std::isfinite(c.y()) || !(rad >= 0)) continue;
-    if (o.known_tolerance > 0 && nearMapped(c, rad + o.known_tolerance)) continue;  // the map has it
     // The robot stands within the grown disc (it was stopped there, close to what blocked it):
     // shrink the disc to leave the start just outside, so that a path may leave but not cross it;
     // only a disc the robot stands in with its centre (a track on the robot itself) is dropped.
@@ -1278,11 +1285,6 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
     // (a little less, so the start stays in free space); none when the robot stands on it.
     const double r_obst = std::min(rad, to_start - grow - 2e-3);
     if (r_obst > 0.02) obstacles_now.push_back({c, r_obst});
-    if ((goal - c).norm() < r_grown) {
-      r.status = Status::kNoPath;
-      r.reason = "goal is blocked by an obstacle seen at " + fmt(c);
-      return r;
-    }
     im.blockers.push_back({c, r_grown});
   }
   if (o.redecompose && !im.blockers.empty() && map_) {

@@ -464,6 +464,38 @@ TEST(Navigator, BlockersAreDecomposedIntoTheMapAgain) {
   expectInPassableMeadows(*f.nav, f.nav->traversability(o), r.waypoints);
 }
 
+// A replan after a failure gives the reported obstacles more room (blocker_margin): every leg
+// keeps r + m + the margin from them, so a gap the reactive layer could not pass is closed; the
+// margin never makes a free goal unreachable.
+TEST(Navigator, BlockerMarginWidensTheReportedObstacles) {
+  Fixture f = load(ltm::loadMap(std::string(AURA_ROOT) + "/src/aura_pilot/test/data/pilot_yard.yaml"));
+  const Vec2 cone = ft(48.0, 43.6), start = ft(43.6, 42.3), goal = ft(72.0, 25.0);
+  const double rad = 0.6 * kFt, grow = f.meadows->robot_radius + f.meadows->safety_margin;
+  auto clearance = [&](const aura::nav::PathResult& r) {
+    double best = 1e9;
+    for (size_t i = 0; i + 1 < r.waypoints.size(); ++i) {
+      const Vec2 p = r.waypoints[i], d = r.waypoints[i + 1] - p;
+      const double t = std::clamp((cone - p).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (p + t * d - cone).norm());
+    }
+    return best;
+  };
+  for (double margin : {0.0, 0.3, 0.6, 0.9}) {
+    PlanOptions o;
+    o.blockers = {{cone, rad}};
+    o.blocker_margin = margin;
+    const auto r = f.nav->plan(start, goal, o);
+    ASSERT_EQ(r.status, Status::kOk) << margin << ": " << r.reason;
+    // (the disc shrinks to leave the start just outside when the robot stands within it)
+    EXPECT_GE(clearance(r), std::min(rad + margin + grow, (start - cone).norm()) - 1e-3) << "margin " << margin;
+  }
+  PlanOptions o;
+  o.blockers = {{goal + Vec2(rad + grow + 0.2, 0), rad}};
+  o.blocker_margin = 0.9;
+  const auto near_goal = f.nav->plan(start, goal, o);
+  EXPECT_EQ(near_goal.status, Status::kOk) << near_goal.reason;
+}
+
 // The OMPL baseline plans the same configuration space with the same collision checking.
 TEST(Navigator, OmplBaselineStaysInTheSameFreeSpace) {
   ltm::BuildParams bp;

@@ -9,6 +9,7 @@ replan) is what gets the robot to the goal, leg by leg, without contact."""
 import json
 import os
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -20,6 +21,8 @@ YARD = os.path.join(HERE, 'data', 'w_pilot_yard.yaml')
 HALL = os.path.join(HERE, 'data', 'w_blocked_hall.yaml')
 SIDEWALK = os.path.join(HERE, 'data', 'w_blocked_sidewalk.yaml')
 GRC = os.path.join(ROOT, 'src', 'aura_drv_sim', 'worlds', 'grc_mission.yaml')
+sys.path.insert(0, os.path.join(ROOT, 'tools'))
+import random_field  # noqa: E402
 FIELDS = ('success', 'reason', 'sim_time_s', 'wall_time_s', 'path_length_m', 'collisions', 'min_clearance_m', 'replans',
           'legs_completed', 'final_error_m')
 
@@ -86,9 +89,6 @@ class Scenario(unittest.TestCase):
         self.assertEqual(len(r['leg_failures']), r['replans'], 'every failed leg was replanned')
 
 
-if __name__ == '__main__':
-    unittest.main()
-
     def test_a_blocked_sidewalk_is_bypassed_by_yielding(self):
         rc, r, out = run(SIDEWALK, '--timeout', '1500')
         self.assertEqual(rc, 0, '%s; see %s' % (r['reason'], out))
@@ -139,3 +139,18 @@ if __name__ == '__main__':
         else:
             self.assertTrue(r['reason'])
         self.assertNotIn('the launch ended early', r['reason'])
+
+    def test_seeded_random_fields_are_crossed_without_contact(self):
+        # Five seeds of the batch (bench/random_fields.py runs twenty and reports the figures):
+        # 8 cones nobody mapped on a walled lot; every run reaches the goal without touching one.
+        d = tempfile.mkdtemp(prefix='aura_fields_')
+        for seed in (1, 2, 3, 4, 5):
+            world, _ = random_field.write(seed, d)
+            rc, r, out = run(world, '--timeout', '1500', '--seed', str(seed))
+            self.assertEqual(r['collisions'], 0, 'seed %d touched %s; see %s' % (seed, r['reason'], out))
+            self.assertEqual(rc, 0, 'seed %d: %s; see %s' % (seed, r['reason'], out))
+            self.assertLess(r['final_error_m'], 0.5)
+
+
+if __name__ == '__main__':
+    unittest.main()

@@ -77,6 +77,12 @@ struct PlanOptions {
   // so that meadows and their links go round them; false, or when that map cannot be built,
   // the standing meadows are searched with every node and segment kept out of the grown discs.
   bool redecompose = true;
+  // m added to every blocker's radius (beyond the text): the room a route that already failed
+  // near these obstacles is given on the next try. The navigator node raises it with each global
+  // replan of a mission (~blocker_margin_step per replan): a gap between a cone and a building
+  // that the planner's r + m allows but the reactive fields never let the robot through is then
+  // closed, instead of being retried until the replans run out.
+  double blocker_margin = 0.0;
   // A blocker whose disc comes within this many metres of a mapped obstacle or the border is
   // taken for that obstacle or wall seen again by the sonar (long-term memory has it already)
   // and dropped; 0 = keep every blocker (the default).

@@ -56,6 +56,9 @@ class NavigatorNode {
     pnh.param("max_replans", max_replans_, max_replans_);
     pnh.param("replan_start_snap", replan_start_snap_, replan_start_snap_);
     pnh.param("blocker_known_tolerance", defaults_.known_tolerance, 0.3);
+    // Each global replan of a mission gives the obstacles STM reported this much more room (m).
+    pnh.param("blocker_margin_step", blocker_margin_step_, 0.3);
+    pnh.param("blocker_margin_max", blocker_margin_max_, 0.9);
     pnh.param("robot_frame", robot_frame_, robot_frame_);
     pnh.param("tf_timeout", tf_timeout_, tf_timeout_);
     route_pub_ = nh.advertise<aura_msgs::Route>("aura/route", 1, true);
@@ -216,6 +219,7 @@ class NavigatorNode {
     }
     nav::PlanOptions o = mission_.options;
     o.start_snap = replan_start_snap_;
+    o.blocker_margin = std::min(blocker_margin_max_, blocker_margin_step_ * mission_.replans);
     const nav::PathResult r = nav_->plan(start, mission_.goal, o);
     if (!r.start_note.empty()) ROS_WARN("navigator: replan: %s", r.start_note.c_str());
     if (r.status != nav::Status::kOk) {
@@ -226,8 +230,8 @@ class NavigatorNode {
     }
     const auto route = routeMsg(r, mission_.options, next_route_id_++);
     deposit(route, pathMsg(r), r);
-    ROS_INFO("navigator: replanned (%u) after leg %u failed: %zu legs, %.2f m", mission_.replans, msg->leg_index,
-             route.legs.size(), r.length);
+    ROS_INFO("navigator: replanned (%u) after leg %u failed: %zu legs, %.2f m (reported obstacles %.2f m wider)", mission_.replans, msg->leg_index,
+             route.legs.size(), r.length, o.blocker_margin);
     publishStatus(aura_msgs::NavigatorStatus::REPLANNED, "leg " + std::to_string(msg->leg_index) + " failed: " + msg->reason);
   }
 
@@ -397,6 +401,7 @@ class NavigatorNode {
   double tf_timeout_ = 0.2;
   int max_replans_ = 5;
   double replan_start_snap_ = 1.0;  // m: a replan from a drifted believed pose starts at the nearest free point
+  double blocker_margin_step_ = 0.3, blocker_margin_max_ = 0.9;  // m: more room for reported obstacles per global replan
   nav::PlanOptions defaults_;
   Mission mission_;
   uint32_t next_route_id_ = 1;
