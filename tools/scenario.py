@@ -166,6 +166,8 @@ def main():
     ap.add_argument('--quiet', action='store_true', help='no progress lines')
     ap.add_argument('--localization', default='ground_truth', choices=['ground_truth', 'odometry'])
     ap.add_argument('--wall-limit', type=float, default=3600.0, help='wall-clock guard, s (default 3600)')
+    ap.add_argument('--goal-tolerance', type=float, default=1.0, metavar='M',
+                    help='a success reported farther than this from the goal (true pose) is a failure (default 1 m)')
     ap.add_argument('--kill-pilot-at', type=float, default=None, metavar='S',
                     help='kill the pilot S simulated seconds after the goal is sent (roslaunch respawns it)')
     a = ap.parse_args()
@@ -373,6 +375,9 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
         success, reason = False, 'goal reached but touched %s' % ', '.join(sorted({c.other for c in collisions}))
     length = sum(math.hypot(q[0] - p[0], q[1] - p[1]) for p, q in zip(truth, truth[1:]))
     final = math.hypot(truth[-1][0] - goal[0], truth[-1][1] - goal[1]) if truth else float('nan')
+    if success and not final <= a.goal_tolerance:
+        # The mission planner takes the pilot's word; the runner checks where the robot is.
+        success, reason = False, 'reported as reached, but the robot stands %.2f m from the goal' % final
     done = {(s.route_id, s.leg_index) for s in legs if s.status == LegStatus.COMPLETE}
     result = {'success': success, 'reason': reason, 'sim_time_s': round(sim_time, 2), 'wall_time_s': 0.0,
               'path_length_m': round(length, 3), 'collisions': len(collisions),

@@ -95,6 +95,8 @@ class Pilot:
         # What the rules add for a stall (Fig. 50's noise) stays until the robot has moved for
         # stall_hold s on end (it would stall again at once if it went at the first step).
         self.stall_hold = rospy.get_param('~stall_hold', 20.0)
+        # A goal-reached is taken only within this many metres of the leg's end (see on_status).
+        self.goal_check = rospy.get_param('~goal_check', 1.0)
         self.map_frame = rospy.get_param('~map_frame', 'map')
         self.robot_frame = rospy.get_param('~robot_frame', 'base_footprint')
         self.velocity = 0.12192  # m/s until the blackboard says otherwise (L3589)
@@ -308,6 +310,12 @@ class Pilot:
             if s.status == SchemaStatus.RUNNING:
                 self.running_seen = True
             if s.status == SchemaStatus.GOAL_REACHED and (self.running_seen or (s.header.stamp - self.leg_start).to_sec() > 1.0):
+                # Only where this leg ends: a goal-reached of the leg before can still come in
+                # after this leg started (the schema manager takes the new SIs up later in
+                # simulated time, and this node is not in the lockstep).
+                leg, p = self.items[self.cur].leg, self.pose()
+                if p is not None and math.hypot(leg.end.x - p[0], leg.end.y - p[1]) > self.goal_check:
+                    return
                 self.item_done()
             elif s.status == SchemaStatus.BLOCKED:
                 self.trouble('blocked: ' + s.reason, local_first=False)

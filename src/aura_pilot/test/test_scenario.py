@@ -94,7 +94,7 @@ class Scenario(unittest.TestCase):
         self.assertEqual(rc, 0, '%s; see %s' % (r['reason'], out))
         self.assertEqual(r['collisions'], 0)
         self.assertEqual(r['replans'], 0, 'the sidewalk yields: no new route')
-        self.assertLess(r['final_error_m'], 0.5)
+        self.assertLess(r['final_error_m'], 0.5, out)
         with open(os.path.join(out, 'ros.log')) as f:
             log = f.read()
         self.assertIn("'path' yields: the path is blocked", log, 'stay-on-path yielded (Fig. 49)')
@@ -128,9 +128,8 @@ class Scenario(unittest.TestCase):
         rc, r, out = run(SIDEWALK, '--timeout', '1500', '--kill-pilot-at', '100')
         self.assertEqual(r.get('pilot_killed_at_s'), 100.0, 'the pilot was killed')
         self.assertEqual(r['collisions'], 0)
-        with open(os.path.join(out, 'decisions.txt')) as f:
-            decisions = f.read().splitlines()
-        starts = [d for d in decisions if d.startswith('rule base ')]
+        with open(os.path.join(out, 'ros.log')) as f:
+            starts = [l for l in f if 'pilot: rule base ' in l]
         self.assertGreaterEqual(len(starts), 2, 'a second pilot came up: %s' % starts)
         # The mission resumes to the goal, or fails cleanly with a reason; the rest never crashed.
         if r['success']:
