@@ -86,6 +86,7 @@ class Pilot:
         # STM holds lies within end_clearance (robot radius + margin, 2 ft) of it. Beyond the text.
         self.skip_radius = rospy.get_param('~skip_radius', 3.0)
         self.end_clearance = rospy.get_param('~end_clearance', 0.6096)
+        self.reorient_certain = rospy.get_param('~reorient_certain', 0.9)
         # An intermediate leg's end is a waypoint, not a goal: it is reached once the robot is
         # within pass_radius of it and has passed it (crossed the perpendicular through it) or
         # has come no closer for pass_patience s (avoid-static-obstacle holds the robot off a
@@ -281,18 +282,26 @@ class Pilot:
         req.start.pose.orientation.w = req.goal.pose.orientation.w = 1.0
         req.goal.pose.position = end
         req.search = self.route.search
-        req.blocking_obstacles = [o for o in self.obstacles
-                                  if math.hypot(o.position.x - end.x, o.position.y - end.y) > o.radius + 0.5 and
-                                  math.hypot(o.position.x - p[0], o.position.y - p[1]) < 10.0]
+        near = [o for o in self.obstacles
+                if math.hypot(o.position.x - end.x, o.position.y - end.y) > o.radius + 0.5 and
+                math.hypot(o.position.x - p[0], o.position.y - p[1]) < 10.0]
         req.deposit = False
-        try:
-            self.plan.wait_for_service(2.0)
-            res = self.plan(req)
-        except (rospy.ServiceException, rospy.ROSException) as e:
-            return None, 'the navigator does not answer (%s)' % e, through
-        if res.status != res.OK or not res.route.legs:
-            return None, res.reason or 'no path', through
-        return list(res.route.legs), '', through
+        # Every obstacle STM holds near the robot first; when they leave no way (a reading's arc
+        # is wider than a cone: the arcs of two cones 7 ft apart can close the gap between them),
+        # only the cells STM is surest of (mean value >= reorient_certain).
+        res = None
+        for blockers in (near, [o for o in near if o.certainty >= self.reorient_certain]):
+            if res is not None and len(blockers) == len(req.blocking_obstacles):
+                break
+            req.blocking_obstacles = blockers
+            try:
+                self.plan.wait_for_service(2.0)
+                res = self.plan(req)
+            except (rospy.ServiceException, rospy.ROSException) as e:
+                return None, 'the navigator does not answer (%s)' % e, through
+            if res.status == res.OK and res.route.legs:
+                return list(res.route.legs), '', through
+        return None, res.reason or 'no path', through
 
     def fail(self, reason):
         it = self.items[self.cur]

@@ -219,8 +219,14 @@ class NavigatorNode {
     }
     nav::PlanOptions o = mission_.options;
     o.start_snap = replan_start_snap_;
-    o.blocker_margin = std::min(blocker_margin_max_, blocker_margin_step_ * mission_.replans);
-    const nav::PathResult r = nav_->plan(start, mission_.goal, o);
+    // More room for what was reported with every replan, if the map has room for it: with the
+    // extra room there may be no way left (cones closer than that to each other), then less.
+    nav::PathResult r;
+    for (double margin = std::min(blocker_margin_max_, blocker_margin_step_ * mission_.replans);; margin -= blocker_margin_step_) {
+      o.blocker_margin = std::max(0.0, margin);
+      r = nav_->plan(start, mission_.goal, o);
+      if (r.status == nav::Status::kOk || o.blocker_margin <= 0.0 || blocker_margin_step_ <= 0.0) break;
+    }
     if (!r.start_note.empty()) ROS_WARN("navigator: replan: %s", r.start_note.c_str());
     if (r.status != nav::Status::kOk) {
       mission_.active = false;
