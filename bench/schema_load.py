@@ -2,9 +2,13 @@
 """Loads the motor schema manager with N SIs and measures it (bench/schema_cycle.sh): the motor
 commands it sends per second of wall time and its share of a core (the scheduler's run time of
 all its threads, and /proc/PID/stat's tick-sampled utime + stime beside it).
-  schema_load.py N SECONDS PID [--wall] [--title=TEXT]
+  schema_load.py N SECONDS PID [--wall] [--title=TEXT] [--threads] [--rate=HZ]
     --wall: no simulator; a static pose and a 7 Hz ring from here
-    --title: the heading printed (default: the node, the SIs, the rate)"""
+    --title: the heading printed (default: the node, the SIs, the rate)
+    --threads: before the summary, a line per thread of the process: its share of a core, how
+      often it was put on a CPU (schedstat's count: its wake-ups) and its voluntary and
+      involuntary context switches, per second and per control cycle (--rate, 100 Hz by default);
+      the summary (the last line) adds the process's wake-ups per cycle"""
 import math
 import os
 import sys
@@ -40,8 +44,11 @@ def main():
                 s.ranges = [1.0 + 0.1 * (i % 5) for i in range(24)]
                 s.angles = [i * math.pi / 12 for i in range(24)]
                 s.min_range, s.max_range = 0.2743, 7.7724
-                scan_pub.publish(s)
-                r.sleep()
+                try:
+                    scan_pub.publish(s)
+                    r.sleep()
+                except rospy.ROSException:  # shutting down
+                    return
         threading.Thread(target=scans, daemon=True).start()
     pub = rospy.Publisher('aura/schema_command', SchemaCommand, queue_size=1, latch=True)
     kinds = ['avoid_static_obstacle', 'move_to_goal', 'stay_on_path', 'noise', 'move_ahead']
@@ -71,14 +78,45 @@ def main():
             except (OSError, IndexError, ValueError):
                 pass
         return total * 1e-9
+    def threads():
+        # tid -> [name, run ns, times put on a CPU, voluntary, involuntary switches]
+        out = {}
+        for t in os.listdir('/proc/%d/task' % pid):
+            try:
+                st = open('/proc/%d/task/%s/schedstat' % (pid, t)).read().split()
+                name = open('/proc/%d/task/%s/comm' % (pid, t)).read().strip()
+                sw = {}
+                for line in open('/proc/%d/task/%s/status' % (pid, t)):
+                    if line.startswith(('voluntary_ctxt_switches', 'nonvoluntary_ctxt_switches')):
+                        k, v = line.split(':')
+                        sw[k] = int(v)
+                out[t] = [name, int(st[0]), int(st[2]), sw['voluntary_ctxt_switches'], sw['nonvoluntary_ctxt_switches']]
+            except (OSError, IndexError, ValueError, KeyError):
+                pass
+        return out
+    rate = float(([a[len('--rate='):] for a in sys.argv if a.startswith('--rate=')] or ['100'])[0])
+    t0 = threads()
     c0, r0, w0, m0 = cpu(), run_ns(), time.time(), count[0]
     time.sleep(secs)
     c1, r1, w1, m1 = cpu(), run_ns(), time.time(), count[0]
+    t1 = threads()
     title = [a[len('--title='):] for a in sys.argv if a.startswith('--title=')]
     print('== ' + (title[0] if title else 'the node%s: %d SIs, control_rate 100 Hz' % (
         ' without a simulator (wall clock)' if wall else ', simulator in real time', n)))
-    print('motor commands: %.1f per s of wall time; CPU %.2f%% of one core (scheduler run time), %.2f%% (/proc/PID/stat ticks)'
-          % ((m1 - m0) / (w1 - w0), 100 * (r1 - r0) / (w1 - w0), 100 * (c1 - c0) / (w1 - w0)))
+    wall_s = w1 - w0
+    wakes = 0
+    for t in sorted(t1, key=int):
+        if t not in t0:
+            continue
+        a, b = t0[t], t1[t]
+        d = [b[i] - a[i] for i in range(1, 5)]
+        wakes += d[1]
+        if '--threads' in sys.argv:
+            print('  thread %-7s %-16s %5.2f%% of a core; on a CPU %7.1f/s (%5.2f a cycle), switches voluntary %7.1f/s, involuntary %6.1f/s, %5.1f us a wake-up'
+                  % (t, a[0], 100e-9 * d[0] / wall_s, d[1] / wall_s, d[1] / wall_s / rate, d[2] / wall_s, d[3] / wall_s,
+                     1e-3 * d[0] / max(1, d[1])))
+    print('motor commands: %.1f per s of wall time; CPU %.2f%% of one core (scheduler run time), %.2f%% (/proc/PID/stat ticks); %.2f wake-ups a cycle'
+          % ((m1 - m0) / wall_s, 100 * (r1 - r0) / wall_s, 100 * (c1 - c0) / wall_s, wakes / wall_s / rate))
 
 
 if __name__ == '__main__':

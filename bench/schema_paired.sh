@@ -1,32 +1,43 @@
 #!/usr/bin/env bash
-# Issue 6's figure, two builds compared fairly on a shared machine: OLD, NEW and the floor
-# (aura_publish_floor) run at the same time, each with its own master and its own load
-# (bench/schema_load.py --wall: 50 SIs, 100 Hz, a static pose and a 7 Hz ring), so that all three
-# see the same load from the other sessions; each one's share of a core (scheduler run time).
+# Issue 6's figure, builds and floors compared fairly on a shared machine: each program runs at
+# the same time as the others, each with its own master and its own load (bench/schema_load.py
+# --wall: 50 SIs, 100 Hz, a static pose and a 7 Hz ring), so that all see the same load from the
+# other sessions; each one's share of a core (scheduler run time of all its threads) and its
+# wake-ups per control cycle (THREADS=1: a line per thread).
 #   bench/schema_paired.sh OLD_BINARY [SECONDS=30] [PIN]     e.g. PIN="taskset -c 0"
 #   NEW=PATH: the new build (default: devel's motor_schema_manager)
+#   KINDS="old new floor": which programs (default); besides those three:
+#     bare, send, ros, ros_pub, ros_sub: aura_loop_floor's floors (a bare 100 Hz loop on absolute
+#     deadlines; + one UDP send a cycle; + roscpp started and spinOnce; + a MotorCommand
+#     published a cycle; + the node's subscriptions), floor: aura_publish_floor (ros::Rate)
 set -eo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export PATH="/usr/bin:/bin:${PATH}"
 source "$ROOT/devel/setup.bash"
 LIB="$ROOT/devel/lib/aura_schema_manager"
-declare -A BINS=([old]="$1" [new]="${NEW:-$LIB/motor_schema_manager}" [floor]="$LIB/aura_publish_floor")
-SECS="${2:-30}"; PIN="$3"
+declare -A BINS=([old]="$1" [new]="${NEW:-$LIB/motor_schema_manager}" [floor]="$LIB/aura_publish_floor"
+                 [bare]="$LIB/aura_loop_floor bare" [send]="$LIB/aura_loop_floor send" [ros]="$LIB/aura_loop_floor ros"
+                 [ros_pub]="$LIB/aura_loop_floor ros_pub" [ros_sub]="$LIB/aura_loop_floor ros_sub" [ros_poll]="$LIB/aura_loop_floor ros_poll")
+SECS="${2:-30}"; PIN="$3"; KINDS="${KINDS:-old new floor}"
 OUT="$(mktemp -d)"
 export ROS_HOME="$OUT/ros_home" ROS_LOG_DIR="$OUT/ros_log"
-port=$((12000 + RANDOM % 300 * 3)); jobs_=""
-for k in old new floor; do
+port=$((12000 + RANDOM % 300 * 10)); jobs_=""
+for k in $KINDS; do
+  [ -n "${BINS[$k]}" ] || { echo "schema_paired.sh: unknown kind '$k'" >&2; exit 2; }
   (
     export ROS_MASTER_URI="http://localhost:$port"
     roscore -p "$port" > /dev/null 2>&1 & core=$!
     until rosparam set /use_sim_time false 2> /dev/null; do sleep 0.5; done
-    $PIN "${BINS[$k]}" _control_rate:=100 __name:=motor_schema_manager > /dev/null 2>&1 & node=$!
+    $PIN ${BINS[$k]} _control_rate:=100 __name:=motor_schema_manager > /dev/null 2>&1 & node=$!
     sleep 4
-    /usr/bin/python3 "$ROOT/bench/schema_load.py" 50 "$SECS" "$node" --wall "--title=$k" > "$OUT/$k.txt" 2>&1 || true
+    /usr/bin/python3 "$ROOT/bench/schema_load.py" 50 "$SECS" "$node" --wall "--title=$k" ${THREADS:+--threads} > "$OUT/$k.txt" 2>&1 || true
     kill $node 2> /dev/null || true; kill $core 2> /dev/null || true; wait 2> /dev/null || true
   ) &
   jobs_="$jobs_ $!"; port=$((port + 1))
 done
 wait $jobs_
-for k in old new floor; do echo "$k${PIN:+ ($PIN)}: $(tail -n 1 "$OUT/$k.txt")"; done
+for k in $KINDS; do
+  [ -z "$THREADS" ] || grep '^  thread' "$OUT/$k.txt" | sed "s/^/$k /" || true
+  echo "$k${PIN:+ ($PIN)}: $(tail -n 1 "$OUT/$k.txt")"
+done
 rm -rf "$OUT"

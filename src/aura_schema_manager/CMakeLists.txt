@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS aura_msgs dynamic_reconfigure roscpp tf2 tf2_ros visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS aura_msgs dynamic_reconfigure roscpp tf2 tf2_msgs tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
@@ -17,7 +17,7 @@ generate_dynamic_reconfigure_options(cfg/MotorSchemaManager.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES aura_schemas
-  CATKIN_DEPENDS aura_msgs dynamic_reconfigure roscpp tf2 tf2_ros visualization_msgs
+  CATKIN_DEPENDS aura_msgs dynamic_reconfigure roscpp tf2 tf2_msgs tf2_ros visualization_msgs
 )
 
 # ROS-free core: the motor schemas' field equations and move-robot's combination rules.
@@ -44,11 +44,19 @@ target_link_libraries(aura_publish_floor ${catkin_LIBRARIES})
 add_dependencies(aura_publish_floor ${catkin_EXPORTED_TARGETS})
 target_compile_options(aura_publish_floor PRIVATE ${AURA_WARNINGS})
 
+# bench/schema_paired.sh: the floors under the node's figure (a bare 100 Hz loop, one send a
+# cycle, roscpp started, publishing, subscribing), each on an absolute deadline.
+add_executable(aura_loop_floor src/tools/aura_loop_floor.cpp)
+target_include_directories(aura_loop_floor PRIVATE ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+target_link_libraries(aura_loop_floor ${catkin_LIBRARIES})
+add_dependencies(aura_loop_floor ${catkin_EXPORTED_TARGETS})
+target_compile_options(aura_loop_floor PRIVATE ${AURA_WARNINGS})
+
 add_executable(aura_schema_bench src/tools/aura_schema_bench.cpp)
 target_link_libraries(aura_schema_bench aura_schemas)
 target_compile_options(aura_schema_bench PRIVATE ${AURA_WARNINGS})
 
-install(TARGETS aura_schemas aura_field aura_schema_bench aura_publish_floor motor_schema_manager
+install(TARGETS aura_schemas aura_field aura_schema_bench aura_publish_floor aura_loop_floor motor_schema_manager
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

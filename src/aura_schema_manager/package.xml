@@ -12,6 +12,7 @@
   <depend>eigen</depend>
   <depend>roscpp</depend>
   <depend>tf2</depend>
+  <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <test_depend>rostest</test_depend>

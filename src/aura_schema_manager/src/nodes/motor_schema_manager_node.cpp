@@ -41,15 +41,23 @@
 #include <aura_msgs/SonarScan.h>
 #include <aura_schema_manager/MotorSchemaManagerConfig.h>
 #include <dynamic_reconfigure/server.h>
+#include <ros/callback_queue.h>
+#include <ros/poll_manager.h>
 #include <ros/ros.h>
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <poll.h>
+#include <sys/timerfd.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -126,6 +134,7 @@ class MotorSchemaManager {
     pnh.param("map_frame", map_frame_, map_frame_);
     pnh.param("lockstep", lockstep_, lockstep_);
     pnh.param("display_rate", display_rate_, display_rate_);
+    pnh.param("poll_thread", poll_thread_, poll_thread_);
     // tf on this thread, in the loop's spinOnce: a listener thread of its own would wake 100
     // times a second (its 10 ms queue wait) for a pose that changes at most once a cycle. In
     // lockstep the listener keeps its thread, as before: tf is taken in as soon as it comes.
@@ -143,12 +152,13 @@ class MotorSchemaManager {
     stall_ = StallMonitor(stall_speed_ / std::max(v_unit_, 1e-9), std::max(1, static_cast<int>(std::lround(stall_time_ * rate_))));
   }
 
-  // The control loop on one thread (callbacks, then a cycle, then sleep to the next period):
-  // fewer thread hand-offs than a ros::Timer, whose wake-ups dominate the cost on a VM.
+  // The control loop (callbacks, then a cycle, every period).
   // In lockstep (with drv_sim's lockstep and the vehicle interface's lockstep_motor_period set to
   // this node's period) a cycle runs at every multiple of the period in simulated time and
   // always answers, idle or not: the simulator waits for it, so a run is the same however
   // loaded the machine is.
+  // On the wall clock (a robot, the figure) it runs on roscpp's poll thread: see
+  // runOnPollThread. On simulated time outside lockstep, on this thread with a ros::Rate.
   void run() {
     if (lockstep_) {
       const double period = 1.0 / rate_;
@@ -177,6 +187,7 @@ class MotorSchemaManager {
       }
       return;
     }
+    if (!ros::Time::isSimTime() && poll_thread_ && runOnPollThread()) return;
     ros::Rate period(rate_);
     while (ros::ok()) {
       ros::spinOnce();
@@ -186,6 +197,49 @@ class MotorSchemaManager {
   }
 
  private:
+  // The wall-clock loop on roscpp's poll thread, woken by a periodic timerfd (absolute deadlines:
+  // a late cycle does not push the next back) that sits in the poll thread's own poll set. That
+  // thread is the one that reads every subscription's socket and writes every publication's, so
+  // a cycle (the callbacks that came in, the cycle, its motor command written to the socket) is
+  // one wake-up of one thread. A loop on a thread of its own costs two or more a cycle (it wakes,
+  // publishes, and the poll thread is woken to write what it published: bench/schema_paired.sh's
+  // ros_pub floor), and on a VM a wake-up costs more than the cycle's schemas. The callbacks are
+  // all short and never block on roscpp's I/O (which would deadlock the thread that does it);
+  // dynamic_reconfigure's service writes its parameters to the master over XML-RPC, which has its
+  // own sockets. This thread then only looks for shutdown, twice a second.
+  // ~poll_thread: false keeps the loop on this thread (ros::Rate), as before. Returns false
+  // (and the caller runs that loop) if the timer cannot be made.
+  bool runOnPollThread() {
+    const int fd = timerfd_create(CLOCK_MONOTONIC, TFD_NONBLOCK | TFD_CLOEXEC);
+    const long period_ns = std::max(1L, std::lround(1e9 / rate_));
+    itimerspec spec{};
+    clock_gettime(CLOCK_MONOTONIC, &spec.it_value);  // the first cycle at once, as the loop's
+    spec.it_interval.tv_sec = period_ns / 1000000000L;
+    spec.it_interval.tv_nsec = period_ns % 1000000000L;
+    if (fd < 0 || timerfd_settime(fd, TFD_TIMER_ABSTIME, &spec, nullptr) != 0) {
+      ROS_WARN("motor_schema_manager: no timerfd (%s): the control loop runs on its own thread", std::strerror(errno));
+      if (fd >= 0) close(fd);
+      return false;
+    }
+    ros::PollSet& ps = ros::PollManager::instance()->getPollSet();
+    ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+    ps.addSocket(fd, [this, fd, queue](int events) {
+      uint64_t expired = 0;
+      if (!(events & POLLIN) || read(fd, &expired, sizeof(expired)) != static_cast<ssize_t>(sizeof(expired))) return;
+      if (!ros::ok()) return;
+      queue->callAvailable(ros::WallDuration());  // ros::spinOnce()
+      cycle(ros::TimerEvent());
+    });
+    ps.addEvents(fd, POLLIN);
+    ROS_INFO("motor_schema_manager: control loop at %g Hz (wall clock) on roscpp's poll thread", rate_);
+    while (ros::ok()) ros::WallDuration(0.5).sleep();
+    // Shut down on the poll thread, which runs no cycle after it; wait for it to be done.
+    ps.delSocket(fd);
+    ros::shutdown();
+    close(fd);
+    return true;
+  }
+
   void onCommand(const aura_msgs::SchemaCommand::ConstPtr& c) {
     std::lock_guard<std::mutex> l(mu_);
     if (c->action == aura_msgs::SchemaCommand::REPLACE_ALL) sis_.clear();
@@ -696,6 +750,7 @@ class MotorSchemaManager {
   std::string robot_frame_ = "base_footprint", map_frame_ = "map";
   bool lockstep_ = false;
   double display_rate_ = 10.0;  // Hz: aura/schema_markers at most this often (0: every cycle)
+  bool poll_thread_ = true;     // on the wall clock, the loop on roscpp's poll thread (runOnPollThread)
 };
 
 }  // namespace
