@@ -5,6 +5,7 @@
 # other sessions; each one's share of a core (scheduler run time of all its threads) and its
 # wake-ups per control cycle (THREADS=1: a line per thread).
 #   bench/schema_paired.sh OLD_BINARY [SECONDS=30] [PIN]     e.g. PIN="taskset -c 0"
+#   ROUNDS=N: N rounds back to back, then each program's median share and wake-ups a cycle
 #   NEW=PATH: the new build (default: devel's motor_schema_manager)
 #   KINDS="old new floor": which programs (default); besides those three:
 #     bare, send, ros, ros_pub, ros_sub: aura_loop_floor's floors (a bare 100 Hz loop on absolute
@@ -19,25 +20,50 @@ declare -A BINS=([old]="$1" [new]="${NEW:-$LIB/motor_schema_manager}" [floor]="$
                  [bare]="$LIB/aura_loop_floor bare" [send]="$LIB/aura_loop_floor send" [ros]="$LIB/aura_loop_floor ros"
                  [ros_pub]="$LIB/aura_loop_floor ros_pub" [ros_sub]="$LIB/aura_loop_floor ros_sub" [ros_poll]="$LIB/aura_loop_floor ros_poll")
 SECS="${2:-30}"; PIN="$3"; KINDS="${KINDS:-old new floor}"
-OUT="$(mktemp -d)"
-export ROS_HOME="$OUT/ros_home" ROS_LOG_DIR="$OUT/ros_log"
-port=$((12000 + RANDOM % 300 * 10)); jobs_=""
-for k in $KINDS; do
-  [ -n "${BINS[$k]}" ] || { echo "schema_paired.sh: unknown kind '$k'" >&2; exit 2; }
-  (
-    export ROS_MASTER_URI="http://localhost:$port"
-    roscore -p "$port" > /dev/null 2>&1 & core=$!
-    until rosparam set /use_sim_time false 2> /dev/null; do sleep 0.5; done
-    $PIN ${BINS[$k]} _control_rate:=100 __name:=motor_schema_manager > /dev/null 2>&1 & node=$!
-    sleep 4
-    /usr/bin/python3 "$ROOT/bench/schema_load.py" 50 "$SECS" "$node" --wall "--title=$k" ${THREADS:+--threads} > "$OUT/$k.txt" 2>&1 || true
-    kill $node 2> /dev/null || true; kill $core 2> /dev/null || true; wait 2> /dev/null || true
-  ) &
-  jobs_="$jobs_ $!"; port=$((port + 1))
+ROUNDS="${ROUNDS:-1}"; ALL="$(mktemp)"
+trap 'rm -f "$ALL"' EXIT
+for round in $(seq "$ROUNDS"); do
+  OUT="$(mktemp -d)"
+  export ROS_HOME="$OUT/ros_home" ROS_LOG_DIR="$OUT/ros_log"
+  port=$((12000 + RANDOM % 300 * 10)); jobs_=""
+  for k in $KINDS; do
+    [ -n "${BINS[$k]}" ] || { echo "schema_paired.sh: unknown kind '$k'" >&2; exit 2; }
+    (
+      export ROS_MASTER_URI="http://localhost:$port"
+      roscore -p "$port" > /dev/null 2>&1 & core=$!
+      until rosparam set /use_sim_time false 2> /dev/null; do sleep 0.5; done
+      $PIN ${BINS[$k]} _control_rate:=100 __name:=motor_schema_manager > /dev/null 2>&1 & node=$!
+      sleep 4
+      /usr/bin/python3 "$ROOT/bench/schema_load.py" 50 "$SECS" "$node" --wall "--title=$k" ${THREADS:+--threads} > "$OUT/$k.txt" 2>&1 || true
+      kill $node 2> /dev/null || true; kill $core 2> /dev/null || true; wait 2> /dev/null || true
+    ) &
+    jobs_="$jobs_ $!"; port=$((port + 1))
+  done
+  wait $jobs_
+  for k in $KINDS; do
+    [ -z "$THREADS" ] || grep '^  thread' "$OUT/$k.txt" | sed "s/^/$k /" || true
+    echo "$k${PIN:+ ($PIN)}: $(tail -n 1 "$OUT/$k.txt")"
+  done
+  [ "$ROUNDS" -eq 1 ] || for k in $KINDS; do echo "$k $(tail -n 1 "$OUT/$k.txt")" >> "$ALL"; done
+  rm -rf "$OUT"
 done
-wait $jobs_
-for k in $KINDS; do
-  [ -z "$THREADS" ] || grep '^  thread' "$OUT/$k.txt" | sed "s/^/$k /" || true
-  echo "$k${PIN:+ ($PIN)}: $(tail -n 1 "$OUT/$k.txt")"
-done
-rm -rf "$OUT"
+if [ "$ROUNDS" -gt 1 ]; then
+  echo "== medians over $ROUNDS rounds${PIN:+ ($PIN)}"
+  /usr/bin/python3 - "$ALL" $KINDS <<'PY'
+import re, statistics, sys
+rows = {}
+for line in open(sys.argv[1]):
+    k = line.split()[0]
+    m = re.search(r'CPU ([0-9.]+)% of one core .*; ([0-9.]+) wake-ups a cycle', line)
+    if m:
+        rows.setdefault(k, []).append((float(m.group(1)), float(m.group(2))))
+for k in sys.argv[2:]:
+    r = rows.get(k, [])
+    if r:
+        cpu = sorted(x[0] for x in r)
+        print('%-9s CPU median %.2f%% of a core (min %.2f, max %.2f, %d rounds); %.2f wake-ups a cycle'
+              % (k, statistics.median(cpu), cpu[0], cpu[-1], len(r), statistics.median(x[1] for x in r)))
+    else:
+        print('%-9s no figure' % k)
+PY
+fi

@@ -10,3 +10,5 @@ scan_max_age: 1.0      # s: older sonar scans are not used (digest §8.8)
 robot_frame: base_footprint
 map_frame: map
 display_rate: 10.0     # Hz: aura/schema_markers (rviz) at most this often (0: every cycle), only while someone listens
+poll_thread: true      # on the wall clock, the control loop runs on roscpp's poll thread: one wake-up a
+                       # cycle (false: on the main thread with a ros::Rate; simulated time always is)

@@ -10,7 +10,9 @@
 //                                   at most ~display_rate Hz, 10 by default, and only while someone listens)
 // The display and status topics are made only when they go out (vectors: while subscribed;
 // status: on a change, else once a second); the pose is looked up again only when tf has changed.
-// Issue 6's figures: bench/schema_cycle.sh; the same outputs as before: bench/schema_equal.sh.
+// Issue 6's figures: bench/schema_cycle.sh, bench/schema_paired.sh (beside the floors under them);
+// the same outputs as before: bench/schema_equal.sh (simulated time), bench/schema_wall_equal.sh
+// (the wall clock, where the loop runs on roscpp's poll thread: run()).
 // Every control cycle (~control_rate, simulated time) each SI computes its vector at the robot's
 // pose (tf map -> ~robot_frame), move-robot sums and bounds them (2.0 normal units, L2360) and
 // turns the sum into a velocity (v_unit m/s per unit, at most v_max: 0.3 and 0.4 ft/s, L3589).
@@ -135,9 +137,10 @@ class MotorSchemaManager {
     pnh.param("lockstep", lockstep_, lockstep_);
     pnh.param("display_rate", display_rate_, display_rate_);
     pnh.param("poll_thread", poll_thread_, poll_thread_);
-    // tf on this thread, in the loop's spinOnce: a listener thread of its own would wake 100
-    // times a second (its 10 ms queue wait) for a pose that changes at most once a cycle. In
-    // lockstep the listener keeps its thread, as before: tf is taken in as soon as it comes.
+    // tf on the control loop's callback queue, taken in at the start of a cycle: a listener
+    // thread of its own would wake 100 times a second (its 10 ms queue wait) for a pose that
+    // changes at most once a cycle. In lockstep the listener keeps its thread, as before: tf is
+    // taken in as soon as it comes.
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_, nh, lockstep_);
     // Every transform added bumps the generation; a lookup is repeated only when it has moved.
     tf_changed_ = tf_._addTransformsChangedListener([this] { tf_generation_.fetch_add(1); });
