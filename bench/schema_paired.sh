@@ -51,18 +51,30 @@ if [ "$ROUNDS" -gt 1 ]; then
   echo "== medians over $ROUNDS rounds${PIN:+ ($PIN)}"
   /usr/bin/python3 - "$ALL" $KINDS <<'PY'
 import re, statistics, sys
-rows = {}
+# A round counts only if every program in it kept its loop going: the publishers sent at least
+# 90% of the rate, the others woke at least 0.9 times a cycle (a round in which the whole VM was
+# held, everything at 40%, says nothing about any of them).
+rounds, cur = [], {}
+kinds = sys.argv[2:]
 for line in open(sys.argv[1]):
     k = line.split()[0]
-    m = re.search(r'CPU ([0-9.]+)% of one core .*; ([0-9.]+) wake-ups a cycle', line)
-    if m:
-        rows.setdefault(k, []).append((float(m.group(1)), float(m.group(2))))
-for k in sys.argv[2:]:
-    r = rows.get(k, [])
+    m = re.search(r'motor commands: ([0-9.]+) per s.*CPU ([0-9.]+)% of one core .*; ([0-9.]+) wake-ups a cycle', line)
+    if k in cur:
+        rounds.append(cur)
+        cur = {}
+    cur[k] = (float(m.group(1)), float(m.group(2)), float(m.group(3))) if m else None
+if cur:
+    rounds.append(cur)
+def ok(k, v):
+    return v is not None and (v[2] >= 0.9 if k in ('bare', 'send', 'ros') else v[0] >= 90)
+good = [r for r in rounds if all(ok(k, r.get(k)) for k in kinds)]
+print('(%d of %d rounds kept: every program kept its loop going)' % (len(good), len(rounds)))
+for k in kinds:
+    r = [g[k] for g in good]
     if r:
-        cpu = sorted(x[0] for x in r)
+        cpu = sorted(x[1] for x in r)
         print('%-9s CPU median %.2f%% of a core (min %.2f, max %.2f, %d rounds); %.2f wake-ups a cycle'
-              % (k, statistics.median(cpu), cpu[0], cpu[-1], len(r), statistics.median(x[1] for x in r)))
+              % (k, statistics.median(cpu), cpu[0], cpu[-1], len(r), statistics.median(x[2] for x in r)))
     else:
         print('%-9s no figure' % k)
 PY

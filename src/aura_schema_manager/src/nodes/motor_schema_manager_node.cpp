@@ -44,6 +44,7 @@
 #include <aura_schema_manager/MotorSchemaManagerConfig.h>
 #include <dynamic_reconfigure/server.h>
 #include <ros/callback_queue.h>
+#include <ros/callback_queue_interface.h>
 #include <ros/poll_manager.h>
 #include <ros/ros.h>
 #include <tf2/LinearMath/Matrix3x3.h>
@@ -122,9 +123,38 @@ const std::vector<std::string> kTypes = {"move_ahead",   "move_to_goal",      "a
                                          "stay_on_path", "noise",             "follow_the_leader",     "temporal_delay"};
 const std::vector<std::string> kPercepts = {"", "sonar", "encoder", "odometry", "find_obstacle"};
 
+// The node's callback queue (every subscription, dynamic_reconfigure's service, tf outside
+// lockstep): roscpp's own queue, with a flag raised whenever a callback is added, so that a
+// wall-clock cycle with nothing new (most of them: 100 cycles a second, a ring 7 times) does not
+// walk the queue: on a VM, touching its memory after a 10 ms sleep costs several microseconds.
+// Every callback comes in through addCallback (roscpp re-queues one internally only when two
+// threads call the same subscription at once, and one thread calls them all here).
+class LoopQueue : public ros::CallbackQueueInterface {
+ public:
+  void addCallback(const ros::CallbackInterfacePtr& cb, uint64_t owner_id) override {
+    queue_.addCallback(cb, owner_id);
+    pending_.store(true, std::memory_order_release);
+  }
+  void removeByID(uint64_t owner_id) override { queue_.removeByID(owner_id); }
+  // What ros::spinOnce() does for the global queue.
+  void callAll() {
+    pending_.store(false, std::memory_order_relaxed);
+    queue_.callAvailable(ros::WallDuration());
+  }
+  // The same, but only if something was added since the last call.
+  void callPending() {
+    if (pending_.exchange(false, std::memory_order_acq_rel)) queue_.callAvailable(ros::WallDuration());
+  }
+
+ private:
+  ros::CallbackQueue queue_;
+  std::atomic<bool> pending_{false};
+};
+
 class MotorSchemaManager {
  public:
-  MotorSchemaManager(ros::NodeHandle& nh, ros::NodeHandle& pnh) : reconfigure_(pnh) {
+  // nh and pnh take their callbacks to queue (LoopQueue), which the control loop calls.
+  MotorSchemaManager(ros::NodeHandle& nh, ros::NodeHandle& pnh, LoopQueue* queue) : queue_(queue), reconfigure_(pnh) {
     pnh.param("control_rate", rate_, rate_);
     pnh.param("v_unit", v_unit_, v_unit_);
     pnh.param("v_max", v_max_, v_max_);
@@ -168,7 +198,7 @@ class MotorSchemaManager {
       double next = 0.0;
       ros::WallTime stand = ros::WallTime(0);
       while (ros::ok()) {
-        ros::spinOnce();
+        queue_->callAll();
         const double now = ros::Time::now().toSec();
         if (ros::Time::now().isZero()) {
           // Simulated time 0: the vehicle interface waits for a first answer; stand still.
@@ -193,7 +223,7 @@ class MotorSchemaManager {
     if (!ros::Time::isSimTime() && poll_thread_ && runOnPollThread()) return;
     ros::Rate period(rate_);
     while (ros::ok()) {
-      ros::spinOnce();
+      queue_->callAll();
       cycle(ros::TimerEvent());
       period.sleep();
     }
@@ -225,12 +255,11 @@ class MotorSchemaManager {
       return false;
     }
     ros::PollSet& ps = ros::PollManager::instance()->getPollSet();
-    ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
-    ps.addSocket(fd, [this, fd, queue](int events) {
+    ps.addSocket(fd, [this, fd](int events) {
       uint64_t expired = 0;
       if (!(events & POLLIN) || read(fd, &expired, sizeof(expired)) != static_cast<ssize_t>(sizeof(expired))) return;
       if (!ros::ok()) return;
-      queue->callAvailable(ros::WallDuration());  // ros::spinOnce()
+      queue_->callPending();
       cycle(ros::TimerEvent());
     });
     ps.addEvents(fd, POLLIN);
@@ -701,6 +730,7 @@ class MotorSchemaManager {
   }
 
   using SiMap = std::map<std::string, std::unique_ptr<Instance>>;
+  LoopQueue* queue_;
   std::mutex mu_;
   std::atomic<uint64_t> tf_generation_{0};  // transforms added to tf_ so far
   tf2_ros::Buffer tf_;
@@ -761,7 +791,10 @@ class MotorSchemaManager {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "motor_schema_manager");
   ros::NodeHandle nh, pnh("~");
-  MotorSchemaManager m(nh, pnh);
+  LoopQueue queue;
+  nh.setCallbackQueue(&queue);
+  pnh.setCallbackQueue(&queue);
+  MotorSchemaManager m(nh, pnh, &queue);
   m.run();
   return 0;
 }
