@@ -18,6 +18,8 @@ BIN="$ROOT/devel/lib/aura_schema_manager"
 MSM="${MSM:-$BIN/motor_schema_manager}"
 echo "== the schema library, one cycle"
 taskset -c 0 "$BIN/aura_schema_bench"
+echo "== the same, a 10 ms sleep before each cycle (its caches cold, as in a 100 Hz loop)"
+taskset -c 0 "$BIN/aura_schema_bench" 10000
 N="${1:-50}"; SECS="${2:-20}"
 core=""; sim=""; mgr=""
 trap 'kill $sim $mgr 2>/dev/null; kill $core 2>/dev/null; wait 2>/dev/null || true' EXIT
