@@ -10,7 +10,9 @@
 //                                   at most ~display_rate Hz, 10 by default, and only while someone listens)
 // The display and status topics are made only when they go out (vectors: while subscribed;
 // status: on a change, else once a second); the pose is looked up again only when tf has changed.
-// Issue 6's figures: bench/schema_cycle.sh; the same outputs as before: bench/schema_equal.sh.
+// Issue 6's figures: bench/schema_cycle.sh, bench/schema_paired.sh (beside the floors under them);
+// the same outputs as before: bench/schema_equal.sh (simulated time), bench/schema_wall_equal.sh
+// (the wall clock, where the loop runs on roscpp's poll thread: run()).
 // Every control cycle (~control_rate, simulated time) each SI computes its vector at the robot's
 // pose (tf map -> ~robot_frame), move-robot sums and bounds them (2.0 normal units, L2360) and
 // turns the sum into a velocity (v_unit m/s per unit, at most v_max: 0.3 and 0.4 ft/s, L3589).
@@ -41,15 +43,24 @@
 #include <aura_msgs/SonarScan.h>
 #include <aura_schema_manager/MotorSchemaManagerConfig.h>
 #include <dynamic_reconfigure/server.h>
+#include <ros/callback_queue.h>
+#include <ros/callback_queue_interface.h>
+#include <ros/poll_manager.h>
 #include <ros/ros.h>
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <poll.h>
+#include <sys/timerfd.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -112,9 +123,38 @@ const std::vector<std::string> kTypes = {"move_ahead",   "move_to_goal",      "a
                                          "stay_on_path", "noise",             "follow_the_leader",     "temporal_delay"};
 const std::vector<std::string> kPercepts = {"", "sonar", "encoder", "odometry", "find_obstacle"};
 
+// The node's callback queue (every subscription, dynamic_reconfigure's service, tf outside
+// lockstep): roscpp's own queue, with a flag raised whenever a callback is added, so that a
+// wall-clock cycle with nothing new (most of them: 100 cycles a second, a ring 7 times) does not
+// walk the queue: on a VM, touching its memory after a 10 ms sleep costs several microseconds.
+// Every callback comes in through addCallback (roscpp re-queues one internally only when two
+// threads call the same subscription at once, and one thread calls them all here).
+class LoopQueue : public ros::CallbackQueueInterface {
+ public:
+  void addCallback(const ros::CallbackInterfacePtr& cb, uint64_t owner_id) override {
+    queue_.addCallback(cb, owner_id);
+    pending_.store(true, std::memory_order_release);
+  }
+  void removeByID(uint64_t owner_id) override { queue_.removeByID(owner_id); }
+  // What ros::spinOnce() does for the global queue.
+  void callAll() {
+    pending_.store(false, std::memory_order_relaxed);
+    queue_.callAvailable(ros::WallDuration());
+  }
+  // The same, but only if something was added since the last call.
+  void callPending() {
+    if (pending_.exchange(false, std::memory_order_acq_rel)) queue_.callAvailable(ros::WallDuration());
+  }
+
+ private:
+  ros::CallbackQueue queue_;
+  std::atomic<bool> pending_{false};
+};
+
 class MotorSchemaManager {
  public:
-  MotorSchemaManager(ros::NodeHandle& nh, ros::NodeHandle& pnh) : reconfigure_(pnh) {
+  // nh and pnh take their callbacks to queue (LoopQueue), which the control loop calls.
+  MotorSchemaManager(ros::NodeHandle& nh, ros::NodeHandle& pnh, LoopQueue* queue) : queue_(queue), reconfigure_(pnh) {
     pnh.param("control_rate", rate_, rate_);
     pnh.param("v_unit", v_unit_, v_unit_);
     pnh.param("v_max", v_max_, v_max_);
@@ -126,9 +166,11 @@ class MotorSchemaManager {
     pnh.param("map_frame", map_frame_, map_frame_);
     pnh.param("lockstep", lockstep_, lockstep_);
     pnh.param("display_rate", display_rate_, display_rate_);
-    // tf on this thread, in the loop's spinOnce: a listener thread of its own would wake 100
-    // times a second (its 10 ms queue wait) for a pose that changes at most once a cycle. In
-    // lockstep the listener keeps its thread, as before: tf is taken in as soon as it comes.
+    pnh.param("poll_thread", poll_thread_, poll_thread_);
+    // tf on the control loop's callback queue, taken in at the start of a cycle: a listener
+    // thread of its own would wake 100 times a second (its 10 ms queue wait) for a pose that
+    // changes at most once a cycle. In lockstep the listener keeps its thread, as before: tf is
+    // taken in as soon as it comes.
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_, nh, lockstep_);
     // Every transform added bumps the generation; a lookup is repeated only when it has moved.
     tf_changed_ = tf_._addTransformsChangedListener([this] { tf_generation_.fetch_add(1); });
@@ -143,19 +185,20 @@ class MotorSchemaManager {
     stall_ = StallMonitor(stall_speed_ / std::max(v_unit_, 1e-9), std::max(1, static_cast<int>(std::lround(stall_time_ * rate_))));
   }
 
-  // The control loop on one thread (callbacks, then a cycle, then sleep to the next period):
-  // fewer thread hand-offs than a ros::Timer, whose wake-ups dominate the cost on a VM.
+  // The control loop (callbacks, then a cycle, every period).
   // In lockstep (with drv_sim's lockstep and the vehicle interface's lockstep_motor_period set to
   // this node's period) a cycle runs at every multiple of the period in simulated time and
   // always answers, idle or not: the simulator waits for it, so a run is the same however
   // loaded the machine is.
+  // On the wall clock (a robot, the issue's figure) it runs on roscpp's poll thread: see
+  // runOnPollThread. On simulated time outside lockstep, on this thread with a ros::Rate.
   void run() {
     if (lockstep_) {
       const double period = 1.0 / rate_;
       double next = 0.0;
       ros::WallTime stand = ros::WallTime(0);
       while (ros::ok()) {
-        ros::spinOnce();
+        queue_->callAll();
         const double now = ros::Time::now().toSec();
         if (ros::Time::now().isZero()) {
           // Simulated time 0: the vehicle interface waits for a first answer; stand still.
@@ -181,15 +224,58 @@ class MotorSchemaManager {
       }
       return;
     }
+    if (!ros::Time::isSimTime() && poll_thread_ && runOnPollThread()) return;
     ros::Rate period(rate_);
     while (ros::ok()) {
-      ros::spinOnce();
+      queue_->callAll();
       cycle(ros::TimerEvent());
       period.sleep();
     }
   }
 
  private:
+  // The wall-clock loop on roscpp's poll thread, woken by a periodic timerfd (absolute deadlines:
+  // a late cycle does not push the next back) that sits in the poll thread's own poll set. That
+  // thread is the one that reads every subscription's socket and writes every publication's, so
+  // a cycle (the callbacks that came in, the cycle, its motor command written to the socket) is
+  // one wake-up of one thread. A loop on a thread of its own costs two or more a cycle (it wakes,
+  // publishes, and the poll thread is woken to write what it published: bench/schema_paired.sh's
+  // ros_pub floor), and on a VM a wake-up costs more than the cycle's schemas. The callbacks are
+  // all short and never block on roscpp's I/O (which would deadlock the thread that does it);
+  // dynamic_reconfigure's service writes its parameters to the master over XML-RPC, which has its
+  // own sockets. This thread then only looks for shutdown, twice a second.
+  // ~poll_thread: false keeps the loop on this thread (ros::Rate), as before. Returns false
+  // (and the caller runs that loop) if the timer cannot be made.
+  bool runOnPollThread() {
+    const int fd = timerfd_create(CLOCK_MONOTONIC, TFD_NONBLOCK | TFD_CLOEXEC);
+    const long period_ns = std::max(1L, std::lround(1e9 / rate_));
+    itimerspec spec{};
+    clock_gettime(CLOCK_MONOTONIC, &spec.it_value);  // the first cycle at once, as the loop's
+    spec.it_interval.tv_sec = period_ns / 1000000000L;
+    spec.it_interval.tv_nsec = period_ns % 1000000000L;
+    if (fd < 0 || timerfd_settime(fd, TFD_TIMER_ABSTIME, &spec, nullptr) != 0) {
+      ROS_WARN("motor_schema_manager: no timerfd (%s): the control loop runs on its own thread", std::strerror(errno));
+      if (fd >= 0) close(fd);
+      return false;
+    }
+    ros::PollSet& ps = ros::PollManager::instance()->getPollSet();
+    ps.addSocket(fd, [this, fd](int events) {
+      uint64_t expired = 0;
+      if (!(events & POLLIN) || read(fd, &expired, sizeof(expired)) != static_cast<ssize_t>(sizeof(expired))) return;
+      if (!ros::ok()) return;
+      queue_->callPending();
+      cycle(ros::TimerEvent());
+    });
+    ps.addEvents(fd, POLLIN);
+    ROS_INFO("motor_schema_manager: control loop at %g Hz (wall clock) on roscpp's poll thread", rate_);
+    while (ros::ok()) ros::WallDuration(0.5).sleep();
+    // Shut down on the poll thread, which runs no cycle after it; wait for it to be done.
+    ps.delSocket(fd);
+    ros::shutdown();
+    close(fd);
+    return true;
+  }
+
   void onCommand(const aura_msgs::SchemaCommand::ConstPtr& c) {
     std::lock_guard<std::mutex> l(mu_);
     // REPLACE_ALL states the whole set: an SI it repeats exactly (same id, schema, binding,
@@ -666,6 +752,7 @@ class MotorSchemaManager {
   }
 
   using SiMap = std::map<std::string, std::unique_ptr<Instance>>;
+  LoopQueue* queue_;
   std::mutex mu_;
   std::atomic<uint64_t> tf_generation_{0};  // transforms added to tf_ so far
   tf2_ros::Buffer tf_;
@@ -718,6 +805,7 @@ class MotorSchemaManager {
   std::string robot_frame_ = "base_footprint", map_frame_ = "map";
   bool lockstep_ = false;
   double display_rate_ = 10.0;  // Hz: aura/schema_markers at most this often (0: every cycle)
+  bool poll_thread_ = true;     // on the wall clock, the loop on roscpp's poll thread (runOnPollThread)
 };
 
 }  // namespace
@@ -725,7 +813,10 @@ class MotorSchemaManager {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "motor_schema_manager");
   ros::NodeHandle nh, pnh("~");
-  MotorSchemaManager m(nh, pnh);
+  LoopQueue queue;
+  nh.setCallbackQueue(&queue);
+  pnh.setCallbackQueue(&queue);
+  MotorSchemaManager m(nh, pnh, &queue);
   m.run();
   return 0;
 }
