@@ -2,7 +2,8 @@
 # §1.2-1.4). Every rule whose `if` holds fires, in order; a later SI replaces an earlier one of
 # the same id; `remove` drops ids. Facts: terrain, kind, leg_width, leg_length, leg_heading,
 # crosses_transition_zone, first_leg, last_leg, obstacles_seen, leg_index, local_detour, stalled (the
-# rules are chosen again, and what is new added, when move-robot reports a stall). SI units (m, rad).
+# rules are chosen again, and what is new added, when move-robot reports a stall), landmarks_near (LTM
+# landmarks within sight of the leg), goal_kind (door | place | point: what the route ends at). SI units (m, rad).
 # leg_width is the width of the way the leg runs along, walls to walls within the leg's terrain
 # (the navigator's Leg.width); a way wider than 15 ft is open ground whatever its surface.
 terrain_kinds:
@@ -66,6 +67,10 @@ rules:
     add:
       - {id: avoid_tracked, schema: avoid_static_obstacle, perceptual_schema: find_obstacle, certainty_threshold: 0.7,
          params: {sphere_of_influence: 0.9144, gain: 1.0}}
+  - name: "goal approach to a door - the door-entry avoid, sphere 2.5 ft, gain 0.7 (L3611)"
+    if: {last_leg: true, goal_kind: [door]}
+    add:
+      - {id: avoid, schema: avoid_static_obstacle, params: {sphere_of_influence: 0.762, gain: 0.7}}
   - name: "goal approach - arrive within 0.5 ft, no noise"
     if: {last_leg: true}
     add:

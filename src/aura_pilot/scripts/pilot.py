@@ -29,9 +29,10 @@ import threading
 
 import rospy
 import tf2_ros
-from aura_msgs.msg import (LegStatus, MissionParams, PerceivedObstacle, PerceivedObstacles, Route, SchemaCommand,
+from aura_msgs.msg import (LegStatus, MeadowMap, MissionParams, PerceivedObstacle, PerceivedObstacles, Route, SchemaCommand,
                            SchemaInstantiation, SchemaParameter, SchemaStatus)
 from aura_msgs.srv import PlanPath, PlanPathRequest
+from geometry_msgs.msg import Point
 from std_msgs.msg import String
 
 from aura_pilot import rules
@@ -87,6 +88,9 @@ class Pilot:
         self.skip_radius = rospy.get_param('~skip_radius', 3.0)
         self.end_clearance = rospy.get_param('~end_clearance', 0.6096)
         self.reorient_certain = rospy.get_param('~reorient_certain', 0.9)
+        # Landmarks within this many metres of a leg are within sight of it (30 ft).
+        self.landmark_radius = rospy.get_param('~landmark_radius', 9.144)
+        self.landmarks, self.places = [], []
         # An intermediate leg's end is a waypoint, not a goal: it is reached once the robot is
         # within pass_radius of it and has passed it (crossed the perpendicular through it) or
         # has come no closer for pass_patience s (avoid-static-obstacle holds the robot off a
@@ -115,6 +119,7 @@ class Pilot:
         rospy.Subscriber('aura/mission_params', MissionParams, self.on_params)
         rospy.Subscriber('aura/stm/obstacles', PerceivedObstacles, self.on_obstacles)
         rospy.Subscriber('aura/schema_status', SchemaStatus, self.on_status)
+        rospy.Subscriber('aura/meadow_map', MeadowMap, self.on_map)
         rospy.Subscriber('aura/route', Route, self.on_route)
         rospy.Timer(rospy.Duration(0.5), self.on_timer)
         self.say('rule base %s: %d rules' % (path, len(self.rules.rules)))
@@ -126,6 +131,23 @@ class Pilot:
     def on_params(self, p):
         if p.max_velocity > 0:
             self.velocity = p.max_velocity
+
+    def on_map(self, m):
+        """Long-term memory's landmarks and places (the cartographer's latched meadow map)."""
+        with self.lock:
+            self.landmarks = [(l.name, l.position.x, l.position.y) for l in m.landmarks]
+            self.places = [(p.name, p.position.x, p.position.y) for p in m.places]
+
+    def landmarks_near(self, leg):
+        return [n for n, x, y in self.landmarks if near_segment(Point(x=x, y=y), leg.start, leg.end, self.landmark_radius)]
+
+    def goal_kind(self):
+        """door | place | point: what the route ends at (a place within 1 m of its last leg's end)."""
+        if not self.route or not self.route.legs:
+            return 'point'
+        end = self.route.legs[-1].end
+        at = [n for n, x, y in self.places if math.hypot(x - end.x, y - end.y) <= 1.0]
+        return 'point' if not at else ('door' if any('door' in n.lower() for n in at) else 'place')
 
     def on_obstacles(self, m):
         with self.lock:
@@ -182,7 +204,7 @@ class Pilot:
         return self.rules.facts({'start': (leg.start.x, leg.start.y), 'end': (leg.end.x, leg.end.y), 'terrain': leg.terrain,
                                  'width': leg.width, 'length': leg.length,
                                  'crosses_transition_zone': leg.crosses_transition_zone}, k, len(self.items),
-                                len(self.near(leg)), it.local, stalled)
+                                len(self.near(leg)), it.local, stalled, len(self.landmarks_near(leg)), self.goal_kind())
 
     def start_item(self, k):
         it = self.items[k]
@@ -200,10 +222,13 @@ class Pilot:
         what = 'detour leg %d for leg %d' % (k, it.route_leg) if it.local else 'leg %d' % it.route_leg
         if not it.local:
             self.send(it.route_leg, LegStatus.STARTED, 'schemas: ' + ', '.join('%s (%s)' % (t['id'], t['schema']) for t in sis))
-        self.say('%s of route %d: %s, %s, %.1f m long, %.1f m wide%s; rules: %s; schemas: %s; deadline %.0f s' % (
+        lms = self.landmarks_near(leg)
+        self.say('%s of route %d: %s, %s, %.1f m long, %.1f m wide%s%s%s; rules: %s; schemas: %s; deadline %.0f s' % (
             what, self.route.id, facts['terrain'] or '?', facts['kind'], facts['leg_length'], facts['leg_width'],
-            ', crosses a transition zone' if facts['crosses_transition_zone'] else '', '; '.join(fired),
-            ', '.join(t['id'] for t in sis), (self.deadline - self.leg_start).to_sec()))
+            ', crosses a transition zone' if facts['crosses_transition_zone'] else '',
+            ', landmarks in sight: ' + ' '.join(lms) if lms else '',
+            ', the route ends at a %s' % facts['goal_kind'] if facts['last_leg'] and facts['goal_kind'] != 'point' else '',
+            '; '.join(fired), ', '.join(t['id'] for t in sis), (self.deadline - self.leg_start).to_sec()))
 
     def send(self, route_leg, status, reason, blocking=()):
         m = LegStatus(route_id=self.route.id, leg_index=route_leg, status=status, reason=reason)

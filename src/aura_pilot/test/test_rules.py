@@ -38,6 +38,19 @@ class ShippedRules(unittest.TestCase):
                 self.assertAlmostEqual(sis['avoid_moving']['certainty_threshold'], 0.4)
                 self.assertAlmostEqual(sis['avoid_moving']['params']['sphere_of_influence'], 5 * 0.3048)
 
+    def test_a_route_to_a_door_ends_with_the_door_entry_avoid(self):
+        l = leg('concrete', width=9.0)
+        last, _ = self.rb.choose(self.rb.facts(l, 2, 3, 0, goal_kind='door'))
+        ids = {s['id']: s for s in last}
+        self.assertAlmostEqual(ids['avoid']['params']['sphere_of_influence'], 2.5 * 0.3048)  # L3611
+        self.assertAlmostEqual(ids['avoid']['params']['gain'], 0.7)
+        other, _ = self.rb.choose(self.rb.facts(l, 2, 3, 0, goal_kind='place'))
+        self.assertAlmostEqual({s['id']: s for s in other}['avoid']['params']['sphere_of_influence'], 3 * 0.3048)
+        mid, _ = self.rb.choose(self.rb.facts(l, 1, 3, 0, goal_kind='door'))
+        self.assertAlmostEqual({s['id']: s for s in mid}['avoid']['params']['sphere_of_influence'], 3 * 0.3048)
+        f = self.rb.facts(l, 1, 3, 0, landmarks_near=2)
+        self.assertEqual(f['landmarks_near'], 2)
+
     def test_a_stall_adds_noise(self):
         # Fig. 50 (L2265-2272): the noise SI for a robot stalled on a plateau, on any leg, even
         # the goal approach that otherwise has none.

@@ -30,7 +30,7 @@ SCHEMAS = ('move_ahead', 'move_to_goal', 'avoid_static_obstacle', 'avoid_moving_
            'follow_the_leader', 'temporal_delay')
 PERCEPTS = ('', 'sonar', 'encoder', 'odometry', 'find_obstacle')
 FACTS = ('terrain', 'kind', 'leg_width', 'leg_length', 'leg_heading', 'crosses_transition_zone', 'first_leg',
-         'last_leg', 'obstacles_seen', 'leg_index', 'local_detour', 'stalled')
+         'last_leg', 'obstacles_seen', 'leg_index', 'local_detour', 'stalled', 'landmarks_near', 'goal_kind')
 NUMERIC = ('leg_width', 'leg_length', 'leg_heading', 'obstacles_seen', 'leg_index')
 
 
@@ -45,11 +45,14 @@ class RuleBase:
         self.source = source
 
     # --- facts ---------------------------------------------------------------------------
-    def facts(self, leg, index, count, obstacles_seen=0, local_detour=False, stalled=False):
+    def facts(self, leg, index, count, obstacles_seen=0, local_detour=False, stalled=False, landmarks_near=0, goal_kind='point'):
         """The fact base of one leg. leg: dict with start, end (x, y in m), terrain, width,
         length, crosses_transition_zone. local_detour: the leg is part of a local path
         reorientation round what blocked a leg of the global route (L2057-2063). stalled: move-robot
-        reports the robot stalled on this leg (Fig. 50's plateau, L2265-2272)."""
+        reports the robot stalled on this leg (Fig. 50's plateau, L2265-2272). landmarks_near: how many
+        LTM landmarks lie within sight of the leg (L1066-1145: "watch for landmarks"). goal_kind:
+        'door' (the route ends at a place named a door), 'place' (another named place) or
+        'point'."""
         terrain = leg.get('terrain', '')
         first = terrain.split('|')[0]
         kind = self.terrain_kinds.get(first, 'open')
@@ -67,6 +70,8 @@ class RuleBase:
             'leg_index': index,
             'local_detour': bool(local_detour),
             'stalled': bool(stalled),
+            'landmarks_near': int(landmarks_near),
+            'goal_kind': str(goal_kind),
         }
 
     # --- inference -----------------------------------------------------------------------
