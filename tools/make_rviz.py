@@ -63,6 +63,7 @@ def main():
         display('rviz/Path', 'Global path (navigator)', Topic='aura/global_path', Color='30; 60; 230', Alpha=1,
                 **{'Line Style': 'Billboards', 'Line Width': 0.12, 'Buffer Length': 1}),
         display('rviz/MarkerArray', 'Route (navigator)', **{'Marker Topic': 'aura/route_markers', 'Queue Size': 10}),
+        display('rviz/MarkerArray', 'Pilot decision (pilot)', **{'Marker Topic': 'aura/pilot/markers', 'Queue Size': 10}),
         display('rviz/MarkerArray', 'Schema vectors (motor schema manager)', **{'Marker Topic': 'aura/schema_markers',
                                                                                 'Queue Size': 10}),
         display('rviz/MarkerArray', 'Perceived obstacles and doors (sonar processor)',

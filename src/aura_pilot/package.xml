@@ -11,6 +11,8 @@
   <depend>rospy</depend>
   <depend>std_msgs</depend>
   <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>actionlib</test_depend>

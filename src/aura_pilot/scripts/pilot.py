@@ -23,6 +23,7 @@ global replan (L2200-2210).
   publishes  aura/schema_command   aura_msgs/SchemaCommand (the SIs of each leg)
              aura/leg_status       aura_msgs/LegStatus (STARTED, COMPLETE, REPLANNING_LOCALLY, FAILED: F9, F11)
              aura/pilot/decisions  std_msgs/String (every decision in words: rostopic echo it)
+             aura/pilot/markers    visualization_msgs/MarkerArray (the latest decision over the robot, rviz)
 """
 import math
 import threading
@@ -34,6 +35,7 @@ from aura_msgs.msg import (LegStatus, MeadowMap, MissionParams, PerceivedObstacl
 from aura_msgs.srv import PlanPath, PlanPathRequest
 from geometry_msgs.msg import Point
 from std_msgs.msg import String
+from visualization_msgs.msg import Marker, MarkerArray
 
 from aura_pilot import rules
 
@@ -116,6 +118,7 @@ class Pilot:
         self.cmd_pub = rospy.Publisher('aura/schema_command', SchemaCommand, queue_size=5, latch=True)
         self.leg_pub = rospy.Publisher('aura/leg_status', LegStatus, queue_size=20)
         self.say_pub = rospy.Publisher('aura/pilot/decisions', String, queue_size=20, latch=True)
+        self.marker_pub = rospy.Publisher('aura/pilot/markers', MarkerArray, queue_size=5, latch=True)
         rospy.Subscriber('aura/mission_params', MissionParams, self.on_params)
         rospy.Subscriber('aura/stm/obstacles', PerceivedObstacles, self.on_obstacles)
         rospy.Subscriber('aura/schema_status', SchemaStatus, self.on_status)
@@ -127,6 +130,21 @@ class Pilot:
     def say(self, text):
         rospy.loginfo('pilot: %s', text)
         self.say_pub.publish(String(data=text))
+        # The same in rviz: the latest decision, short, over the robot.
+        short = text.split('; rules: ')[0] + ('; ' + text.split('; schemas: ')[-1].split(';')[0] if '; schemas: ' in text else '')
+        words, lines = short.split(' '), ['']
+        for w in words:
+            if len(lines[-1]) + len(w) > 48:
+                lines.append('')
+            lines[-1] += (' ' if lines[-1] else '') + w
+        m = Marker(type=Marker.TEXT_VIEW_FACING, action=Marker.ADD, ns='pilot_decision', id=0, text='\n'.join(lines[:6]))
+        m.header.frame_id = self.robot_frame
+        m.header.stamp = rospy.Time(0)
+        m.pose.position.z = 1.8
+        m.pose.orientation.w = 1.0
+        m.scale.z = 0.3
+        m.color.r, m.color.g, m.color.b, m.color.a = 1.0, 1.0, 0.6, 1.0
+        self.marker_pub.publish(MarkerArray(markers=[m]))
 
     def on_params(self, p):
         if p.max_velocity > 0:
