@@ -33,14 +33,18 @@ int main(int argc, char** argv) {
   const double inf = std::numeric_limits<double>::infinity();
   double t[5] = {inf, inf, inf, inf, inf};
   int meadows = 0;
+  BuildStats last;
   for (int k = 0; k < repeat; ++k) {
     const MeadowMapData m = buildMeadowMap(map, p);
     const BuildStats& s = m.stats;
     const double v[5] = {s.ms_total, s.ms_cspace, s.ms_bridge, s.ms_decompose, s.ms_merge};
     for (int i = 0; i < 5; ++i) t[i] = std::min(t[i], v[i]);
     meadows = s.meadows;
+    last = s;
   }
   std::printf("%d meadows  total %.3f  cspace %.3f  links %.3f  decompose %.3f  merge %.3f ms (fastest of %d each)\n",
               meadows, t[0], t[1], t[2], t[3], t[4], repeat);
+  std::printf("  %d original and %d C-space vertices, %d bridges, %d splits, %d merges\n", last.originals,
+              last.cspace_vertices, last.bridges, last.splits, last.merges);
   return 0;
 }
