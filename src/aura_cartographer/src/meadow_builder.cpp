@@ -1303,11 +1303,19 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
         for (size_t want = std::min<size_t>(16, total); !tie; want = std::min(total, want * 8)) {
           for (size_t i = 0; i < want; ++i) {
             if (i == sorted) {
+              // The nearest left, and whether its distance occurs twice among those left.
               size_t m = i;
-              for (size_t j = i + 1; j < total; ++j)
-                if (by_dist[j].first < by_dist[m].first) m = j;
+              bool twice = false;
+              for (size_t j = i + 1; j < total; ++j) {
+                if (by_dist[j].first < by_dist[m].first) {
+                  m = j;
+                  twice = false;
+                } else if (by_dist[j].first == by_dist[m].first) {
+                  twice = true;
+                }
+              }
               std::swap(by_dist[i], by_dist[m]);
-              for (size_t j = i + 1; j < total && !tie; ++j) tie = by_dist[j].first == by_dist[i].first;
+              tie = twice;
               if (tie) break;
               ++sorted;
             }
@@ -1440,6 +1448,18 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
     // crosses is found stale when popped.
     for (size_t g : near[h]) {
       if (attached[g]) continue;
+      // A link from g to h can change nothing unless it may come below g's best (or, g's
+      // border unmeasured, reach it): every link from g to h is at least as long as the
+      // distance from g's box, and from each of g's vertices, to h's box (the same rounding
+      // as linkTo's lengths, so the bound holds exactly).
+      if (best[g].occ >= 0 || measured[g]) {
+        const double bound = best[g].dist;
+        auto futile = [&](double lb) { return measured[g] ? lb >= bound : lb > bound; };
+        if (futile(bg::distance(rbox[g], rbox[h]))) continue;
+        double lb = std::numeric_limits<double>::infinity();
+        for (const RVertex& x : ring[g]->v) lb = std::min(lb, bg::distance(BPoint(x.p.x(), x.p.y()), rbox[h]));
+        if (futile(lb)) continue;
+      }
       const Link c = linkTo(g, h);
       if (c.occ >= 0 && (c.dist < best[g].dist || !measured[g])) {
         // A real link below the border's lower bound: the border need not be measured.
