@@ -12,7 +12,7 @@ BIN="${TMPDIR:-/tmp}/meadow_cg_$$"
 PROF="${OUT:-${TMPDIR:-/tmp}/meadow_cg_$$.out}"
 g++ -O2 -std=c++17 -I"$ROOT/src/aura_cartographer/include" -I/usr/include/eigen3 "$ROOT/bench/meadow_phases.cpp" \
   "$LIB" -Wl,-rpath,"$(dirname "$LIB")" -o "$BIN"
-valgrind --tool=callgrind --toggle-collect='aura::ltm::buildMeadowMap*' --callgrind-out-file="$PROF" "$BIN" "$@" \
+valgrind --tool=callgrind --toggle-collect='aura::ltm::buildMeadowMap(aura::ltm::MapFile const&, aura::ltm::BuildParams const&)' --callgrind-out-file="$PROF" "$BIN" "$@" \
   2>&1 | grep -E 'meadows|Collected' | sed 's/==[0-9]*== //'
 rm -f "$BIN"
 [ -n "${OUT:-}" ] || rm -f "$PROF"

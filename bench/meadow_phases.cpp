@@ -2,6 +2,8 @@
 // the minimum is the least disturbed figure). Built against a given libaura_ltm.so by
 // bench/meadow_phases.sh so that two versions of the library can be timed back to back.
 //   meadow_phases SEED OBSTACLES SIZE CORNER REPEAT [convex]
+// (SEED a .yaml map file instead: that map; OBSTACLES and SIZE are then ignored.)
+#include "aura_cartographer/map_file.h"
 #include "aura_cartographer/meadow_builder.h"
 #include "aura_cartographer/random_map.h"
 
@@ -26,7 +28,9 @@ int main(int argc, char** argv) {
     spec.convex_only = true;
     spec.degenerate = false;
   }
-  const MapFile map = randomMap(static_cast<uint32_t>(std::atoi(argv[1])), spec);
+  const std::string first = argv[1];
+  const bool file = first.size() > 5 && first.substr(first.size() - 5) == ".yaml";
+  const MapFile map = file ? loadMap(first) : randomMap(static_cast<uint32_t>(std::atoi(argv[1])), spec);
   BuildParams p;
   p.corner = *parseCornerMode(argv[4]);
   const int repeat = std::atoi(argv[5]);

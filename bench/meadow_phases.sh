@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fastest phase timings of a random-map meadow build, one core:
-#   bench/meadow_phases.sh SEED OBSTACLES SIZE CORNER REPEAT [convex]
+#   bench/meadow_phases.sh SEED OBSTACLES SIZE CORNER REPEAT [convex]   (SEED may be a .yaml map: that map)
 # LIB=path/to/libaura_ltm.so times another build of the library (default: this worktree's).
 set -eo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -1758,8 +1758,6 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   std::vector<char> isolated(map.obstacles.size(), 0);
   std::vector<char> own_hole(map.obstacles.size(), 0);  // an isolated obstacle whose grown ring is a hole
   std::vector<geom::Box> ring_box(map.obstacles.size());
-  std::vector<geom::Box> any_box(grown.size());         // of all an obstacle's pieces
-  std::vector<std::pair<size_t, size_t>> touching;      // obstacles whose any_box overlap (repeats)
   {
     for (size_t i = 0; i < grown.size(); ++i) {
       if (grown[i].size() != 1) continue;
@@ -1771,6 +1769,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
                                                   std::max<double>(1.0, static_cast<double>(grown.size()))));
     std::unordered_map<long long, std::vector<size_t>> grid;
     auto key = [&](long cx, long cy) { return (static_cast<long long>(cx) << 32) ^ static_cast<long long>(cy & 0xffffffff); };
+    std::vector<geom::Box> any_box(grown.size());
     for (size_t i = 0; i < grown.size(); ++i) {
       geom::Box b{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
       for (const Polygon& pc : grown[i]) {
@@ -1786,10 +1785,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     for (const auto& [k, ids] : grid)
       for (size_t a = 0; a < ids.size(); ++a)
         for (size_t b2 = a + 1; b2 < ids.size(); ++b2)
-          if (any_box[ids[a]].overlaps(any_box[ids[b2]], 2 * eps)) {
-            isolated[ids[a]] = isolated[ids[b2]] = 0;
-            touching.push_back({ids[a], ids[b2]});
-          }
+          if (any_box[ids[a]].overlaps(any_box[ids[b2]], 2 * eps)) isolated[ids[a]] = isolated[ids[b2]] = 0;
   }
 
   std::vector<Component> comps;
@@ -1824,246 +1820,44 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       if (!domain_bp) domain_bp = plainBoost(part.domain.front().front());
       return bg::within(BPoint(q.x(), q.y()), *domain_bp);
     };
-    const bool one_ring = part.domain.size() == 1 && part.domain.front().size() == 1;
-    std::vector<size_t> joined;  // the obstacles that go through Clipper, in file order
     for (size_t i = 0; i < grown.size(); ++i) {
       if (!grown_box[i].overlaps(part_box)) continue;
-      bool alone = isolated[i] && one_ring && insideDomain(grown[i].front().front());
+      bool alone = isolated[i] && part.domain.size() == 1 && part.domain.front().size() == 1 &&
+                   insideDomain(grown[i].front().front());
       for (size_t z = 0; alone && z < zone_boxes.size(); ++z)
         if (zone_boxes[z].overlaps(ring_box[i], 2 * eps)) alone = false;
       if (alone) {
         direct.push_back(i);
         continue;
       }
-      joined.push_back(i);
+      for (const Polygon& pc : grown[i]) clip.push_back(toClip(pc));
     }
-    auto addPieces = [&](size_t i, ClipperLib::Paths* paths) {
-      for (const Polygon& pc : grown[i]) paths->push_back(toClip(pc));
-    };
-    auto execute = [&](const ClipperLib::Paths& subj, ClipperLib::Paths& clp, ClipperLib::PolyTree* tree) {
-      for (auto& path : clp)
-        if (!ClipperLib::Orientation(path)) ClipperLib::ReversePath(path);
-      ClipperLib::Clipper clipper;
-      clipper.AddPaths(subj, ClipperLib::ptSubject, true);
-      clipper.AddPaths(clp, ClipperLib::ptClip, true);
-      if (!clipper.Execute(ClipperLib::ctDifference, *tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero))
-        throw fail("the configuration-space Boolean operation failed");
-    };
-    // A hole as the components hold it (clockwise) and its rank in Clipper's output: the
-    // sweep runs down from the largest y, and a hole's node comes in the order its first piece
-    // was made, at its largest y (the key).
-    auto holeOf = [&](const ClipperLib::PolyNode* h) {
-      Polygon hole = geom::counterClockwise(fromClip(h->Contour));
-      std::reverse(hole.begin(), hole.end());
-      return hole;
-    };
-    // Whether a ring's start may depend on the rest of the map: where it has a horizontal edge
-    // (Clipper's handling of horizontals was seen to start such rings elsewhere when the other
-    // obstacles were left out), or two of its local maxima in y (where the sweep starts pieces
-    // of it) share one y (their order, and with it the ring's start, rests on Clipper's
-    // unstable sort of its local minima).
-    auto uncertainStart = [](const ClipperLib::Path& r) {
-      const size_t n = r.size();
-      std::vector<ClipperLib::cInt> tops;
-      for (size_t i = 0; i < n; ++i) {
-        const ClipperLib::cInt y = r[i].Y, before = r[(i + n - 1) % n].Y, after = r[(i + 1) % n].Y;
-        if (y == after) return true;
-        if (before < y && after < y) tops.push_back(y);
-      }
-      std::sort(tops.begin(), tops.end());
-      return std::adjacent_find(tops.begin(), tops.end()) != tops.end();
-    };
-    auto keyOf = [](const ClipperLib::PolyNode* h) {
-      ClipperLib::cInt k = std::numeric_limits<ClipperLib::cInt>::min();
-      for (const auto& q : h->Contour) k = std::max(k, q.Y);
-      return k;
-    };
+    for (auto& path : clip)
+      if (!ClipperLib::Orientation(path)) ClipperLib::ReversePath(path);
+    ClipperLib::Clipper clipper;
+    clipper.AddPaths(subject, ClipperLib::ptSubject, true);
+    clipper.AddPaths(clip, ClipperLib::ptClip, true);
+    ClipperLib::PolyTree tree;
+    if (!clipper.Execute(ClipperLib::ctDifference, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero))
+      throw fail("the configuration-space Boolean operation failed");
     // Outer nodes with their hole children are components; islands inside holes are outers too.
     const size_t comps_before = comps.size();
-    auto collect = [&](const ClipperLib::PolyTree& tree, std::vector<std::vector<ClipperLib::cInt>>* keys) {
-      std::vector<const ClipperLib::PolyNode*> stack;
-      for (const ClipperLib::PolyNode* c : tree.Childs) stack.push_back(c);
-      while (!stack.empty()) {
-        const ClipperLib::PolyNode* node = stack.back();
-        stack.pop_back();
-        if (node->IsHole()) continue;
-        Component comp;
-        comp.terrain = part.terrain;
-        comp.outer = geom::counterClockwise(fromClip(node->Contour));
-        std::vector<ClipperLib::cInt> k;
-        for (const ClipperLib::PolyNode* h : node->Childs) {
-          Polygon hole = holeOf(h);
-          if (std::fabs(geom::signedArea(hole)) >= sliver) {
-            comp.holes.push_back(std::move(hole));
-            if (keys) k.push_back(keyOf(h));
-          }
-          for (const ClipperLib::PolyNode* island : h->Childs) stack.push_back(island);
-        }
-        if (geom::area(comp.outer) >= sliver) {
-          comps.push_back(std::move(comp));
-          if (keys) keys->push_back(std::move(k));
-        }
+    std::vector<const ClipperLib::PolyNode*> stack;
+    for (const ClipperLib::PolyNode* c : tree.Childs) stack.push_back(c);
+    while (!stack.empty()) {
+      const ClipperLib::PolyNode* node = stack.back();
+      stack.pop_back();
+      if (node->IsHole()) continue;
+      Component comp;
+      comp.terrain = part.terrain;
+      comp.outer = geom::counterClockwise(fromClip(node->Contour));
+      for (const ClipperLib::PolyNode* h : node->Childs) {
+        Polygon hole = geom::counterClockwise(fromClip(h->Contour));
+        std::reverse(hole.begin(), hole.end());
+        if (std::fabs(geom::signedArea(hole)) >= sliver) comp.holes.push_back(hole);
+        for (const ClipperLib::PolyNode* island : h->Childs) stack.push_back(island);
       }
-    };
-    // The free clusters: groups of obstacles whose grown boxes overlap one another (transitively)
-    // but no wall zone, inside the part's one ring. Each is subtracted from a box of its own:
-    // the sweep of a small group costs far less than its share of the sweep of the whole map
-    // (Clipper's active edge list spans the map). Where their grown shapes meet nothing else a
-    // group's holes come out as the whole map's difference gives them: the same rings, each
-    // from the same start, made from its own edges alone; only their order among the others
-    // (Clipper's order, by key) must be restored. Where that order is not certain (equal keys
-    // from different groups, an island in a group) the whole part is done in one operation.
-    bool clustered = false;
-    if (one_ring && joined.size() > 1) {
-      const size_t J = joined.size();
-      std::vector<long> slot(grown.size(), -1);
-      for (size_t j = 0; j < J; ++j) slot[joined[j]] = static_cast<long>(j);
-      std::vector<size_t> up(J);
-      std::iota(up.begin(), up.end(), 0);
-      auto root = [&](size_t x) {
-        while (up[x] != x) x = up[x] = up[up[x]];
-        return x;
-      };
-      for (const auto& [a, b] : touching)
-        if (slot[a] >= 0 && slot[b] >= 0) up[root(static_cast<size_t>(slot[a]))] = root(static_cast<size_t>(slot[b]));
-      std::vector<char> main_root(J, 0);
-      for (size_t j = 0; j < J; ++j) {
-        const size_t i = joined[j];
-        bool at_wall = !insideDomain(grown[i].front().front());
-        for (size_t z = 0; !at_wall && z < zone_boxes.size(); ++z)
-          if (zone_boxes[z].overlaps(any_box[i], 2 * eps)) at_wall = true;
-        if (at_wall) main_root[root(j)] = 1;
-      }
-      // Groups in the order of their first obstacle.
-      std::vector<long> group_of(J, -1);
-      std::vector<std::vector<size_t>> groups;
-      for (size_t j = 0; j < J; ++j) {
-        const size_t r0 = root(j);
-        if (main_root[r0]) continue;
-        if (group_of[r0] < 0) {
-          group_of[r0] = static_cast<long>(groups.size());
-          groups.emplace_back();
-        }
-        groups[static_cast<size_t>(group_of[r0])].push_back(joined[j]);
-      }
-      struct GroupHole {
-        Polygon ring;
-        ClipperLib::cInt key;
-      };
-      std::vector<std::vector<GroupHole>> group_holes(groups.size());
-      bool ambiguous = false;
-      std::vector<char> in_main(grown.size(), 0);
-      for (size_t j = 0; j < J; ++j)
-        if (main_root[root(j)]) in_main[joined[j]] = 1;
-      for (size_t g = 0; g < groups.size(); ++g) {
-        // The part's own ring as the subject: a box round the group instead changes where some of
-        // its rings start (Clipper's output depends on the edges to the left of a new piece).
-        ClipperLib::Paths gclip;
-        for (size_t i : groups[g]) addPieces(i, &gclip);
-        ClipperLib::PolyTree gtree;
-        execute(subject, gclip, &gtree);
-        bool plain = gtree.Childs.size() == 1 && !gtree.Childs.front()->IsHole();
-        for (size_t c = 0; plain && c < gtree.Childs.front()->Childs.size(); ++c)
-          if (!gtree.Childs.front()->Childs[c]->Childs.empty()) plain = false;
-        if (!plain) {  // (an island: left to the part's operation)
-          for (size_t i : groups[g]) in_main[i] = 1;
-          groups[g].clear();
-          continue;
-        }
-        for (const ClipperLib::PolyNode* h : gtree.Childs.front()->Childs) {
-          if (uncertainStart(h->Contour)) ambiguous = true;
-          Polygon hole = holeOf(h);
-          if (std::fabs(geom::signedArea(hole)) >= sliver) group_holes[g].push_back({std::move(hole), keyOf(h)});
-        }
-      }
-      const bool any_group = std::any_of(groups.begin(), groups.end(), [](const auto& g) { return !g.empty(); });
-      // (With no group standing apart, or a group ring of uncertain start: one operation.)
-      if (any_group && !ambiguous) {
-        ClipperLib::Paths mclip = clip;
-        for (size_t i : joined)
-          if (in_main[i]) addPieces(i, &mclip);
-        ClipperLib::PolyTree tree;
-        execute(subject, mclip, &tree);
-        {
-          std::vector<const ClipperLib::PolyNode*> nodes(tree.Childs.begin(), tree.Childs.end());
-          std::vector<ClipperLib::cInt> outer_keys;
-          while (!nodes.empty() && !ambiguous) {
-            const ClipperLib::PolyNode* nd = nodes.back();
-            nodes.pop_back();
-            if (uncertainStart(nd->Contour)) ambiguous = true;
-            if (!nd->IsHole()) outer_keys.push_back(keyOf(nd));
-            for (const ClipperLib::PolyNode* c : nd->Childs) nodes.push_back(c);
-          }
-          std::sort(outer_keys.begin(), outer_keys.end());
-          if (std::adjacent_find(outer_keys.begin(), outer_keys.end()) != outer_keys.end()) ambiguous = true;
-        }
-        std::vector<std::vector<ClipperLib::cInt>> keys;
-        collect(tree, &keys);
-        // Each group's holes into the component round them, merged into its holes by key.
-        clustered = !ambiguous;
-        struct Ranked {
-          ClipperLib::cInt key;
-          size_t run;  // 0: the part's operation, 1 + g: group g
-          Polygon* ring;
-        };
-        std::vector<std::vector<Ranked>> ranked(comps.size() - comps_before);
-        for (size_t c = comps_before; c < comps.size() && clustered; ++c) {
-          auto& rk = ranked[c - comps_before];
-          for (size_t h = 0; h < comps[c].holes.size(); ++h) rk.push_back({keys[c - comps_before][h], 0, &comps[c].holes[h]});
-        }
-        std::vector<std::optional<BPolygon>> outer_bp(comps.size());
-        std::vector<std::vector<geom::Box>> hole_boxes(comps.size());
-        for (size_t g = 0; g < groups.size() && clustered; ++g)
-          for (GroupHole& gh : group_holes[g]) {
-            const Vec2& probe = gh.ring.front();
-            size_t home = comps.size();
-            for (size_t c = comps_before; c < comps.size() && home == comps.size(); ++c) {
-              if (!outer_bp[c]) {
-                outer_bp[c] = plainBoost(comps[c].outer);
-                for (const Polygon& h : comps[c].holes) hole_boxes[c].push_back(geom::boundingBox(h));
-              }
-              if (!bg::within(BPoint(probe.x(), probe.y()), *outer_bp[c])) continue;
-              bool in_hole = false;
-              for (size_t h = 0; h < hole_boxes[c].size() && !in_hole; ++h) {
-                const geom::Box& hb = hole_boxes[c][h];
-                if (probe.x() < hb.min.x() || probe.x() > hb.max.x() || probe.y() < hb.min.y() || probe.y() > hb.max.y()) continue;
-                if (geom::coveredBy(probe, comps[c].holes[h])) in_hole = true;
-              }
-              if (!in_hole) home = c;
-            }
-            if (home == comps.size()) {
-              clustered = false;
-              break;
-            }
-            ranked[home - comps_before].push_back({gh.key, 1 + g, &gh.ring});
-          }
-        for (size_t c = comps_before; c < comps.size() && clustered; ++c) {
-          auto& rk = ranked[c - comps_before];
-          // Each run's holes come in falling key, and no two keys are equal (the order of equal
-          // keys, Clipper's sort of its local minima, is not stable under a change of the rest).
-          for (size_t x = 1; x < rk.size() && clustered; ++x)
-            if (rk[x].run == rk[x - 1].run && rk[x].key >= rk[x - 1].key) clustered = false;
-          std::stable_sort(rk.begin(), rk.end(), [](const Ranked& a, const Ranked& b) { return a.key > b.key; });
-          for (size_t x = 1; x < rk.size() && clustered; ++x)
-            if (rk[x].key == rk[x - 1].key) clustered = false;
-        }
-        if (clustered) {
-          for (size_t c = comps_before; c < comps.size(); ++c) {
-            std::vector<Polygon> holes;
-            holes.reserve(ranked[c - comps_before].size());
-            for (const Ranked& r : ranked[c - comps_before]) holes.push_back(std::move(*r.ring));
-            comps[c].holes = std::move(holes);
-          }
-        } else {
-          comps.resize(comps_before);
-        }
-      }
-    }
-    if (!clustered) {
-      for (size_t i : joined) addPieces(i, &clip);
-      ClipperLib::PolyTree tree;
-      execute(subject, clip, &tree);
-      collect(tree, nullptr);
+      if (geom::area(comp.outer) >= sliver) comps.push_back(std::move(comp));
     }
     const size_t part_comps = comps.size() - comps_before;
     // The isolated obstacles join the component round them (the part is one simple polygon, so
