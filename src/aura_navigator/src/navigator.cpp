@@ -322,19 +322,9 @@ int Navigator::locate(const Vec2& q) const {
 }
 
 bool Navigator::nearMapped(const Vec2& c, double d) const {
-  auto near = [&](const Polygon& p, bool solid) {
-    for (size_t i = 0; i < p.size(); ++i) {
-      const Vec2 &a = p[i], &b = p[(i + 1) % p.size()];
-      const Vec2 e = b - a;
-      const double l2 = e.squaredNorm();
-      const double t = l2 > 0 ? std::clamp((c - a).dot(e) / l2, 0.0, 1.0) : 0.0;
-      if ((a + t * e - c).norm() <= d) return true;
-    }
-    return solid && geom::coveredBy(c, p);
-  };
-  if (near(map_->border, false) || !geom::coveredBy(c, map_->border)) return true;
+  if (geom::distanceToBoundary(c, map_->border) <= d || !geom::coveredBy(c, map_->border)) return true;
   for (const auto& ob : map_->obstacles)
-    if (near(ob.polygon, true)) return true;
+    if (geom::distanceToBoundary(c, ob.polygon) <= d || geom::coveredBy(c, ob.polygon)) return true;
   return false;
 }
 

@@ -39,6 +39,14 @@ Fixture loadFile(const std::string& name, const ltm::BuildParams& bp = ltm::Buil
 }
 Vec2 ft(double x, double y) { return Vec2(x * kFt, y * kFt); }
 
+// Index of the longest leg of a path (its first waypoint).
+size_t longestLeg(const std::vector<Vec2>& w) {
+  size_t longest = 0;
+  for (size_t i = 0; i + 1 < w.size(); ++i)
+    if ((w[i + 1] - w[i]).norm() > (w[longest + 1] - w[longest]).norm()) longest = i;
+  return longest;
+}
+
 double chainCost(const Navigator& nav, const std::vector<double>& tau, const std::vector<Vec2>& w, size_t i, size_t j) {
   double c = 0;
   for (size_t k = i; k < j; ++k) c += nav.walk(w[k], w[k + 1], tau).cost;
@@ -377,10 +385,7 @@ TEST(Navigator, ReplansAroundReportedObstacles) {
   const auto first = f.nav->plan(ft(20, 10), ft(270, 100), o);
   ASSERT_EQ(first.status, Status::kOk) << first.reason;
   // Block the middle of the longest leg.
-  size_t longest = 0;
-  for (size_t i = 0; i + 1 < first.waypoints.size(); ++i)
-    if ((first.waypoints[i + 1] - first.waypoints[i]).norm() > (first.waypoints[longest + 1] - first.waypoints[longest]).norm())
-      longest = i;
+  const size_t longest = longestLeg(first.waypoints);
   const Vec2 c = 0.5 * (first.waypoints[longest] + first.waypoints[longest + 1]);
   o.blockers = {{c, 1.0}};
   const auto second = f.nav->plan(ft(20, 10), ft(270, 100), o);
@@ -407,10 +412,7 @@ TEST(Navigator, ABlockerTheRobotStandsNextToIsStillPlannedAround) {
   PlanOptions o;
   const auto first = f.nav->plan(ft(20, 10), ft(270, 100), o);
   ASSERT_EQ(first.status, Status::kOk) << first.reason;
-  size_t longest = 0;
-  for (size_t i = 0; i + 1 < first.waypoints.size(); ++i)
-    if ((first.waypoints[i + 1] - first.waypoints[i]).norm() > (first.waypoints[longest + 1] - first.waypoints[longest]).norm())
-      longest = i;
+  const size_t longest = longestLeg(first.waypoints);
   const Vec2 a = first.waypoints[longest], b = first.waypoints[longest + 1];
   const Vec2 u = (b - a).normalized();
   const Vec2 c = 0.5 * (a + b);

@@ -100,19 +100,9 @@ class Cartographer {
   // Within d (m) of the mapped border or of a mapped obstacle, inside an obstacle, or outside
   // the border: what long-term memory already holds there.
   bool knownAt(const Vec2& c, double d) const {
-    auto near = [&](const ltm::Polygon& p) {
-      for (size_t i = 0; i < p.size(); ++i) {
-        const Vec2 &a = p[i], &b = p[(i + 1) % p.size()];
-        const Vec2 e = b - a;
-        const double l2 = e.squaredNorm();
-        const double t = l2 > 0 ? std::clamp((c - a).dot(e) / l2, 0.0, 1.0) : 0.0;
-        if ((a + t * e - c).norm() <= d) return true;
-      }
-      return false;
-    };
-    if (near(map_.border) || !geom::coveredBy(c, map_.border)) return true;
+    if (geom::distanceToBoundary(c, map_.border) <= d || !geom::coveredBy(c, map_.border)) return true;
     for (const auto& o : map_.obstacles)
-      if (near(o.polygon) || geom::coveredBy(c, o.polygon)) return true;
+      if (geom::distanceToBoundary(c, o.polygon) <= d || geom::coveredBy(c, o.polygon)) return true;
     return false;
   }
 
