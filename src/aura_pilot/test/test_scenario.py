@@ -6,6 +6,7 @@ yard cut in two by a lawn, crossed (transition zones); the same goal with grass 
 (refused with the reason, at once); and the pilot's yard, round a building and past a cone no map
 holds that traps the reactive layer, so that the pilot's local path reorientation (or a global
 replan) is what gets the robot to the goal, leg by leg, without contact."""
+import concurrent.futures
 import json
 import os
 import subprocess
@@ -140,16 +141,25 @@ class Scenario(unittest.TestCase):
         self.assertNotIn('the launch ended early', r['reason'])
 
     def test_seeded_random_fields_are_crossed_without_contact(self):
-        # Five seeds of the batch (bench/random_fields.py runs twenty and reports the figures):
-        # 8 cones nobody mapped on a walled lot; every run reaches the goal without touching one.
+        # Issue 7: a field of random unmodeled obstacles, seeded, at least 20 runs: zero collisions
+        # and at least 95% success. 8 cones nobody mapped on a walled lot (tools/random_field.py;
+        # bench/random_fields.py reports the figures); two missions at a time, each with its own
+        # master, in lockstep (their results do not depend on the load).
         d = tempfile.mkdtemp(prefix='aura_fields_')
-        for seed in (1, 2, 3, 4, 5):
-            world, _ = random_field.write(seed, d)
-            rc, r, out = run(world, '--timeout', '1500', '--seed', str(seed))
-            self.assertEqual(r['collisions'], 0, 'seed %d touched %s; see %s' % (seed, r['reason'], out))
-            self.assertEqual(rc, 0, 'seed %d: %s; see %s' % (seed, r['reason'], out))
-            self.assertLess(r['final_error_m'], 0.5)
+        seeds = list(range(1, 21))
 
+        def one(seed):
+            world, _ = random_field.write(seed, d)
+            return (seed,) + run(world, '--timeout', '1500', '--seed', str(seed))
+        with concurrent.futures.ThreadPoolExecutor(max_workers=2) as ex:
+            runs = list(ex.map(one, seeds))
+        touched = [(seed, r['reason'], out) for seed, rc, r, out in runs if r['collisions'] != 0]
+        failed = [(seed, r['reason'], out) for seed, rc, r, out in runs if rc != 0 or not r['success']]
+        self.assertEqual(touched, [], 'contact in these runs')
+        self.assertGreaterEqual(len(seeds) - len(failed), 0.95 * len(seeds), 'success under 95%%: %s' % failed)
+        for seed, rc, r, out in runs:
+            if r['success']:
+                self.assertLess(r['final_error_m'], 0.5, 'seed %d; see %s' % (seed, out))
 
 if __name__ == '__main__':
     unittest.main()
