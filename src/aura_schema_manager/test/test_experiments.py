@@ -101,6 +101,16 @@ class Experiment(unittest.TestCase):
             self.lock.sleep(0.5)
         return done is not None and done()
 
+    def settle_after(self, status):
+        """Wait until 1 s of simulated time after the first `status` report, on a 0.5 s boundary:
+        the script then acts at an instant fixed by the (lockstep) schema manager's report, not by
+        when this checker happened to receive it (under load one lockstep sleep later)."""
+        t = min(s.header.stamp.to_sec() for s in self.status if s.status == status)
+        target = math.ceil((t + 1.0) / 0.5 - 1e-6) * 0.5
+        now = rospy.Time.now().to_sec()
+        if target > now:
+            self.lock.sleep(target - now)
+
     def pose(self):
         return self.truth[-1][1] / FT, self.truth[-1][2] / FT  # ft
 
@@ -264,6 +274,7 @@ class Experiment(unittest.TestCase):
         rospy.loginfo('stall: odometry says %.1f, %.1f ft', bx, by)
         self.assertLess(abs(by - 40.0), 1.0, 'it slid off before stalling: not head-on')
         # Fig. 50: noise breaks the stall.
+        self.settle_after(SchemaStatus.STALLED)
         self.pub.publish(SchemaCommand(action=SchemaCommand.ADD, instantiations=[si('noise', 'noise', gain=0.5, persistence=25, seed=3)]))
         t1 = rospy.Time.now().to_sec()
         reached = self.run_until(900, lambda: any(s.status == SchemaStatus.GOAL_REACHED and s.header.stamp.to_sec() > t1
@@ -287,6 +298,7 @@ class Experiment(unittest.TestCase):
         self.assertTrue(blocked, 'no blockage reported: at %.1f, %.1f ft' % (x, y))
         self.assertLess(x, 30.0 - 1.5)
         # A sidewalk: it yields, goes round the crate, and comes back onto the path.
+        self.settle_after(SchemaStatus.BLOCKED)
         self.command(*sis(True))
         t1 = rospy.Time.now().to_sec()
         self.assertTrue(self.run_until(900, lambda: self.believed and self.believed[-1][1] >= 60.0),
