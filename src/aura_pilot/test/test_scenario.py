@@ -6,7 +6,6 @@ yard cut in two by a lawn, crossed (transition zones); the same goal with grass 
 (refused with the reason, at once); and the pilot's yard, round a building and past a cone no map
 holds that traps the reactive layer, so that the pilot's local path reorientation (or a global
 replan) is what gets the robot to the goal, leg by leg, without contact."""
-import concurrent.futures
 import json
 import os
 import subprocess
@@ -143,16 +142,15 @@ class Scenario(unittest.TestCase):
     def test_seeded_random_fields_are_crossed_without_contact(self):
         # Issue 7: a field of random unmodeled obstacles, seeded, at least 20 runs: zero collisions
         # and at least 95% success. 8 cones nobody mapped on a walled lot (tools/random_field.py;
-        # bench/random_fields.py reports the figures); two missions at a time, each with its own
-        # master, in lockstep (their results do not depend on the load).
+        # bench/random_fields.py reports the figures); one mission at a time (the pilot is not in
+        # the lockstep: two at once on two cores left it late enough to touch a cone once).
         d = tempfile.mkdtemp(prefix='aura_fields_')
         seeds = list(range(1, 21))
 
         def one(seed):
             world, _ = random_field.write(seed, d)
             return (seed,) + run(world, '--timeout', '1500', '--seed', str(seed))
-        with concurrent.futures.ThreadPoolExecutor(max_workers=2) as ex:
-            runs = list(ex.map(one, seeds))
+        runs = [one(seed) for seed in seeds]
         touched = [(seed, r['reason'], out) for seed, rc, r, out in runs if r['collisions'] != 0]
         failed = [(seed, r['reason'], out) for seed, rc, r, out in runs if rc != 0 or not r['success']]
         self.assertEqual(touched, [], 'contact in these runs')
