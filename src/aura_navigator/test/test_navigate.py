@@ -222,7 +222,10 @@ class NavigateTest(unittest.TestCase):
         while not (self.pilot.routes[-1].id > first.id and self.pilot.routes[-1].legs) and rospy.Time.now() < deadline:
             rospy.sleep(0.1)
         second = self.pilot.routes[-1]
-        self.assertGreater(second.id, first.id, 'no new route after the navigator restarted')
+        if second.id <= first.id:
+            res = self.nav.get_result()
+            self.fail('no new route after the navigator restarted (mission state %d: %s)'
+                      % (self.nav.get_state(), res.reason if res else 'no result'))
         self.pilot.hold = False
         threading.Thread(target=self.pilot.drive, args=(second,), daemon=True).start()
         self.assertTrue(self.nav.wait_for_result(rospy.Duration(60)))

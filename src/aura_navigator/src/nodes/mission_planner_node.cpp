@@ -83,6 +83,20 @@ class MissionPlanner {
   }
 
  private:
+  // Calls aura/plan_path. A navigator that has just (re)started announces itself before the
+  // cartographer's latched map has reached it and answers INVALID_MAP "no meadow map yet" meanwhile: ask again for up
+  // to ~service_timeout seconds (wall time) before taking that answer.
+  bool callPlan(aura_msgs::PlanPath* srv) {
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(service_timeout_);
+    while (true) {
+      if (!plan_client_.call(*srv)) return false;
+      const bool no_map_yet = srv->response.status == aura_msgs::PlanPath::Response::INVALID_MAP &&
+                              srv->response.reason.rfind("no meadow map yet", 0) == 0;
+      if (!no_map_yet || ros::WallTime::now() >= until || !ros::ok()) return true;
+      ros::WallDuration(0.1).sleep();
+    }
+  }
+
   // --- what the other nodes tell us ----------------------------------------------------------
   void onMap(const aura_msgs::MeadowMap::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mu_);
@@ -197,7 +211,7 @@ class MissionPlanner {
       std::lock_guard<std::mutex> l(mu_);
       seq_before = nav_status_seq_;
     }
-    if (!plan_client_.call(srv)) {
+    if (!callPlan(&srv)) {
       out.reason = "the call to aura/plan_path failed (navigator died?)";
       return out;
     }
@@ -231,7 +245,7 @@ class MissionPlanner {
           return out;
         }
         srv.request.start = *here;
-        if (!plan_client_.waitForExistence(ros::Duration(service_timeout_)) || !plan_client_.call(srv)) {
+        if (!plan_client_.waitForExistence(ros::Duration(service_timeout_)) || !callPlan(&srv)) {
           out.reason = "the navigator restarted and does not answer aura/plan_path";
           return out;
         }
