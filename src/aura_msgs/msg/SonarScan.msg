@@ -8,3 +8,5 @@ float32 max_range                     # m, 25.5 ft
 float32 resolution                    # m, 0.1 ft quantization
 float32 field_of_view                 # rad, full width of each cone
 geometry_msgs/PoseStamped pose        # pose of base_link in odom when the scan was taken
+float32 scan_period                   # s from this scan's start to the next one's (0: unknown); the scan goes out
+                                      # when its last bank has fired, at stamp + max(time_offsets)

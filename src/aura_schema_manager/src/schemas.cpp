@@ -259,6 +259,30 @@ bool StallMonitor::update(const Vec2& sum) {
   return count_ >= cycles_;
 }
 
+bool StallMonitor::update(const Vec2& sum, const Vec2& position, double max_travel) {
+  const bool by_sum = update(sum);
+  // Four windows of positions: the mean of the older two against the mean of the newer two,
+  // whose centres are two windows apart; the means take out the rocking and the 0.1 ft steps of
+  // the encoders' odometry.
+  const size_t half = 2 * static_cast<size_t>(std::max(1, cycles_)), n = 2 * half;
+  bool by_travel = false;
+  if (positions_.size() < n) {
+    positions_.push_back(position);
+    next_pos_ = positions_.size() % n;
+  } else {
+    positions_[next_pos_] = position;
+    next_pos_ = (next_pos_ + 1) % n;
+  }
+  if (positions_.size() == n) {
+    Vec2 older = Vec2::Zero(), newer = Vec2::Zero();
+    for (size_t i = 0; i < n; ++i) (i < half ? older : newer) += positions_[(next_pos_ + i) % n];
+    by_travel = (newer - older).norm() / static_cast<double>(half) < 2.0 * max_travel;
+  }
+  if (by_sum) return true;
+  if (by_travel) count_ = std::max(count_ + 1, cycles_);
+  return count_ >= cycles_;
+}
+
 PathYield::Step PathYield::update(bool stalled, const Vec2& push, const Vec2& path_dir) {
   Step st;
   if (!yielded_) {

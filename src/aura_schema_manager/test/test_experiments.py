@@ -31,7 +31,7 @@ import unittest
 import rospy
 import rostest
 import tf2_ros
-from aura_drv_sim.lockstep import LockstepClient
+from aura_drv_sim.lockstep import AckedPublisher, LockstepClient
 from aura_msgs.msg import Collision, Doors, SchemaCommand, SchemaInstantiation, SchemaParameter, SchemaStatus, SchemaVectors
 from nav_msgs.msg import Odometry
 from visualization_msgs.msg import MarkerArray
@@ -62,18 +62,20 @@ class Experiment(unittest.TestCase):
         rospy.init_node('experiment_checker', anonymous=True)
         self.truth, self.collisions, self.status, self.vectors, self.movers, self.doors = [], [], [], [], [], []
         rospy.Subscriber('drv_sim/ground_truth', Odometry, lambda m: self.truth.append(
-            (m.header.stamp.to_sec(), m.pose.pose.position.x, m.pose.pose.position.y)))
+            (m.header.stamp.to_sec(), m.pose.pose.position.x, m.pose.pose.position.y)), tcp_nodelay=True)
         self.truth_yaw, self.odom = [], []
-        rospy.Subscriber('drv_sim/ground_truth', Odometry, lambda m: self.truth_yaw.append((m.header.stamp.to_sec(), yaw_of(m))))
+        rospy.Subscriber('drv_sim/ground_truth', Odometry, lambda m: self.truth_yaw.append((m.header.stamp.to_sec(), yaw_of(m))), tcp_nodelay=True)
         rospy.Subscriber('odom', Odometry, lambda m: self.odom.append(
-            (m.header.stamp.to_sec(), m.pose.pose.position.x, m.pose.pose.position.y, yaw_of(m))))
-        rospy.Subscriber('drv_sim/collisions', Collision, self.collisions.append)
-        rospy.Subscriber('aura/schema_status', SchemaStatus, self.status.append)
-        rospy.Subscriber('aura/schema_vectors', SchemaVectors, self.vectors.append)
+            (m.header.stamp.to_sec(), m.pose.pose.position.x, m.pose.pose.position.y, yaw_of(m))), tcp_nodelay=True)
+        rospy.Subscriber('drv_sim/collisions', Collision, self.collisions.append, tcp_nodelay=True)
+        rospy.Subscriber('aura/schema_status', SchemaStatus, self.status.append, tcp_nodelay=True)
+        rospy.Subscriber('aura/schema_vectors', SchemaVectors, self.vectors.append, tcp_nodelay=True)
         rospy.Subscriber('drv_sim/moving_obstacles', MarkerArray, lambda m: self.movers.append(
-            (rospy.Time.now().to_sec(), [(k.pose.position.x, k.pose.position.y) for k in m.markers])))
-        rospy.Subscriber('aura/doors', Doors, lambda m: self.doors.append(m))
-        self.pub = rospy.Publisher('aura/schema_command', SchemaCommand, queue_size=1, latch=True)
+            (rospy.Time.now().to_sec(), [(k.pose.position.x, k.pose.position.y) for k in m.markers])), tcp_nodelay=True)
+        rospy.Subscriber('aura/doors', Doors, lambda m: self.doors.append(m), tcp_nodelay=True)
+        # Commands are acknowledged by the schema manager: each is sent with the simulation held
+        # and takes effect at the first cycle after the instant it was sent at, in every run.
+        self.pub = AckedPublisher('aura/schema_command', SchemaCommand, 'aura/schema_command_ack', latch=True, queue_size=1)
         # What the schema manager believes (odometry through tf), sampled as the run goes.
         self.tf = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf)
@@ -81,18 +83,32 @@ class Experiment(unittest.TestCase):
         # The simulator runs in lockstep and waits at t = 0 for this checker (lockstep_clients):
         # everything below happens at the same simulated instants however loaded the machine is.
         self.lock = LockstepClient('experiment_checker')
-        while (not self.truth or self.pub.get_num_connections() == 0) and not rospy.is_shutdown():
+        while (not self.truth or self.pub.get_num_connections() == 0 or self.pub.sub.get_num_connections() == 0) \
+                and not rospy.is_shutdown():
             time.sleep(0.01)
+        # Half a second standing before the first command: by then the schema manager has the
+        # sonar ring's first scans and knows when the next one is owed (its lockstep waits).
+        self.lock.sleep(0.5)
 
     def command(self, *sis):
-        self.pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL, instantiations=list(sis)))
+        self.assertTrue(self.pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL, instantiations=list(sis))),
+                        'the schema manager did not acknowledge the command')
+
+    # What the checker decides on is what was published at least one cycle (0.1 s) before the
+    # instant it decides at: that much has reached it in every run (it went out before the
+    # simulator went on), while what was published at the instant itself may or may not have.
+    SEEN_LAG = 0.1
+
+    def cutoff(self):
+        return rospy.Time.now().to_sec() - self.SEEN_LAG + 1e-6
 
     def run_until(self, seconds, done=None):
         """Simulated seconds, or until done() holds; True when done() held."""
         t_end = rospy.Time.now().to_sec() + seconds
         while not rospy.is_shutdown() and rospy.Time.now().to_sec() < t_end:
             try:
-                tr = self.tf.lookup_transform('map', 'base_footprint', rospy.Time(0))
+                at = rospy.Time(max(0.0, round((self.cutoff() - 1e-6) * 10.0) / 10.0))
+                tr = self.tf.lookup_transform('map', 'base_footprint', at)
                 self.believed.append((tr.header.stamp.to_sec(), tr.transform.translation.x / FT, tr.transform.translation.y / FT))
             except (tf2_ros.LookupException, tf2_ros.ExtrapolationException, tf2_ros.ConnectivityException):
                 pass
@@ -100,6 +116,12 @@ class Experiment(unittest.TestCase):
                 return True
             self.lock.sleep(0.5)
         return done is not None and done()
+
+    def reported(self, status, after=None):
+        """The schema manager reported `status` (after `after`, s) by the cutoff."""
+        cut = self.cutoff()
+        return any(s.status == status and s.header.stamp.to_sec() <= cut and (after is None or s.header.stamp.to_sec() > after)
+                   for s in self.status)
 
     def settle_after(self, status):
         """Wait until 1 s of simulated time after the first `status` report, on a 0.5 s boundary:
@@ -112,7 +134,12 @@ class Experiment(unittest.TestCase):
             self.lock.sleep(target - now)
 
     def pose(self):
-        return self.truth[-1][1] / FT, self.truth[-1][2] / FT  # ft
+        """The true pose (ft) at the cutoff."""
+        cut = self.cutoff()
+        for t, x, y in reversed(self.truth):
+            if t <= cut:
+                return x / FT, y / FT
+        return self.truth[0][1] / FT, self.truth[0][2] / FT
 
     def since(self, t0):
         return [(t, x / FT, y / FT) for t, x, y in self.truth if t >= t0]
@@ -265,7 +292,7 @@ class Experiment(unittest.TestCase):
         base = [si('to_goal', 'move_to_goal', goal=goal, gain=1.0, arrive=0.5 * FT),
                 si('avoid', 'avoid_static_obstacle', sphere_of_influence=3.0 * FT, gain=1.0)]
         self.command(*base)
-        stalled = self.run_until(300, lambda: any(s.status == SchemaStatus.STALLED for s in self.status))
+        stalled = self.run_until(300, lambda: self.reported(SchemaStatus.STALLED))
         x, y = self.pose()
         rospy.loginfo('stall: STALLED reported at %.1f, %.1f ft', x, y)
         self.assertTrue(stalled, 'no stall reported: at %.1f, %.1f ft' % (x, y))
@@ -275,10 +302,10 @@ class Experiment(unittest.TestCase):
         self.assertLess(abs(by - 40.0), 1.0, 'it slid off before stalling: not head-on')
         # Fig. 50: noise breaks the stall.
         self.settle_after(SchemaStatus.STALLED)
-        self.pub.publish(SchemaCommand(action=SchemaCommand.ADD, instantiations=[si('noise', 'noise', gain=0.5, persistence=25, seed=3)]))
+        self.assertTrue(self.pub.publish(SchemaCommand(action=SchemaCommand.ADD, instantiations=[si('noise', 'noise', gain=0.5, persistence=25, seed=3)])),
+                        'the schema manager did not acknowledge the command')
         t1 = rospy.Time.now().to_sec()
-        reached = self.run_until(900, lambda: any(s.status == SchemaStatus.GOAL_REACHED and s.header.stamp.to_sec() > t1
-                                                  for s in self.status))
+        reached = self.run_until(900, lambda: self.reported(SchemaStatus.GOAL_REACHED, after=t1))
         rospy.loginfo('stall: with noise, goal reached after %.0f s', rospy.Time.now().to_sec() - t1)
         self.assertTrue(reached, 'noise did not break the stall: at %.1f, %.1f ft' % self.pose())
         self.assert_no_contact()
@@ -292,17 +319,25 @@ class Experiment(unittest.TestCase):
                     si('avoid', 'avoid_static_obstacle', sphere_of_influence=3.0 * FT, gain=1.0)]
         # A hall: the stay-on-path may not yield; it stops and says so.
         self.command(*sis(False))
-        blocked = self.run_until(300, lambda: any(s.status == SchemaStatus.BLOCKED for s in self.status))
+        blocked = self.run_until(300, lambda: self.reported(SchemaStatus.BLOCKED))
         x, y = self.pose()
         rospy.loginfo('sidewalk: hall stay-on-path BLOCKED at %.1f, %.1f ft', x, y)
         self.assertTrue(blocked, 'no blockage reported: at %.1f, %.1f ft' % (x, y))
         self.assertLess(x, 30.0 - 1.5)
         # A sidewalk: it yields, goes round the crate, and comes back onto the path.
         self.settle_after(SchemaStatus.BLOCKED)
-        self.command(*sis(True))
+        # After the yield, move-ahead and the crate's flat face (seen by sonar, one push per
+        # return) make a head-on minimum, AS-4's offset point obstacle does not: noise, as for
+        # Fig. 50's stall and as the pilot adds on one. (Before runs repeated exactly, the
+        # timing's own jitter did this work, and the experiment passed most of the time.)
+        self.command(*(sis(True) + [si('noise', 'noise', gain=0.3, persistence=25, seed=3)]))
         t1 = rospy.Time.now().to_sec()
-        self.assertTrue(self.run_until(900, lambda: self.believed and self.believed[-1][1] >= 60.0),
-                        'did not get round: at %.1f, %.1f ft' % self.pose())
+        got_round = self.run_until(900, lambda: self.believed and self.believed[-1][1] >= 60.0)
+        if not got_round:
+            for t, x, y in self.since(t1)[::200]:
+                rospy.loginfo('sidewalk: at %.1f s: %.2f, %.2f ft', t, x, y)
+            rospy.loginfo('sidewalk: last status %s', [(round(s.header.stamp.to_sec(), 1), s.status, s.reason, round(s.speed, 4)) for s in self.status[-5:]])
+        self.assertTrue(got_round, 'did not get round: at %.1f, %.1f ft' % self.pose())
         # The path is followed as odometry sees it (the true track drifts by Table 3's errors).
         pts = [p for p in self.believed if p[0] >= t1]
         off = max(abs(p[2] - 40.0) for p in pts)
@@ -318,7 +353,7 @@ class Experiment(unittest.TestCase):
                      si('avoid', 'avoid_static_obstacle', perceptual='find_obstacle', threshold=0.7,
                         sphere_of_influence=3.0 * FT, gain=1.0),
                      si('noise', 'noise', gain=0.3, persistence=25, seed=4))
-        done = self.run_until(900, lambda: any(s.status == SchemaStatus.GOAL_REACHED for s in self.status))
+        done = self.run_until(900, lambda: self.reported(SchemaStatus.GOAL_REACHED))
         self.assertTrue(done, 'goal not reached: at %.1f, %.1f ft' % self.pose())
         children = {v.id for m in self.vectors for v in m.vectors if v.id.startswith('avoid/')}
         waited = {v.id for m in self.vectors for v in m.vectors if v.id.startswith('avoid/') and not v.active}
@@ -333,6 +368,8 @@ class Experiment(unittest.TestCase):
         self.assertEqual(wrong, [], 'an obstacle SI acted below its threshold or hibernated above it')
         cone = (20 * FT, 15.6 * FT)
         closest = min(math.hypot(x - cone[0], y - cone[1]) for _, x, y in self.truth)
+        reached = min(s.header.stamp.to_sec() for s in self.status if s.status == SchemaStatus.GOAL_REACHED)
+        rospy.loginfo('perceived: goal reached at %.3f s; closest to the cone %.6f m (at least %.6f)', reached, closest, 2.1 * FT)
         self.assertGreater(closest, (1.5 + 0.6) * FT)
         self.assert_no_contact()
 
@@ -341,6 +378,13 @@ class Experiment(unittest.TestCase):
         try:
             getattr(self, 'run_' + name)()
         finally:
+            if self.truth:
+                # The run's fingerprint: in lockstep two runs of an experiment are at the same pose
+                # at the same simulated instant (the last whole 10 s the truth was seen at).
+                t10 = math.floor(self.truth[-1][0] / 10.0 + 1e-6) * 10.0
+                at = [p for p in self.truth if abs(p[0] - t10) < 1e-6]
+                if at:
+                    rospy.loginfo('%s: true pose at %.1f s: %.9f, %.9f m', name, *at[0])
             self.lock.leave()
 
 

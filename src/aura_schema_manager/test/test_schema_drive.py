@@ -82,8 +82,10 @@ class SchemaDriveTest(unittest.TestCase):
         # the robot drove through believed empty.
         grid = rospy.wait_for_message('aura/stm/occupancy', OccupancyGrid, timeout=30)
         obs = rospy.wait_for_message('aura/stm/obstacles', PerceivedObstacles, timeout=30)
-        covering = [o for o in obs.obstacles if math.hypot(o.position.x - cone[0], o.position.y - cone[1]) <= o.radius]
-        self.assertTrue(covering, 'no STM obstacle covers the cone: %s' %
+        # STM reports obstacles in parts of a few cells, from sonar returns off the cone's near
+        # face: one of them must overlap the cone's disc (0.6 ft), not necessarily hold its centre.
+        covering = [o for o in obs.obstacles if math.hypot(o.position.x - cone[0], o.position.y - cone[1]) <= o.radius + 0.6 * FT]
+        self.assertTrue(covering, 'no STM obstacle overlaps the cone: %s' %
                         [(round(o.position.x, 2), round(o.position.y, 2), round(o.radius, 2)) for o in obs.obstacles])
 
         def cell(x, y):

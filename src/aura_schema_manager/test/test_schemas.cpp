@@ -373,3 +373,22 @@ TEST(StallMonitor, MeanOfTheWindow) {
   for (int i = 0; i < 24; ++i) EXPECT_FALSE(fresh.update(Vec2::Zero())) << "not before a full window";
   EXPECT_TRUE(fresh.update(Vec2::Zero()));
 }
+
+// Progress: a robot rocking in place (its summed vector's mean well above the floor, as at the
+// blocked sidewalk's crate) is stalled by where it is; a slow robot that gets somewhere is not.
+TEST(StallMonitor, ARobotRockingInPlaceIsStalled) {
+  const double max_travel = 0.00914 * 2.5;  // the node's stall_speed x stall_time (m)
+  StallMonitor rocking(0.1, 25);
+  bool stalled = false;
+  for (int i = 0; i < 120; ++i)
+    stalled = rocking.update(Vec2(i % 2 ? 0.6 : -0.2, 0.0), Vec2(8.0 + (i % 2 ? 0.06 : -0.06) + (i % 3) * 0.03, 12.0 + i * 1e-4), max_travel);
+  EXPECT_TRUE(stalled) << "a mean of 0.2 units, but it goes nowhere";
+  StallMonitor by_sum(0.1, 25);
+  for (int i = 0; i < 120; ++i) stalled = by_sum.update(Vec2(0.6, 0.0), Vec2(8.0 + i * 0.01, 12.0), max_travel);
+  EXPECT_FALSE(stalled) << "1 cm a cycle is 0.25 m a window: going somewhere";
+  StallMonitor fresh(0.1, 25);
+  for (int i = 0; i < 99; ++i) EXPECT_FALSE(fresh.update(Vec2(1.0, 0.0), Vec2(1.0, 1.0), max_travel)) << "not before four windows";
+  EXPECT_TRUE(fresh.update(Vec2(1.0, 0.0), Vec2(1.0, 1.0), max_travel)) << "a full window standing still";
+  fresh.reset();
+  EXPECT_FALSE(fresh.update(Vec2(1.0, 0.0), Vec2(1.0, 1.0), max_travel)) << "reset forgets where it was";
+}

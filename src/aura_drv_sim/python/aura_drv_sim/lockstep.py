@@ -63,3 +63,48 @@ class LockstepClient:
 
     def leave(self):
         self.hold(FOREVER)
+
+
+class AckedPublisher:
+    """A publisher whose messages are acknowledged on `ack_topic` (std_msgs/Header: the message's
+    seq and stamp, frame_id its sender), as the motor schema manager acknowledges
+    aura/schema_command. `publish(msg)` stamps the message with the current (simulated) time
+    unless it has a stamp, publishes it and waits (wall time) for its acknowledgement. A lockstep
+    client that publishes this way between two sleeps holds the simulation at the message's stamp
+    until the receiver has it, so it takes effect at the same simulated instant in every run."""
+
+    def __init__(self, topic, msg_class, ack_topic, latch=False, queue_size=10):
+        import threading
+        self._cond = threading.Condition()
+        self._acks = []
+        self.pub = rospy.Publisher(topic, msg_class, queue_size=queue_size, latch=latch, tcp_nodelay=True)
+        self.sub = rospy.Subscriber(ack_topic, Header, self._on_ack, queue_size=100, tcp_nodelay=True)
+        self.name = rospy.get_name()
+
+    def _on_ack(self, h):
+        if h.frame_id != self.name:
+            return
+        with self._cond:
+            self._acks.append((h.seq, h.stamp))
+            del self._acks[:-100]
+            self._cond.notify_all()
+
+    def get_num_connections(self):
+        return self.pub.get_num_connections()
+
+    def publish(self, msg, timeout=5.0):
+        """Publish and wait up to `timeout` wall seconds for the acknowledgement; True if it came."""
+        if msg.header.stamp.is_zero():
+            msg.header.stamp = rospy.Time.now()
+        with self._cond:
+            self.pub.publish(msg)  # rospy fills in msg.header.seq
+            key = (msg.header.seq, msg.header.stamp)
+            end = time.monotonic() + timeout
+            while key not in self._acks and not rospy.is_shutdown():
+                left = end - time.monotonic()
+                if left <= 0:
+                    rospy.logwarn('%s: no acknowledgement on %s of the message %d on %s after %.1f s', self.name,
+                                  self.sub.resolved_name, msg.header.seq, self.pub.resolved_name, timeout)
+                    return False
+                self._cond.wait(min(left, 0.1))
+        return True

@@ -392,13 +392,15 @@ class DrvSim {
       if (log_.is_open()) log_ << "sonar," << t << ',' << idx << ',' << s.last.range << '\n';
       scan_offsets_[idx] = static_cast<float>(t - scan_start_);
     }
-    if (bank + 1 == banks_.size()) publishScan();
+    if (bank + 1 == banks_.size()) publishScan(t + period);
     return period;
   }
 
-  void publishScan() {
+  // next_start: when the next ring starts (this ring's last bank's ping done).
+  void publishScan(double next_start) {
     aura_msgs::SonarScan m;
     m.header.stamp = ros::Time(scan_start_);
+    m.scan_period = static_cast<float>(next_start - scan_start_);
     m.header.frame_id = prefix_ + "base_link";
     for (size_t i = 0; i < sensors_.size(); ++i) {
       m.ranges.push_back(static_cast<float>(sensors_[i].last.range));

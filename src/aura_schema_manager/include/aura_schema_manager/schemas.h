@@ -185,9 +185,17 @@ class StallMonitor {
   // a synchro-drive that turns to each new heading) while the robot goes nowhere; its mean over
   // the window is what says "not going anywhere".
   bool update(const Vec2& sum);
+  // Either test, or the robot's own progress (beyond the text): over four windows its mean
+  // position moved less than `max_travel` (m) a window. A robot rocking in a minimum between an
+  // obstacle's push and a move-ahead (the blocked sidewalk's crate) has a mean summed vector
+  // above the floor while it goes nowhere; its position says so.
+  bool update(const Vec2& sum, const Vec2& position, double max_travel);
   void reset() {
     count_ = 0;
     window_.clear();
+    next_ = 0;
+    positions_.clear();
+    next_pos_ = 0;
   }
   int count() const { return count_; }
   bool stalled() const { return count_ >= cycles_; }
@@ -198,6 +206,8 @@ class StallMonitor {
   int count_ = 0;
   std::vector<Vec2> window_;
   size_t next_ = 0;
+  std::vector<Vec2> positions_;
+  size_t next_pos_ = 0;
 };
 
 // The blocked-sidewalk protocol of Fig. 49 (L2225-2229; §3.5, §8.11) for one stay-on-path SI.

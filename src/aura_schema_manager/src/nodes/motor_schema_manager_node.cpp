@@ -4,6 +4,8 @@
 //              sonar/scan           aura_msgs/SonarScan (the ring: the sonar form of avoid-static-obstacle)
 //              aura/perceived_obstacles  aura_msgs/PerceivedObstacles (find-obstacle's tracks, for SIs bound to it)
 //   publishes  motor_command        aura_msgs/MotorCommand (the summed, bounded vector: F28)
+//              aura/schema_command_ack  std_msgs/Header (each command as it arrives: seq and stamp of the
+//                                   command, frame_id its sender; a lockstep sender waits for it)
 //              aura/schema_vectors  aura_msgs/SchemaVectors (every SI's vector and the sum)
 //              aura/schema_status   aura_msgs/SchemaStatus (goal reached, stalled, blocked, idle: F15)
 //              aura/schema_markers  visualization_msgs/MarkerArray (an arrow per active SI and one for the sum,
@@ -47,6 +49,7 @@
 #include <ros/callback_queue_interface.h>
 #include <ros/poll_manager.h>
 #include <ros/ros.h>
+#include <std_msgs/Header.h>
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/transform_listener.h>
@@ -58,6 +61,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <deque>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -167,6 +171,7 @@ class MotorSchemaManager {
     pnh.param("lockstep", lockstep_, lockstep_);
     pnh.param("display_rate", display_rate_, display_rate_);
     pnh.param("poll_thread", poll_thread_, poll_thread_);
+    pnh.param("lockstep_input_timeout", input_timeout_, input_timeout_);
     // tf on the control loop's callback queue, taken in at the start of a cycle: a listener
     // thread of its own would wake 100 times a second (its 10 ms queue wait) for a pose that
     // changes at most once a cycle. In lockstep the listener keeps its thread, as before: tf is
@@ -178,9 +183,13 @@ class MotorSchemaManager {
     vectors_pub_ = nh.advertise<aura_msgs::SchemaVectors>("aura/schema_vectors", 10);
     status_pub_ = nh.advertise<aura_msgs::SchemaStatus>("aura/schema_status", 10, true);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("aura/schema_markers", 10);
-    cmd_sub_ = nh.subscribe("aura/schema_command", 20, &MotorSchemaManager::onCommand, this);
-    scan_sub_ = nh.subscribe("sonar/scan", 5, &MotorSchemaManager::onScan, this);
-    percept_sub_ = nh.subscribe("aura/perceived_obstacles", 5, &MotorSchemaManager::onPercepts, this);
+    ack_pub_ = nh.advertise<std_msgs::Header>("aura/schema_command_ack", 20);
+    // No Nagle delay on the inputs: a small message held back for tens of milliseconds reached a
+    // lockstep cycle in one run and missed it in the next.
+    const auto hints = ros::TransportHints().tcpNoDelay();
+    cmd_sub_ = nh.subscribe("aura/schema_command", 20, &MotorSchemaManager::onCommand, this, hints);
+    scan_sub_ = nh.subscribe("sonar/scan", 5, &MotorSchemaManager::onScan, this, hints);
+    percept_sub_ = nh.subscribe("aura/perceived_obstacles", 5, &MotorSchemaManager::onPercepts, this, hints);
     reconfigure_.setCallback([this](aura_schema_manager::MotorSchemaManagerConfig& c, uint32_t) { onReconfigure(c); });
     stall_ = StallMonitor(stall_speed_ / std::max(v_unit_, 1e-9), std::max(1, static_cast<int>(std::lround(stall_time_ * rate_))));
   }
@@ -195,14 +204,22 @@ class MotorSchemaManager {
   void run() {
     if (lockstep_) {
       const double period = 1.0 / rate_;
-      double next = 0.0;
+      // The first cycle at the first multiple of the period: the clock goes by in 10 ms steps
+      // until then, and a cycle at whichever step first came (0.09 s in one run) was not one the
+      // next run had.
+      double next = period;
       ros::WallTime stand = ros::WallTime(0);
+      const ros::WallTime connect_give_up = ros::WallTime::now() + ros::WallDuration(10.0);
       while (ros::ok()) {
         queue_->callAll();
         const double now = ros::Time::now().toSec();
         if (ros::Time::now().isZero()) {
-          // Simulated time 0: the vehicle interface waits for a first answer; stand still.
-          if (ros::WallTime::now() > stand) {
+          // Simulated time 0: the vehicle interface waits for a first answer; stand still. Not
+          // before the sonar ring is connected (at most ~10 s of wall time): the simulation
+          // starts with the answer, and its first scans would otherwise reach this node in one
+          // run and not in the next.
+          const bool connected = scan_sub_.getNumPublishers() > 0 || ros::WallTime::now() > connect_give_up;
+          if (connected && ros::WallTime::now() > stand) {
             aura_msgs::MotorCommand cmd;
             cmd.header.frame_id = robot_frame_;
             motor_pub_.publish(cmd);
@@ -216,6 +233,11 @@ class MotorSchemaManager {
         // instant was skipped, the vehicle interface waited for it and the simulation stood
         // for its 5 s lockstep timeout, again and again, after ~520 s simulated.
         if (now + 1e-6 >= next) {
+          {
+            std::lock_guard<std::mutex> l(mu_);
+            takeCommands(ros::Time::now());  // before the wait: a new SI may be bound to the tracks
+          }
+          awaitInputs(ros::Time::now());
           cycle(ros::TimerEvent());
           next = (std::floor(now / period + 1e-6) + 1.0) * period;
         } else {
@@ -276,8 +298,83 @@ class MotorSchemaManager {
     return true;
   }
 
-  void onCommand(const aura_msgs::SchemaCommand::ConstPtr& c) {
-    std::lock_guard<std::mutex> l(mu_);
+  // A command takes effect at the first cycle after its stamp (at once when it has none), so
+  // that in lockstep a command sent at simulated time t acts from the same cycle however soon it
+  // arrives; its sender, holding the simulation at t, waits for the acknowledgement published
+  // here as it arrives. Commands take effect in the order they came.
+  void onCommand(const ros::MessageEvent<aura_msgs::SchemaCommand const>& ev) {
+    const auto& c = ev.getConstMessage();
+    std_msgs::Header ack;
+    ack.seq = c->header.seq;
+    ack.stamp = c->header.stamp;
+    ack.frame_id = ev.getPublisherName();
+    {
+      std::lock_guard<std::mutex> l(mu_);
+      pending_cmds_.push_back(c);
+    }
+    ack_pub_.publish(ack);
+  }
+
+  // The commands due at `now` (mutex held).
+  void takeCommands(const ros::Time& now) {
+    while (!pending_cmds_.empty()) {
+      const ros::Time stamp = pending_cmds_.front()->header.stamp;
+      const bool due = stamp.isZero() || stamp.toSec() + 1e-6 < now.toSec();
+      if (!due && stamp.toSec() < now.toSec() + 1.0) break;
+      if (!due)
+        ROS_WARN_THROTTLE(5, "motor_schema_manager: a command stamped %.3f s, %.1f s ahead of this node's clock (%.3f s): "
+                          "taken at once", stamp.toSec(), stamp.toSec() - now.toSec(), now.toSec());
+      applyCommand(pending_cmds_.front());
+      pending_cmds_.pop_front();
+    }
+  }
+
+  // In lockstep, before the cycle at t: the odometric pose of t (drv_sim publishes it with the
+  // clock, and it may come a little after the clock), the last scan that went out before t (the
+  // ring fires at a steady period and a scan goes out when its last bank has fired: the next is
+  // owed at the last one's stamp + period + that delay) and, for SIs bound to find-obstacle, the
+  // sonar processor's tracks from that scan: without these waits a cycle used whichever had come
+  // first, and two runs of an experiment parted. Each wait gives up after ~lockstep_input_timeout
+  // (wall time) and is then dropped for the rest of the run.
+  void awaitInputs(const ros::Time& t) {
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(input_timeout_);
+    auto poseIn = [&] { return !wait_pose_ || tf_.canTransform(map_frame_, robot_frame_, t); };
+    auto scanIn = [&] {
+      std::lock_guard<std::mutex> l(mu_);
+      return !wait_scan_ || !scan_ || scan_period_ <= 0 ||
+             scan_->header.stamp.toSec() + scan_period_ + scan_delay_ >= t.toSec() - 1e-3;  // float32 fields: 1 ms of slack
+    };
+    auto perceptsIn = [&] {
+      std::lock_guard<std::mutex> l(mu_);
+      return !wait_percepts_ || !bound_ || !scan_ || (percepts_msg_ && percepts_msg_->header.stamp >= scan_->header.stamp);
+    };
+    while (ros::ok()) {
+      queue_->callAll();
+      const bool pose_in = poseIn(), scan_in = scanIn(), percepts_in = scan_in && perceptsIn();
+      if (pose_in && scan_in && percepts_in) return;
+      if (ros::WallTime::now() > until) {
+        if (!pose_in) {
+          ROS_WARN("motor_schema_manager: no pose (%s -> %s) for t=%.3f after %.1f s; cycles no longer wait for it",
+                   map_frame_.c_str(), robot_frame_.c_str(), t.toSec(), input_timeout_);
+          wait_pose_ = false;
+        }
+        if (!scan_in) {
+          ROS_WARN("motor_schema_manager: the scan owed at %.3f s (period %.3f s) had not come at t=%.3f after %.1f s; "
+                   "cycles no longer wait for scans", scan_->header.stamp.toSec() + scan_period_ + scan_delay_, scan_period_,
+                   t.toSec(), input_timeout_);
+          wait_scan_ = false;
+        } else if (!percepts_in) {
+          ROS_WARN("motor_schema_manager: no tracks for the scan of %.3f s at t=%.3f after %.1f s; cycles no longer wait for "
+                   "them", scan_->header.stamp.toSec(), t.toSec(), input_timeout_);
+          wait_percepts_ = false;
+        }
+        return;
+      }
+      ros::WallDuration(0.0001).sleep();
+    }
+  }
+
+  void applyCommand(const aura_msgs::SchemaCommand::ConstPtr& c) {
     // REPLACE_ALL states the whole set: an SI it repeats exactly (same id, schema, binding,
     // parameters, goal and path) keeps running with its state (a yielded stay-on-path stays
     // yielded, noise keeps its stream), so that a pilot may restate its set at any time, as the
@@ -351,6 +448,13 @@ class MotorSchemaManager {
 
   void onScan(const aura_msgs::SonarScan::ConstPtr& s) {
     std::lock_guard<std::mutex> l(mu_);
+    // The ring's period and when in it the scan goes out (its last bank's firing, the largest
+    // offset): awaitInputs knows from them when the next scan is owed.
+    if (s->scan_period > 0)
+      scan_period_ = s->scan_period;
+    else if (scan_ && s->header.stamp > scan_->header.stamp)
+      scan_period_ = (s->header.stamp - scan_->header.stamp).toSec();
+    scan_delay_ = s->time_offsets.empty() ? 0.0 : *std::max_element(s->time_offsets.begin(), s->time_offsets.end());
     scan_ = s;
   }
 
@@ -421,11 +525,15 @@ class MotorSchemaManager {
   // The robot's pose in the map frame. tf's answer for the latest data (ros::Time(0)) changes
   // only when a transform is added, so the last one is kept until then; a failed lookup is not
   // kept, and is tried again next cycle.
-  bool pose(Vec2* p, double* yaw) {
+  // In lockstep (awaitInputs has waited for the pose of `now`) it is the pose of `now`, looked up
+  // every cycle: the generation is bumped after a transform is in, and a cycle between the two
+  // kept the pose of the cycle before.
+  bool pose(const ros::Time& now, Vec2* p, double* yaw) {
     const uint64_t gen = tf_generation_.load();
-    if (!pose_valid_ || gen != pose_gen_) {
+    const bool exact = lockstep_ && wait_pose_;
+    if (exact || !pose_valid_ || gen != pose_gen_) {
       try {
-        const auto t = tf_.lookupTransform(map_frame_, robot_frame_, ros::Time(0));
+        const auto t = tf_.lookupTransform(map_frame_, robot_frame_, exact ? now : ros::Time(0));
         pose_p_ = Vec2(t.transform.translation.x, t.transform.translation.y);
         tf2::Quaternion q(t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w);
         double r, pi;
@@ -472,6 +580,7 @@ class MotorSchemaManager {
   void cycle(const ros::TimerEvent&) {
     std::lock_guard<std::mutex> l(mu_);
     const ros::Time now = ros::Time::now();
+    takeCommands(now);
     aura_msgs::MotorCommand cmd;
     cmd.header.stamp = now;
     cmd.header.frame_id = robot_frame_;
@@ -487,7 +596,7 @@ class MotorSchemaManager {
     idle_ = false;
     Vec2 p;
     double yaw;
-    if (!pose(&p, &yaw)) {
+    if (!pose(now, &p, &yaw)) {
       motor_pub_.publish(cmd);  // stand still until the pose comes
       return;
     }
@@ -667,7 +776,7 @@ class MotorSchemaManager {
       vec.sum.y = sum_robot.y();
       vectors_pub_.publish(vec);
     }
-    const bool stalled = stall_.update(sum.v);
+    const bool stalled = stall_.update(sum.v, p, stall_speed_ * stall_time_);
     uint8_t st = aura_msgs::SchemaStatus::RUNNING;
     const char* reason = "";
     if (goal_done) {
@@ -779,7 +888,12 @@ class MotorSchemaManager {
   std::vector<SiMap::iterator> order_;  // reindex()
   bool bound_ = false;
   ros::Publisher motor_pub_, vectors_pub_, status_pub_, marker_pub_;
+  ros::Publisher ack_pub_;
   ros::Subscriber cmd_sub_, scan_sub_, percept_sub_;
+  std::deque<aura_msgs::SchemaCommand::ConstPtr> pending_cmds_;
+  double input_timeout_ = 0.5;  // s (wall) a lockstep cycle waits for its pose and tracks
+  bool wait_pose_ = true, wait_scan_ = true, wait_percepts_ = true;
+  double scan_period_ = 0, scan_delay_ = 0;  // s: onScan
   dynamic_reconfigure::Server<aura_schema_manager::MotorSchemaManagerConfig> reconfigure_;
   aura_schema_manager::MotorSchemaManagerConfig scale_ = aura_schema_manager::MotorSchemaManagerConfig::__getDefault__();
   aura_msgs::PerceivedObstacles::ConstPtr percepts_msg_;
