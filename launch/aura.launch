@@ -22,6 +22,7 @@
       <param name="corner" value="$(arg corner)"/>
       <param name="split" value="$(arg split)"/>
       <param name="victim" value="$(arg victim)"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
     </node>
     <node pkg="aura_navigator" type="navigator" name="navigator" output="screen" respawn="true">
       <rosparam file="$(find aura_navigator)/config/navigator.yaml" command="load"/>
@@ -41,12 +42,15 @@
     <node if="$(arg pilot)" pkg="aura_pilot" type="pilot.py" name="pilot" output="screen" respawn="true">
       <param name="rules" value="$(arg pilot_rules)"/>
       <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
     </node>
     <node pkg="aura_perception" type="sonar_processor" name="sonar_processor" output="screen" respawn="true">
       <rosparam file="$(find aura_perception)/config/sonar_processor.yaml" command="load"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
     </node>
     <node pkg="aura_perception" type="panic_monitor" name="panic_monitor" output="screen" respawn="true">
       <rosparam file="$(find aura_perception)/config/panic_monitor.yaml" command="load"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
     </node>
     <node if="$(arg edit)" pkg="aura_cartographer" type="map_editor.py" name="map_editor" output="screen">
       <param name="map" value="$(arg map)"/>

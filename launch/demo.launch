@@ -28,7 +28,10 @@
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="lockstep_motor_period" value="$(eval 0.1 if arg('lockstep') else 0)"/>
     <arg name="control_rate" value="$(eval 10 if arg('lockstep') else 50)"/>
-    <arg name="lockstep_clients" value="$(arg lockstep_clients)"/>
+    <!-- In lockstep the AuRA nodes that join it (the pilot, STM, the sonar processor, the panic
+         monitor) hold t = 0 too, until each is connected and has said so. -->
+    <arg name="lockstep_clients" value="$(eval ','.join([c for c in [arg('lockstep_clients')] + (['pilot', 'cartographer_stm', 'sonar_processor', 'panic_monitor'] if arg('lockstep') and arg('pilot') else []) if c]))"/>
+    <arg name="lockstep_panic_delay" value="$(eval 0.25 if arg('lockstep') and arg('pilot') else 0)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="localization" value="$(arg localization)"/>
   </include>

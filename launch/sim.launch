@@ -19,6 +19,9 @@
   <!-- With lockstep: names of lockstep clients (aura_drv_sim.lockstep) that hold the simulation
        at t = 0 until they join, comma-separated. -->
   <arg name="lockstep_clients" default=""/>
+  <!-- With lockstep and the panic monitor in it (aura.launch lockstep:=true): a panic stamped s
+       acts at the vehicle interface's first step at or after s + this (s); 0: as it comes. -->
+  <arg name="lockstep_panic_delay" default="0"/>
   <!-- odometry: the robot knows its start pose and its encoders only (map -> odom fixed; Table 3
        drift accumulates); ground_truth: map -> odom follows the true pose (a stand-in for the
        landmark-based spatial uncertainty management of Ch. VII, like fake_localization). -->
@@ -50,6 +53,7 @@
       <param name="control_rate" value="$(arg control_rate)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
       <param name="lockstep_motor_period" value="$(arg lockstep_motor_period)"/>
+      <param name="lockstep_panic_delay" value="$(arg lockstep_panic_delay)"/>
     </node>
 
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

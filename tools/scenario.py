@@ -273,8 +273,11 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     rospy.init_node('scenario_runner', disable_signals=True)
     truth, collisions, routes, failures, legs, decisions = [], [], [], [], [], []
 
+    truth_t = []
+
     def on_truth(m):
         truth.append((m.pose.pose.position.x, m.pose.pose.position.y))
+        truth_t.append(m.header.stamp.to_sec())
 
     def on_leg(m):
         legs.append(m)
@@ -311,12 +314,18 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
             if time.monotonic() > end or not alive():
                 raise SystemExit('scenario: the simulator did not come up (see %s/ros.log)' % out)
     client = actionlib.SimpleActionClient('aura/navigate', NavigateAction)
-    with lock.released():
-        say('waiting for the AuRA nodes')
-        if not client.wait_for_server(rospy.Duration(120)):
+    # Simulated time stays at 0 while the nodes come up (the pilot, STM and the sonar processor
+    # hold it too until they are connected): the mission starts at t = 0 in every run. The
+    # action server's status goes out on a simulated-time timer, so actionlib's wait_for_server
+    # would wait for ever: the connections are looked at instead (wall time).
+    say('waiting for the AuRA nodes')
+    ac = client.action_client
+    end = time.monotonic() + 120
+    while not (ac.pub_goal.get_num_connections() and ac.pub_cancel.get_num_connections() and ac.result_sub.get_num_connections()
+               and ac.feedback_sub.get_num_connections() and ac.status_sub.get_num_connections() and truth):
+        if time.monotonic() > end or not alive():
             raise SystemExit('scenario: no aura/navigate server (see %s/ros.log)' % out)
-        while not truth:
-            time.sleep(0.01)
+        time.sleep(0.01)
     g = NavigateGoal()
     g.target.header.frame_id = 'map'
     g.target.pose.position.x, g.target.pose.position.y = goal
@@ -326,6 +335,12 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     say('goal (%.2f, %.2f) m sent%s' % (goal[0], goal[1], ', impassable: ' + ' '.join(a.impassable) if a.impassable else ''))
     client.send_goal(g)
     t0 = rospy.Time.now()
+    # The simulation stays at t0 until the pilot has taken the route up (its first leg started):
+    # the mission then starts at the same simulated instant in every run.
+    end = time.monotonic() + 120
+    while (not any(m.status == LegStatus.STARTED for m in legs) and client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE)
+           and time.monotonic() < end and alive()):
+        time.sleep(0.002)
     shapes = static_shapes(w)
     radius = w['map']['robot']['radius']
     min_clear = float('inf')
@@ -373,12 +388,20 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
         reason = res.reason if res else 'no result from the mission planner'
     if success and collisions:
         success, reason = False, 'goal reached but touched %s' % ', '.join(sorted({c.other for c in collisions}))
-    length = sum(math.hypot(q[0] - p[0], q[1] - p[1]) for p, q in zip(truth, truth[1:]))
+    # The path until the mission ended (the truth that came in after it, while this runner
+    # noticed, is not the mission's).
+    t_end = t0.to_sec() + sim_time + 1e-6
+    upto = [p for t, p in zip(truth_t, truth) if t <= t_end] or truth
+    length = sum(math.hypot(q[0] - p[0], q[1] - p[1]) for p, q in zip(upto, upto[1:]))
     final = math.hypot(truth[-1][0] - goal[0], truth[-1][1] - goal[1]) if truth else float('nan')
     if success and not final <= a.goal_tolerance:
         # The mission planner takes the pilot's word; the runner checks where the robot is.
         success, reason = False, 'reported as reached, but the robot stands %.2f m from the goal' % final
     done = {(s.route_id, s.leg_index) for s in legs if s.status == LegStatus.COMPLETE}
+    if success and legs:
+        # The pilot's word that the last leg is complete, not when this runner happened to see
+        # the mission end (up to its 0.5 s step later): the same in every run.
+        sim_time = max(s.header.stamp.to_sec() for s in legs if s.status == LegStatus.COMPLETE) - t0.to_sec()
     result = {'success': success, 'reason': reason, 'sim_time_s': round(sim_time, 2), 'wall_time_s': 0.0,
               'path_length_m': round(length, 3), 'collisions': len(collisions),
               'min_clearance_m': round(min_clear, 3) if math.isfinite(min_clear) else None,
@@ -390,6 +413,11 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
               'local_reorientations': sum(1 for s in legs if s.status == LegStatus.REPLANNING_LOCALLY)}
     if killed is not None:
         result['pilot_killed_at_s'] = killed
+    # The run's fingerprint: the true pose at the last whole 10 s of simulated time (in lockstep,
+    # two runs with the same seed have the same one).
+    at = [(t, p) for t, p in zip(truth_t, truth) if abs(t - round(t / 10.0) * 10.0) < 1e-6 and t > 0]
+    if at:
+        result['fingerprint'] = {'t_s': round(at[-1][0], 3), 'x_m': '%.9f' % at[-1][1][0], 'y_m': '%.9f' % at[-1][1][1]}
     with open(os.path.join(out, 'decisions.txt'), 'w') as f:
         f.write('\n'.join(decisions) + '\n')
     meadows = {}

@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS aura_msgs roscpp geometry_msgs nav_msgs std_srvs tf2 tf2_ros visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS aura_msgs roscpp std_msgs geometry_msgs nav_msgs std_srvs tf2 tf2_ros visualization_msgs)
 find_package(Boost REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)

@@ -12,6 +12,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>aura_msgs</depend>
+  <depend>std_msgs</depend>
   <depend>roscpp</depend>
   <depend>nav_msgs</depend>
   <depend>tf2</depend>

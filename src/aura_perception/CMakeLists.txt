@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS aura_msgs roscpp nav_msgs geometry_msgs visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS aura_msgs roscpp std_msgs nav_msgs geometry_msgs visualization_msgs)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(

@@ -24,20 +24,34 @@ global replan (L2200-2210).
              aura/leg_status       aura_msgs/LegStatus (STARTED, COMPLETE, REPLANNING_LOCALLY, FAILED: F9, F11)
              aura/pilot/decisions  std_msgs/String (every decision in words: rostopic echo it)
              aura/pilot/markers    visualization_msgs/MarkerArray (the latest decision over the robot, rviz)
+With ~lockstep (drv_sim's lockstep) the pilot is a lockstep client: it lets simulated time run
+0.1 s at a time, and at each step decides on what was published at least ~seen_lag (0.1 s)
+before it (schema status) or ~stm_lag (0.5 s: the cartographer holds the simulation 0.3 s past
+its last scan, and a ring takes 0.14 s) before it (STM), with the pose of that instant, waiting
+for each to have come (await_inputs); its schema commands are stamped
+and acknowledged (aura_drv_sim.lockstep.AckedPublisher); after it fails a leg it holds the
+simulation until the navigator's new route (or its verdict) is in. So a mission repeats exactly
+however loaded the machine is.
 """
 import math
 import threading
+import time
 
 import rospy
 import tf2_ros
-from aura_msgs.msg import (LegStatus, MeadowMap, MissionParams, PerceivedObstacle, PerceivedObstacles, Route, SchemaCommand,
-                           SchemaInstantiation, SchemaParameter, SchemaStatus)
+from aura_msgs.msg import (LegStatus, MeadowMap, MissionParams, NavigatorStatus, PerceivedObstacle, PerceivedObstacles, Route,
+                           SchemaCommand, SchemaInstantiation, SchemaParameter, SchemaStatus)
 from aura_msgs.srv import PlanPath, PlanPathRequest
 from geometry_msgs.msg import Point
 from std_msgs.msg import String
 from visualization_msgs.msg import Marker, MarkerArray
 
 from aura_pilot import rules
+
+try:
+    from aura_drv_sim.lockstep import AckedPublisher, LockstepClient
+except ImportError:  # the pilot on a robot without the simulator's package: no lockstep
+    AckedPublisher = LockstepClient = None
 
 
 def to_si(t, leg):
@@ -104,6 +118,11 @@ class Pilot:
         self.stall_hold = rospy.get_param('~stall_hold', 20.0)
         # A goal-reached is taken only within this many metres of the leg's end (see on_status).
         self.goal_check = rospy.get_param('~goal_check', 1.0)
+        self.lockstep = bool(rospy.get_param('~lockstep', False)) and LockstepClient is not None
+        self.seen_lag = rospy.get_param('~seen_lag', 0.1)
+        self.stm_lag = rospy.get_param('~stm_lag', 0.5)
+        self.input_timeout = rospy.get_param('~lockstep_input_timeout', 2.0)  # s (wall) a step waits for its inputs
+        self.route_wait = rospy.get_param('~route_wait', 30.0)  # s (wall) a failed leg holds the simulation for the new route
         self.map_frame = rospy.get_param('~map_frame', 'map')
         self.robot_frame = rospy.get_param('~robot_frame', 'base_footprint')
         self.velocity = 0.12192  # m/s until the blackboard says otherwise (L3589)
@@ -115,16 +134,32 @@ class Pilot:
         self.tf = tf2_ros.Buffer(rospy.Duration(10.0))
         tf2_ros.TransformListener(self.tf)
         self.plan = rospy.ServiceProxy('aura/plan_path', PlanPath)
-        self.cmd_pub = rospy.Publisher('aura/schema_command', SchemaCommand, queue_size=5, latch=True)
+        if self.lockstep:
+            self.cmd_pub = AckedPublisher('aura/schema_command', SchemaCommand, 'aura/schema_command_ack', latch=True, queue_size=5)
+        else:
+            self.cmd_pub = rospy.Publisher('aura/schema_command', SchemaCommand, queue_size=5, latch=True)
+        # Lockstep: what came in, taken up at the step it is due (see run_lockstep).
+        self.status_in, self.stm_in = [], []
+        self.last_status_stamp = self.last_stm_stamp = None  # lockstep: the newest stamps that came
+        self.wait_for = {'pose': True, 'status': True, 'stm': True}
+        self.pose_at = None         # lockstep: the instant pose() looks the robot up at
+        self.awaiting = None        # lockstep: (route id, time) of a failed leg's wait for a new route
+        self.nav_state = None
         self.leg_pub = rospy.Publisher('aura/leg_status', LegStatus, queue_size=20)
         self.say_pub = rospy.Publisher('aura/pilot/decisions', String, queue_size=20, latch=True)
         self.marker_pub = rospy.Publisher('aura/pilot/markers', MarkerArray, queue_size=5, latch=True)
         rospy.Subscriber('aura/mission_params', MissionParams, self.on_params)
-        rospy.Subscriber('aura/stm/obstacles', PerceivedObstacles, self.on_obstacles)
-        rospy.Subscriber('aura/schema_status', SchemaStatus, self.on_status)
+        if self.lockstep:
+            rospy.Subscriber('aura/stm/obstacles', PerceivedObstacles, self.stm_in_append, tcp_nodelay=True)
+            rospy.Subscriber('aura/schema_status', SchemaStatus, self.status_in_append, queue_size=200, tcp_nodelay=True)
+            rospy.Subscriber('aura/navigator_status', NavigatorStatus, self.on_nav_status, tcp_nodelay=True)
+        else:
+            rospy.Subscriber('aura/stm/obstacles', PerceivedObstacles, self.on_obstacles)
+            rospy.Subscriber('aura/schema_status', SchemaStatus, self.on_status)
         rospy.Subscriber('aura/meadow_map', MeadowMap, self.on_map)
-        rospy.Subscriber('aura/route', Route, self.on_route)
-        rospy.Timer(rospy.Duration(0.5), self.on_timer)
+        rospy.Subscriber('aura/route', Route, self.on_route, tcp_nodelay=True)
+        if not self.lockstep:
+            rospy.Timer(rospy.Duration(0.5), self.on_timer)
         self.say('rule base %s: %d rules' % (path, len(self.rules.rules)))
 
     def say(self, text):
@@ -171,12 +206,118 @@ class Pilot:
         with self.lock:
             self.obstacles = list(m.obstacles)
 
+    def stm_in_append(self, m):
+        with self.lock:
+            self.stm_in.append(m)
+            self.last_stm_stamp = m.header.stamp.to_sec()
+
+    def status_in_append(self, m):
+        with self.lock:
+            self.status_in.append(m)
+            self.last_status_stamp = m.header.stamp.to_sec()
+
+    def await_inputs(self, t):
+        """Wait (wall time, at most ~lockstep_input_timeout; a wait that times out is dropped for
+        the rest of the run) until what the step at t decides on has come: the pose of pose_at,
+        a schema status stamped at or after t - seen_lag (the schema manager publishes one every
+        cycle in lockstep, over one connection, so every earlier one is in), an STM message stamped
+        after t - stm_lag (STM publishes one every scan and holds the simulation 0.3 s past its
+        last: one is always out by then). Under load this node's threads fall behind the simulation."""
+        end = time.monotonic() + self.input_timeout
+        while not rospy.is_shutdown():
+            with self.lock:
+                missing = []
+                if self.wait_for['pose'] and not self.tf.can_transform(self.map_frame, self.robot_frame, self.pose_at):
+                    missing.append('pose')
+                if self.wait_for['status'] and self.last_status_stamp is not None and \
+                        self.last_status_stamp < t - self.seen_lag - 1e-6:
+                    missing.append('status')
+                if self.wait_for['stm'] and self.last_stm_stamp is not None and self.last_stm_stamp <= t - self.stm_lag + 1e-6:
+                    missing.append('stm')
+            if not missing:
+                return
+            if time.monotonic() > end:
+                for k in missing:
+                    self.wait_for[k] = False
+                rospy.logwarn('pilot: at %.1f s the %s had not come after %.1f s; steps no longer wait for it', t,
+                              ', '.join(missing), self.input_timeout)
+                return
+            time.sleep(0.001)
+
+    def on_nav_status(self, m):
+        with self.lock:
+            self.nav_state = m
+
     def pose(self):
         try:
-            t = self.tf.lookup_transform(self.map_frame, self.robot_frame, rospy.Time(0))
+            t = self.tf.lookup_transform(self.map_frame, self.robot_frame, rospy.Time(0) if self.pose_at is None else self.pose_at)
             return t.transform.translation.x, t.transform.translation.y
         except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
+            if self.pose_at is not None:  # not there (yet): the latest, as outside lockstep
+                try:
+                    t = self.tf.lookup_transform(self.map_frame, self.robot_frame, rospy.Time(0))
+                    return t.transform.translation.x, t.transform.translation.y
+                except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
+                    pass
             return None
+
+    def run_lockstep(self):
+        """The lockstep loop (instead of rospy.spin and the 0.5 s timer): see the module's docstring."""
+        end = time.monotonic() + 120.0
+        while not rospy.is_shutdown():
+            try:
+                clock = LockstepClient('pilot', connect_timeout=5.0)
+                break
+            except RuntimeError as e:
+                if time.monotonic() > end:
+                    raise
+                rospy.logwarn('pilot: %s; trying again', e)
+        self.say('in lockstep: steps of 0.1 s, deciding on what came in %.1f s (STM %.1f s) before each' % (self.seen_lag, self.stm_lag))
+        while not rospy.is_shutdown():
+            self.await_route()
+            # To the next multiple of 0.1 s (a pilot that joined between two keeps the grid).
+            t = rospy.Time.now().to_sec()
+            clock.sleep(max(1e-6, (math.floor(t * 10.0 + 1e-6) + 1.0) / 10.0 - t))
+            now = rospy.Time.now()
+            t = now.to_sec()
+            # The pose of the step before (tf's odometry comes every 0.1 s), on the 0.1 s grid.
+            self.pose_at = rospy.Time(max(0.0, round((t - self.seen_lag) * 10.0) / 10.0))
+            self.await_inputs(t)
+            with self.lock:
+                cut_stm = t - self.stm_lag + 1e-6
+                due = [m for m in self.stm_in if m.header.stamp.to_sec() <= cut_stm]
+                if due:
+                    self.obstacles = list(due[-1].obstacles)
+                    self.stm_in = [m for m in self.stm_in if m.header.stamp.to_sec() > cut_stm]
+                cut = t - self.seen_lag + 1e-6
+                due = sorted((m for m in self.status_in if m.header.stamp.to_sec() <= cut), key=lambda m: m.header.stamp.to_sec())
+                self.status_in = [m for m in self.status_in if m.header.stamp.to_sec() > cut]
+                for m in due:
+                    self.on_status(m)
+                if abs(t / 0.5 - round(t / 0.5)) < 1e-4:
+                    self.on_timer(None)
+
+    def await_route(self):
+        """After a failed leg: hold the simulation (do not step) until the navigator's new route
+        has come and been taken up, or the navigator has given its verdict, or route_wait s."""
+        if self.awaiting is None:
+            return
+        route_id, since = self.awaiting
+        end = time.monotonic() + self.route_wait
+        while not rospy.is_shutdown() and time.monotonic() < end:
+            with self.lock:
+                if self.route is not None and self.route.id != route_id:
+                    break
+                n = self.nav_state
+                if n is not None and n.header.stamp >= since and n.state in (NavigatorStatus.FAILED, NavigatorStatus.CANCELLED,
+                                                                             NavigatorStatus.COMPLETE, NavigatorStatus.IDLE):
+                    break
+            time.sleep(0.002)
+        else:
+            if not rospy.is_shutdown():
+                rospy.logwarn('pilot: no new route %.0f s after the failed leg; letting the simulation run on', self.route_wait)
+        with self.lock:
+            self.awaiting = None
 
     def on_route(self, r):
         with self.lock:
@@ -350,6 +491,8 @@ class Pilot:
         it = self.items[self.cur]
         leg = self.route.legs[it.route_leg]
         blocking = self.near(leg)
+        if self.lockstep:
+            self.awaiting = (self.route.id, rospy.Time.now())
         self.send(it.route_leg, LegStatus.FAILED, reason, blocking)
         self.say('leg %d failed: %s; %d obstacles from STM reported; the navigator replans' % (it.route_leg, reason, len(blocking)))
         self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL))
@@ -433,11 +576,14 @@ class Pilot:
 def main():
     rospy.init_node('pilot')
     try:
-        Pilot()
+        pilot = Pilot()
     except rules.RuleError as e:
         rospy.logfatal('pilot: %s', e)
         raise SystemExit(1)
-    rospy.spin()
+    if pilot.lockstep:
+        pilot.run_lockstep()
+    else:
+        rospy.spin()
 
 
 if __name__ == '__main__':

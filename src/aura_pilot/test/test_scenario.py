@@ -139,11 +139,28 @@ class Scenario(unittest.TestCase):
             self.assertTrue(r['reason'])
         self.assertNotIn('the launch ended early', r['reason'])
 
+    def test_a_mission_repeats_exactly_under_load(self):
+        # Lockstep end to end (the pilot, STM, the sonar processor and the panic monitor are
+        # lockstep clients; the runner starts the mission at t = 0): the blocked sidewalk (a
+        # yield, a local path reorientation) twice, the second time with both cores kept busy by
+        # other processes: the same true pose, to the nanometre, at the same simulated instant.
+        rc1, r1, out1 = run(SIDEWALK, '--timeout', '1500')
+        hogs = [subprocess.Popen(['/usr/bin/python3', '-c', 'while True: pass']) for _ in range(2)]
+        try:
+            rc2, r2, out2 = run(SIDEWALK, '--timeout', '1500')
+        finally:
+            for h in hogs:
+                h.kill()
+                h.wait()
+        self.assertTrue(r1['success'], r1['reason'])
+        self.assertIn('fingerprint', r1)
+        for k in ('success', 'sim_time_s', 'path_length_m', 'replans', 'local_reorientations', 'final_error_m', 'fingerprint'):
+            self.assertEqual(r1[k], r2[k], '%s: %s quiet, %s under load (see %s, %s)' % (k, r1[k], r2[k], out1, out2))
+
     def test_seeded_random_fields_are_crossed_without_contact(self):
         # Issue 7: a field of random unmodeled obstacles, seeded, at least 20 runs: zero collisions
         # and at least 95% success. 8 cones nobody mapped on a walled lot (tools/random_field.py;
-        # bench/random_fields.py reports the figures); one mission at a time (the pilot is not in
-        # the lockstep: two at once on two cores left it late enough to touch a cone once).
+        # bench/random_fields.py reports the figures); one mission at a time.
         d = tempfile.mkdtemp(prefix='aura_fields_')
         seeds = list(range(1, 21))
 

@@ -7,6 +7,13 @@
 //              aura/stm/obstacles  aura_msgs/PerceivedObstacles (the cells at or above +0.5, A26,
 //                                  in parts of at most ~stm_piece_cells squared cells, without
 //                                  the parts the map already holds: walls and mapped obstacles)
+//              drv_sim/lockstep_hold  std_msgs/Header (~lockstep only)
+// With ~lockstep (drv_sim's lockstep), STM is published from the scans, not a timer: after every
+// scan, stamped with the instant that scan went out (its stamp + its largest time offset), and
+// the node holds the
+// simulation ~lockstep_hold_ahead (0.3 s) past the last scan it has taken in, so that what it
+// publishes is the same, at the same instants, however loaded the machine is: a consumer that
+// decides at t on STM stamped at most t - hold_ahead has all of it.
 #pragma once
 
 #include "aura_cartographer/stm_grid.h"
@@ -17,6 +24,7 @@
 #include <aura_msgs/SonarScan.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
+#include <std_msgs/Header.h>
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/LinearMath/Transform.h>
@@ -38,17 +46,33 @@ class StmManager {
     pnh.param("stm_threshold", threshold_, threshold_);
     pnh.param("stm_piece_cells", piece_cells_, piece_cells_);
     pnh.param("stm_known_tolerance", known_tolerance_, known_tolerance_);
+    pnh.param("stm_known_radius_fraction", known_radius_fraction_, known_radius_fraction_);
     pnh.param("sonar_ring_radius", ring_radius_, ring_radius_);
     pnh.param("map_frame", map_frame_, map_frame_);
     double rate = 1.0;
     pnh.param("stm_publish_rate", rate, rate);
+    pnh.param("lockstep", lockstep_, lockstep_);
+    pnh.param("lockstep_hold_ahead", hold_ahead_, hold_ahead_);
+    period_ = 1.0 / std::max(0.1, rate);
     grid_ = ltm::StmGrid(p);
     grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("aura/stm/occupancy", 1, true);
     obstacles_pub_ = nh.advertise<aura_msgs::PerceivedObstacles>("aura/stm/obstacles", 1, true);
-    scan_sub_ = nh.subscribe("sonar/scan", 5, &StmManager::onScan, this);
-    route_sub_ = nh.subscribe("aura/route", 2, &StmManager::onRoute, this);
-    leg_sub_ = nh.subscribe("aura/leg_status", 10, &StmManager::onLeg, this);
-    timer_ = nh.createTimer(ros::Duration(1.0 / std::max(0.1, rate)), &StmManager::publish, this);
+    const auto hints = ros::TransportHints().tcpNoDelay();
+    scan_sub_ = nh.subscribe("sonar/scan", lockstep_ ? 50 : 5, &StmManager::onScan, this, hints);
+    route_sub_ = nh.subscribe("aura/route", 2, &StmManager::onRoute, this, hints);
+    leg_sub_ = nh.subscribe("aura/leg_status", 10, &StmManager::onLeg, this, hints);
+    if (lockstep_) {
+      hold_pub_ = nh.advertise<std_msgs::Header>("drv_sim/lockstep_hold", 10);
+      pnh.param<std::string>("lockstep_client", hold_name_, "cartographer_stm");
+      // The hold again every half second of wall time (one sent before drv_sim connected is
+      // lost); from the start, when the scan subscription is connected: the simulation, told
+      // to wait for this client at t = 0, does not start before this node gets every scan.
+      hold_timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
+        if (scan_sub_.getNumPublishers() > 0) publishHold();
+      });
+    } else {
+      timer_ = nh.createTimer(ros::Duration(period_), &StmManager::publish, this);
+    }
   }
 
   // What long-term memory holds (the cartographer's map): a part of an STM obstacle within
@@ -57,11 +81,21 @@ class StmManager {
   void setKnown(std::function<bool(const Eigen::Vector2d&, double)> known) { known_ = std::move(known); }
 
  private:
-  void onRoute(const aura_msgs::Route::ConstPtr& r) { route_ = r; }
+  void onRoute(const aura_msgs::Route::ConstPtr& r) {
+    route_ = r;
+    // The pilot's STARTED for this route's leg may have come first (it comes from the pilot, the
+    // route from the navigator): take it up now.
+    if (pending_start_ && pending_start_->route_id == r->id) onLeg(pending_start_);
+    pending_start_.reset();
+  }
 
   void onLeg(const aura_msgs::LegStatus::ConstPtr& s) {
-    if (s->status != aura_msgs::LegStatus::STARTED || !route_ || s->route_id != route_->id || s->leg_index >= route_->legs.size())
+    if (s->status != aura_msgs::LegStatus::STARTED) return;
+    if (!route_ || s->route_id != route_->id) {
+      pending_start_ = s;
       return;
+    }
+    if (s->leg_index >= route_->legs.size()) return;
     // The grid moves with each new leg: along it, the leg's start a little inside its back edge.
     const auto& leg = route_->legs[s->leg_index];
     const Eigen::Vector2d a(leg.start.x, leg.start.y), b(leg.end.x, leg.end.y);
@@ -118,13 +152,31 @@ class StmManager {
       dropped_reported_ = grid_.dropped();
     }
     dirty_ = true;
+    if (lockstep_) {
+      double out = s->header.stamp.toSec();
+      for (float o : s->time_offsets) out = std::max(out, s->header.stamp.toSec() + o);
+      // Every scan: a lockstep consumer (the pilot) knows it has all STM up to an instant once
+      // one stamped after it has come (one connection keeps their order).
+      publishAt(ros::Time(out));
+      last_out_ = out;
+      publishHold();
+    }
   }
 
-  void publish(const ros::TimerEvent&) {
+  void publishHold() {
+    std_msgs::Header h;
+    h.stamp = ros::Time(last_out_ + hold_ahead_);
+    h.frame_id = hold_name_;
+    hold_pub_.publish(h);
+  }
+
+  void publish(const ros::TimerEvent&) { publishAt(ros::Time::now()); }
+
+  void publishAt(const ros::Time& stamp) {
     if (!anchored_ || !dirty_) return;
     dirty_ = false;
     nav_msgs::OccupancyGrid g;
-    g.header.stamp = ros::Time::now();
+    g.header.stamp = stamp;
     g.header.frame_id = map_frame_;
     g.info.map_load_time = g.header.stamp;
     g.info.resolution = static_cast<float>(grid_.params().resolution);
@@ -145,7 +197,7 @@ class StmManager {
     obs.header = g.header;
     uint32_t id = 0;
     for (const auto& ob : grid_.obstacles(threshold_, piece_cells_)) {
-      if (known_ && known_(ob.centre, ob.radius + known_tolerance_)) continue;
+      if (known_ && known_(ob.centre, known_radius_fraction_ * ob.radius + known_tolerance_)) continue;
       aura_msgs::PerceivedObstacle p;
       p.header = g.header;
       p.id = id++;
@@ -163,6 +215,7 @@ class StmManager {
   tf2_ros::TransformListener tf_listener_;
   ltm::StmGrid grid_;
   aura_msgs::Route::ConstPtr route_;
+  aura_msgs::LegStatus::ConstPtr pending_start_;
   bool anchored_ = false, dirty_ = false;
   long dropped_reported_ = 0;
   double threshold_ = 0.5;       // A26: cells at or above +0.5 are obstacles
@@ -170,10 +223,20 @@ class StmManager {
   // m: a part this close to what the map holds is the map's (the arc a reading marks spreads
   // 0.22 m per metre of range either side of the wall it came from: 12.5 deg half-cone)
   double known_tolerance_ = 0.45;
+  // A part is the map's when its centre is within the tolerance plus this fraction of its own
+  // radius of it. With the whole radius (1.0) every part of an obstacle across a 7 ft hall touched
+  // a wall, and a cart that blocked the hall wall to wall was never reported (the hall then looked
+  // free to the navigator, replan after replan).
+  double known_radius_fraction_ = 0.5;
   std::function<bool(const Eigen::Vector2d&, double)> known_;
   double ring_radius_ = 0.4572;  // m: the transducers on the 1.5 ft body (L4359)
   std::string map_frame_ = "map";
-  ros::Publisher grid_pub_, obstacles_pub_;
+  ros::Publisher grid_pub_, obstacles_pub_, hold_pub_;
+  bool lockstep_ = false;
+  double hold_ahead_ = 0.3;  // s: more than a ring's period, or the simulation would wait for a scan it holds back
+  double period_ = 1.0, last_out_ = 0.0;
+  std::string hold_name_;
+  ros::WallTimer hold_timer_;
   ros::Subscriber scan_sub_, route_sub_, leg_sub_;
   ros::Timer timer_;
 };

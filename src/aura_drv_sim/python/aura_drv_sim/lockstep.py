@@ -96,10 +96,16 @@ class AckedPublisher:
         """Publish and wait up to `timeout` wall seconds for the acknowledgement; True if it came."""
         if msg.header.stamp.is_zero():
             msg.header.stamp = rospy.Time.now()
+        # Both ends connected first: a message sent before would be acknowledged to nobody.
+        end = time.monotonic() + timeout
+        while (self.pub.get_num_connections() == 0 or self.sub.get_num_connections() == 0) and not rospy.is_shutdown():
+            if time.monotonic() > end:
+                break
+            time.sleep(0.005)
         with self._cond:
             self.pub.publish(msg)  # rospy fills in msg.header.seq
             key = (msg.header.seq, msg.header.stamp)
-            end = time.monotonic() + timeout
+            end = max(end, time.monotonic() + 1.0)
             while key not in self._acks and not rospy.is_shutdown():
                 left = end - time.monotonic()
                 if left <= 0:

@@ -39,6 +39,10 @@ class VehicleInterface {
     // that tick), never on a wall-clock timer, so a run is a function of its inputs alone.
     pnh.param("lockstep", lockstep_, false);
     pnh.param("lockstep_motor_period", lockstep_motor_period_, 0.0);
+    // In lockstep a panic stamped s (its scan's stamp) takes effect at the first control step at
+    // or after s + lockstep_panic_delay (the panic monitor, a lockstep client, has taken that
+    // scan in by then in every run); 0: as it comes. Outside lockstep: as it comes.
+    pnh.param("lockstep_panic_delay", lockstep_panic_delay_, 0.0);
     setpoint_pub_ = nh.advertise<aura_msgs::DrvSetpoint>("drv/cmd", 10);
     status_pub_ = nh.advertise<aura_msgs::DrvStatus>("drv/status", 10);
     motor_sub_ = nh.subscribe("motor_command", 10, &VehicleInterface::onMotor, this, ros::TransportHints().tcpNoDelay());
@@ -66,6 +70,24 @@ class VehicleInterface {
 
   void onPanic(const aura_msgs::Panic::ConstPtr& p) {
     std::lock_guard<std::mutex> l(mutex_);
+    if (lockstep_ && lockstep_panic_delay_ > 0 && !p->header.stamp.isZero()) {
+      pending_panics_.push_back(p);
+      return;
+    }
+    applyPanic(p, true);
+  }
+
+  // The panics due at `now` (lockstep, mutex held), in the order they came.
+  void takePanics(const ros::Time& now) {
+    while (!pending_panics_.empty() && pending_panics_.front()->header.stamp.toSec() + lockstep_panic_delay_ <= now.toSec() + 1e-6) {
+      applyPanic(pending_panics_.front(), false);
+      pending_panics_.pop_front();
+    }
+  }
+
+  // publish_now: a STOP sends its stop setpoint at once (outside lockstep; in lockstep the
+  // control step that takes the panic in sends it).
+  void applyPanic(const aura_msgs::Panic::ConstPtr& p, bool publish_now) {
     if (p->action == aura_msgs::Panic::STOP) {
       if (!panic_) ROS_WARN("vehicle_interface: panic-stop from %s: %s", p->source.c_str(), p->reason.c_str());
       panic_ = true;
@@ -73,7 +95,7 @@ class VehicleInterface {
       queue_.clear();
       current_.reset();
       mode_ = Mode::kIdle;
-      publishSetpoint(0.0, 0.0, true, ros::Time::now());
+      if (publish_now) publishSetpoint(0.0, 0.0, true, ros::Time::now());
     } else if (p->action == aura_msgs::Panic::AVOID) {
       // Flight (L2906): turn to the escape heading and run, ahead of everything else.
       queue_.clear();
@@ -245,6 +267,7 @@ class VehicleInterface {
 
   // One control period at time `now` (mutex held): panic, primitives, or the motor vector.
   void control(const ros::Time& now) {
+    if (!pending_panics_.empty()) takePanics(now);
     double v = 0.0, w = 0.0;
     if (panic_) {
       publishSetpoint(0.0, 0.0, true, now);
@@ -352,6 +375,8 @@ class VehicleInterface {
   Mode mode_ = Mode::kIdle;
   bool lockstep_ = false;
   double lockstep_motor_period_ = 0.0;
+  double lockstep_panic_delay_ = 0.0;
+  std::deque<aura_msgs::Panic::ConstPtr> pending_panics_;
   ros::Time pending_tick_;
   bool tick_pending_ = false, have_motor_ = false;
   bool panic_ = false, kill_ = false, deadman_stopped_ = false, have_enc_ = false;

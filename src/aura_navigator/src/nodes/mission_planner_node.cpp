@@ -135,9 +135,14 @@ class MissionPlanner {
     params_pub_.publish(p);
   }
 
+  // Waits up to `timeout` s of wall time: simulated time may stand still (a lockstep simulation
+  // held while a mission starts), and tf's own timeout, in simulated time, would never end.
   std::optional<geometry_msgs::PoseStamped> robotPose(double timeout, std::string* why) {
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(std::max(0.0, timeout));
+    while (!tf_.canTransform(map_frame_, robot_frame_, ros::Time(0)) && ros::WallTime::now() < until && ros::ok())
+      ros::WallDuration(0.005).sleep();
     try {
-      const auto t = tf_.lookupTransform(map_frame_, robot_frame_, ros::Time(0), ros::Duration(timeout));
+      const auto t = tf_.lookupTransform(map_frame_, robot_frame_, ros::Time(0));
       geometry_msgs::PoseStamped p;
       p.header.frame_id = map_frame_;
       p.header.stamp = t.header.stamp;

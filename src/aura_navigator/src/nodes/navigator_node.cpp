@@ -92,13 +92,22 @@ class NavigatorNode {
     }
   }
 
+  // Up to ~tf_timeout s of wall time for a transform: simulated time may stand still (a lockstep
+  // simulation held while the pilot waits for a route), and tf's own timeout, in simulated time,
+  // would then never end.
+  void awaitTransform(const std::string& target, const std::string& source, const ros::Time& stamp) {
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(std::max(0.0, tf_timeout_));
+    while (!tf_.canTransform(target, source, stamp) && ros::WallTime::now() < until && ros::ok()) ros::WallDuration(0.005).sleep();
+  }
+
   bool toMap(const std::string& frame, const ros::Time& stamp, const Vec2& p, Vec2* out, std::string* why) {
     if (frame.empty() || frame == frame_) {
       *out = p;
       return true;
     }
     try {
-      const auto t = tf_.lookupTransform(frame_, frame, stamp, ros::Duration(tf_timeout_));
+      awaitTransform(frame_, frame, stamp);
+      const auto t = tf_.lookupTransform(frame_, frame, stamp);
       tf2::Transform tr;
       tr.setOrigin({t.transform.translation.x, t.transform.translation.y, t.transform.translation.z});
       tr.setRotation({t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w});
@@ -113,7 +122,8 @@ class NavigatorNode {
 
   bool robotPosition(Vec2* out) {
     try {
-      const auto t = tf_.lookupTransform(frame_, robot_frame_, ros::Time(0), ros::Duration(tf_timeout_));
+      awaitTransform(frame_, robot_frame_, ros::Time(0));
+      const auto t = tf_.lookupTransform(frame_, robot_frame_, ros::Time(0));
       *out = Vec2(t.transform.translation.x, t.transform.translation.y);
       return true;
     } catch (const tf2::TransformException& e) {

@@ -8,6 +8,14 @@
 //                              of motion is under 2 ft (L2902), RELEASE when it clears; AVOID on
 //                              a confirmed head-on approach (~avoid)
 //              aura/blockage   aura_msgs/Blockage: any of the three leading sonars under 3.5 ft (L3967)
+//              drv_sim/lockstep_hold  std_msgs/Header (~lockstep only)
+// With ~lockstep (drv_sim's lockstep) it is a lockstep client: it holds the simulation at each
+// scan's stamp + ~lockstep_delay (0.25 s: more than a ring's period after the scan went out) until
+// it has taken that scan in, and from t = 0 until it is connected; the direction of motion is that
+// of the odometry and motor command of at least 0.1 s before the scan went out (there in every
+// run); the vehicle interface (its ~lockstep_panic_delay, the same 0.25 s) applies a panic
+// stamped s at its first control step at or after s + 0.25. So reflexes act at the same instants in
+// every run; 0.16 s after the scan went out instead of as soon as this node has read it.
 #include "aura_perception/panic.h"
 
 #include <aura_msgs/Blockage.h>
@@ -16,8 +24,10 @@
 #include <aura_msgs/SonarScan.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <std_msgs/Header.h>
 
 #include <cmath>
+#include <deque>
 #include <mutex>
 #include <optional>
 
@@ -42,22 +52,53 @@ class PanicMonitor {
     pnh.param("command_timeout", command_timeout_, command_timeout_);
     stop_ = PanicStop(p_);
     avoid_ = PanicAvoid(p_);
+    pnh.param("lockstep", lockstep_, false);
+    pnh.param("lockstep_delay", lockstep_delay_, 0.25);
+    pnh.param<std::string>("lockstep_client", hold_name_, "panic_monitor");
     panic_pub_ = nh.advertise<aura_msgs::Panic>("aura/panic", 10);
     blockage_pub_ = nh.advertise<aura_msgs::Blockage>("aura/blockage", 10);
     odom_sub_ = nh.subscribe("odom", 10, &PanicMonitor::onOdom, this, ros::TransportHints().tcpNoDelay());
     motor_sub_ = nh.subscribe("motor_command", 10, &PanicMonitor::onMotor, this, ros::TransportHints().tcpNoDelay());
-    scan_sub_ = nh.subscribe("sonar/scan", 5, &PanicMonitor::onScan, this, ros::TransportHints().tcpNoDelay());
+    scan_sub_ = nh.subscribe("sonar/scan", lockstep_ ? 50 : 5, &PanicMonitor::onScan, this, ros::TransportHints().tcpNoDelay());
+    if (lockstep_) {
+      hold_pub_ = nh.advertise<std_msgs::Header>("drv_sim/lockstep_hold", 10);
+      hold_timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
+        std::lock_guard<std::mutex> l(mu_);
+        if (scan_sub_.getNumPublishers() > 0) publishHold();
+      });
+    }
   }
+
+  void publishHold() {
+    std_msgs::Header h;
+    h.stamp = ros::Time(last_scan_ + lockstep_delay_);
+    h.frame_id = hold_name_;
+    hold_pub_.publish(h);
+  }
+
+  struct Motion {
+    double t, vx, vy, wz;
+  };
 
  private:
   void onOdom(const nav_msgs::Odometry::ConstPtr& o) {
     std::lock_guard<std::mutex> l(mu_);
+    if (lockstep_) {
+      odoms_.push_back({o->header.stamp.toSec(), o->twist.twist.linear.x, o->twist.twist.linear.y, o->twist.twist.angular.z});
+      while (odoms_.size() > 200) odoms_.pop_front();
+      return;
+    }
     vx_ = o->twist.twist.linear.x;
     vy_ = o->twist.twist.linear.y;
     wz_ = o->twist.twist.angular.z;
   }
   void onMotor(const aura_msgs::MotorCommand::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mu_);
+    if (lockstep_) {
+      motors_.push_back({m->header.stamp.toSec(), m->velocity.x, m->velocity.y, 0.0});
+      while (motors_.size() > 200) motors_.pop_front();
+      return;
+    }
     cmd_x_ = m->velocity.x;
     cmd_y_ = m->velocity.y;
     cmd_time_ = ros::Time::now();
@@ -78,13 +119,33 @@ class PanicMonitor {
       s.angles.push_back(i < msg->angles.size() ? msg->angles[i] : 0.0);
     }
     dropped_ += dropped;
+    ros::Time now = ros::Time::now();
+    if (lockstep_) {
+      // What the robot was doing at least 0.1 s before the scan went out.
+      double out = s.stamp;
+      for (float o : msg->time_offsets) out = std::max(out, s.stamp + o);
+      const double before = out - 0.1 + 1e-6;
+      while (odoms_.size() > 1 && odoms_[1].t <= before) odoms_.pop_front();
+      if (!odoms_.empty() && odoms_.front().t <= before) {
+        vx_ = odoms_.front().vx;
+        vy_ = odoms_.front().vy;
+        wz_ = odoms_.front().wz;
+      }
+      while (motors_.size() > 1 && motors_[1].t <= before) motors_.pop_front();
+      if (!motors_.empty() && motors_.front().t <= before) {
+        cmd_x_ = motors_.front().vx;
+        cmd_y_ = motors_.front().vy;
+        cmd_time_ = ros::Time(motors_.front().t);
+      }
+      now = ros::Time(out);
+    }
     if (dropped) ROS_WARN_THROTTLE(10, "panic_monitor: %d invalid sonar readings dropped (%ld so far)", dropped, dropped_);
     // The direction of motion: the robot's velocity, or, standing, the one it is commanded.
     std::optional<double> dir;
     const double speed = std::hypot(vx_, vy_);
     if (speed > p_.moving_speed) {
       dir = std::atan2(vy_, vx_);
-    } else if ((ros::Time::now() - cmd_time_).toSec() < command_timeout_ && std::hypot(cmd_x_, cmd_y_) > 1e-3) {
+    } else if ((now - cmd_time_).toSec() < command_timeout_ && std::hypot(cmd_x_, cmd_y_) > 1e-3) {
       dir = std::atan2(cmd_y_, cmd_x_);
     }
     const auto d = stop_.update(s, dir);
@@ -137,6 +198,10 @@ class PanicMonitor {
         panic_pub_.publish(p);
       }
     }
+    if (lockstep_) {
+      last_scan_ = std::max(last_scan_, s.stamp);
+      publishHold();
+    }
   }
 
   std::mutex mu_;
@@ -150,6 +215,12 @@ class PanicMonitor {
   long dropped_ = 0;
   ros::Publisher panic_pub_, blockage_pub_;
   ros::Subscriber odom_sub_, motor_sub_, scan_sub_;
+  ros::Publisher hold_pub_;
+  ros::WallTimer hold_timer_;
+  bool lockstep_ = false;
+  double lockstep_delay_ = 0.25, last_scan_ = 0.0;
+  std::string hold_name_;
+  std::deque<Motion> odoms_, motors_;
 };
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <aura_msgs/PerceivedObstacles.h>
 #include <aura_msgs/SonarScan.h>
 #include <ros/ros.h>
+#include <std_msgs/Header.h>
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -50,7 +51,27 @@ class SonarProcessor {
     obstacles_pub_ = nh.advertise<aura_msgs::PerceivedObstacles>("aura/perceived_obstacles", 10);
     doors_pub_ = nh.advertise<aura_msgs::Doors>("aura/doors", 1, true);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("aura/perception_markers", 2);
-    scan_sub_ = nh.subscribe("sonar/scan", 5, &SonarProcessor::onScan, this, ros::TransportHints().tcpNoDelay());
+    // With ~lockstep (drv_sim's lockstep): a lockstep client that holds the simulation
+    // ~lockstep_hold_ahead (0.3 s, more than a ring's period) past the last scan it has taken in,
+    // and from t = 0 until its scan subscription is connected, so that it takes in every scan
+    // and its tracks are the same in every run however loaded the machine is.
+    pnh.param("lockstep", lockstep_, false);
+    pnh.param("lockstep_hold_ahead", hold_ahead_, 0.3);
+    pnh.param<std::string>("lockstep_client", hold_name_, "sonar_processor");
+    scan_sub_ = nh.subscribe("sonar/scan", lockstep_ ? 50 : 5, &SonarProcessor::onScan, this, ros::TransportHints().tcpNoDelay());
+    if (lockstep_) {
+      hold_pub_ = nh.advertise<std_msgs::Header>("drv_sim/lockstep_hold", 10);
+      hold_timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
+        if (scan_sub_.getNumPublishers() > 0) publishHold();
+      });
+    }
+  }
+
+  void publishHold() {
+    std_msgs::Header h;
+    h.stamp = ros::Time(last_out_ + hold_ahead_);
+    h.frame_id = hold_name_;
+    hold_pub_.publish(h);
   }
 
  private:
@@ -102,6 +123,12 @@ class SonarProcessor {
     obstacles_pub_.publish(out);
     if (auto d = doors_.update(s)) addDoor(*d, frame, m->header.stamp);
     if (marker_pub_.getNumSubscribers() > 0) publishMarkers(out);
+    if (lockstep_) {
+      double done = m->header.stamp.toSec();
+      for (float o : m->time_offsets) done = std::max(done, m->header.stamp.toSec() + o);
+      last_out_ = done;
+      publishHold();
+    }
   }
 
   void addDoor(const Door& d, const std::string& frame, const ros::Time& stamp) {
@@ -187,6 +214,11 @@ class SonarProcessor {
   double door_merge_ = 0.9144;  // m: 3 ft, the same door seen again
   ros::Publisher obstacles_pub_, doors_pub_, marker_pub_;
   ros::Subscriber scan_sub_;
+  ros::Publisher hold_pub_;
+  ros::WallTimer hold_timer_;
+  bool lockstep_ = false;
+  double hold_ahead_ = 0.3, last_out_ = 0.0;
+  std::string hold_name_;
 };
 
 }  // namespace

@@ -222,6 +222,10 @@ class MotorSchemaManager {
           if (connected && ros::WallTime::now() > stand) {
             aura_msgs::MotorCommand cmd;
             cmd.header.frame_id = robot_frame_;
+            // Stamped 1 ns, not 0: the vehicle interface takes an unstamped command for the tick
+            // it is at, and a stand-still still on its way when the simulation starts answered
+            // its 0.1 s tick for this node (the first cycle then came at 0.388 s in one run).
+            cmd.header.stamp = ros::Time(0, 1);
             motor_pub_.publish(cmd);
             stand = ros::WallTime::now() + ros::WallDuration(0.2);
           }
@@ -808,7 +812,9 @@ class MotorSchemaManager {
   // On a change of status or reason, else once a second (every control_rate cycles): latched,
   // for whoever joins late. The SIs' ids are listed only in a status that goes out.
   void publishStatus(const ros::Time& now, uint8_t st, const char* reason, double speed) {
-    if (st != last_status_ || last_reason_ != reason || ++status_count_ % static_cast<int>(std::max(1.0, rate_)) == 0) {
+    // In lockstep every cycle: a lockstep consumer (the pilot) knows it has every status up to a
+    // cycle once one stamped with that cycle has come (one connection keeps their order).
+    if (lockstep_ || st != last_status_ || last_reason_ != reason || ++status_count_ % static_cast<int>(std::max(1.0, rate_)) == 0) {
       aura_msgs::SchemaStatus s;
       s.header.stamp = now;
       s.status = st;
