@@ -413,9 +413,9 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
               'local_reorientations': sum(1 for s in legs if s.status == LegStatus.REPLANNING_LOCALLY)}
     if killed is not None:
         result['pilot_killed_at_s'] = killed
-    # The run's fingerprint: the true pose at the last whole 10 s of simulated time (in lockstep,
-    # two runs with the same seed have the same one).
-    at = [(t, p) for t, p in zip(truth_t, truth) if abs(t - round(t / 10.0) * 10.0) < 1e-6 and t > 0]
+    # The run's fingerprint: the true pose at the last whole 10 s of simulated time before the
+    # mission ended (in lockstep, two runs with the same seed have the same one).
+    at = [(t, p) for t, p in zip(truth_t, truth) if abs(t - round(t / 10.0) * 10.0) < 1e-6 and 0 < t <= t_end]
     if at:
         result['fingerprint'] = {'t_s': round(at[-1][0], 3), 'x_m': '%.9f' % at[-1][1][0], 'y_m': '%.9f' % at[-1][1][1]}
     with open(os.path.join(out, 'decisions.txt'), 'w') as f:

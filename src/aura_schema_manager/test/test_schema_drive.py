@@ -65,7 +65,11 @@ class SchemaDriveTest(unittest.TestCase):
                         for a, b in zip(truth, truth[1:]))
         true_error = math.hypot(p.x - goal[0], p.y - goal[1])
         rospy.loginfo('stopped %.2f m from the goal (true) after %.1f m', true_error, travelled)
-        tf = self.tf.lookup_transform('map', 'base_footprint', rospy.Time(0), rospy.Duration(2.0))
+        # Odometry at the instant the schema manager reported the goal (this checker is not in a
+        # lockstep: under load its tf may trail the simulation by seconds, and the latest pose it
+        # holds was once 0.53 m short of the goal).
+        at = min(s.header.stamp for s in status if s.status == SchemaStatus.GOAL_REACHED)
+        tf = self.tf.lookup_transform('map', 'base_footprint', at, rospy.Duration(5.0))
         odo_error = math.hypot(tf.transform.translation.x - goal[0], tf.transform.translation.y - goal[1])
         rospy.loginfo('odometry says %.2f m from the goal', odo_error)
         self.assertLess(odo_error, 0.5 * FT + 0.05, 'stopped away from the goal as odometry sees it')
