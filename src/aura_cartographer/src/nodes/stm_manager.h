@@ -117,7 +117,17 @@ class StmManager {
     const std::string& from = s->pose.header.frame_id;
     if (!from.empty() && from != map_frame_) {
       try {
-        const auto t = tf_.lookupTransform(map_frame_, from, ros::Time(0));
+        // At the scan's own instant (ground-truth localization moves map -> odom): in lockstep
+        // waited for (at most 0.5 s of wall time), so every run puts the scan at the same place.
+        ros::Time at(0);
+        if (lockstep_) {
+          const ros::Time want = s->pose.header.stamp;
+          const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(0.5);
+          while (!tf_.canTransform(map_frame_, from, want) && ros::WallTime::now() < until && ros::ok())
+            ros::WallDuration(0.001).sleep();
+          if (tf_.canTransform(map_frame_, from, want)) at = want;
+        }
+        const auto t = tf_.lookupTransform(map_frame_, from, at);
         tf2::Transform tr;
         tr.setOrigin({t.transform.translation.x, t.transform.translation.y, t.transform.translation.z});
         tr.setRotation({t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w});

@@ -120,10 +120,17 @@ class NavigatorNode {
     }
   }
 
-  bool robotPosition(Vec2* out) {
+  // At `at` when it is given and tf has it within ~tf_timeout (a replan: the pose of the instant
+  // the pilot failed the leg, the same in every run of a lockstep simulation), else the latest.
+  bool robotPosition(Vec2* out, const ros::Time& at = ros::Time(0)) {
     try {
-      awaitTransform(frame_, robot_frame_, ros::Time(0));
-      const auto t = tf_.lookupTransform(frame_, robot_frame_, ros::Time(0));
+      ros::Time when = at;
+      if (!at.isZero()) {
+        awaitTransform(frame_, robot_frame_, at);
+        if (!tf_.canTransform(frame_, robot_frame_, at)) when = ros::Time(0);
+      }
+      if (when.isZero()) awaitTransform(frame_, robot_frame_, ros::Time(0));
+      const auto t = tf_.lookupTransform(frame_, robot_frame_, when);
       *out = Vec2(t.transform.translation.x, t.transform.translation.y);
       return true;
     } catch (const tf2::TransformException& e) {
@@ -222,7 +229,7 @@ class NavigatorNode {
         mission_.options.blockers.push_back({c, b.radius});
     }
     Vec2 start;
-    if (!robotPosition(&start)) {
+    if (!robotPosition(&start, msg->header.stamp)) {
       // Without a pose, the failed leg's start (the pilot fell back to it) is the best guess.
       const auto& leg = mission_.route.legs.at(std::min<size_t>(msg->leg_index, mission_.route.legs.size() - 1));
       start = Vec2(leg.start.x, leg.start.y);

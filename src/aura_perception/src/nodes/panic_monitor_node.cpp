@@ -16,6 +16,7 @@
 // run); the vehicle interface (its ~lockstep_panic_delay, the same 0.25 s) applies a panic
 // stamped s at its first control step at or after s + 0.25. So reflexes act at the same instants in
 // every run; 0.16 s after the scan went out instead of as soon as this node has read it.
+#include "aura_perception/lockstep_hold.h"
 #include "aura_perception/panic.h"
 
 #include <aura_msgs/Blockage.h>
@@ -24,7 +25,6 @@
 #include <aura_msgs/SonarScan.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
-#include <std_msgs/Header.h>
 
 #include <cmath>
 #include <deque>
@@ -60,20 +60,7 @@ class PanicMonitor {
     odom_sub_ = nh.subscribe("odom", 10, &PanicMonitor::onOdom, this, ros::TransportHints().tcpNoDelay());
     motor_sub_ = nh.subscribe("motor_command", 10, &PanicMonitor::onMotor, this, ros::TransportHints().tcpNoDelay());
     scan_sub_ = nh.subscribe("sonar/scan", lockstep_ ? 50 : 5, &PanicMonitor::onScan, this, ros::TransportHints().tcpNoDelay());
-    if (lockstep_) {
-      hold_pub_ = nh.advertise<std_msgs::Header>("drv_sim/lockstep_hold", 10);
-      hold_timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
-        std::lock_guard<std::mutex> l(mu_);
-        if (scan_sub_.getNumPublishers() > 0) publishHold();
-      });
-    }
-  }
-
-  void publishHold() {
-    std_msgs::Header h;
-    h.stamp = ros::Time(last_scan_ + lockstep_delay_);
-    h.frame_id = hold_name_;
-    hold_pub_.publish(h);
+    if (lockstep_) hold_.start(nh, &scan_sub_, hold_name_, lockstep_delay_);
   }
 
   struct Motion {
@@ -198,10 +185,7 @@ class PanicMonitor {
         panic_pub_.publish(p);
       }
     }
-    if (lockstep_) {
-      last_scan_ = std::max(last_scan_, s.stamp);
-      publishHold();
-    }
+    if (lockstep_) hold_.taken(s.stamp);
   }
 
   std::mutex mu_;
@@ -215,10 +199,9 @@ class PanicMonitor {
   long dropped_ = 0;
   ros::Publisher panic_pub_, blockage_pub_;
   ros::Subscriber odom_sub_, motor_sub_, scan_sub_;
-  ros::Publisher hold_pub_;
-  ros::WallTimer hold_timer_;
+  LockstepHold hold_;
   bool lockstep_ = false;
-  double lockstep_delay_ = 0.25, last_scan_ = 0.0;
+  double lockstep_delay_ = 0.25;
   std::string hold_name_;
   std::deque<Motion> odoms_, motors_;
 };

@@ -6,13 +6,13 @@
 //              aura/doors                aura_msgs/Doors (latched: every door found so far)
 //              aura/perception_markers   visualization_msgs/MarkerArray (tracks shaded by certainty, doors)
 // Invalid readings (NaN, negative) are dropped and counted, never obstacles.
+#include "aura_perception/lockstep_hold.h"
 #include "aura_perception/sonar.h"
 
 #include <aura_msgs/Doors.h>
 #include <aura_msgs/PerceivedObstacles.h>
 #include <aura_msgs/SonarScan.h>
 #include <ros/ros.h>
-#include <std_msgs/Header.h>
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -59,19 +59,7 @@ class SonarProcessor {
     pnh.param("lockstep_hold_ahead", hold_ahead_, 0.3);
     pnh.param<std::string>("lockstep_client", hold_name_, "sonar_processor");
     scan_sub_ = nh.subscribe("sonar/scan", lockstep_ ? 50 : 5, &SonarProcessor::onScan, this, ros::TransportHints().tcpNoDelay());
-    if (lockstep_) {
-      hold_pub_ = nh.advertise<std_msgs::Header>("drv_sim/lockstep_hold", 10);
-      hold_timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
-        if (scan_sub_.getNumPublishers() > 0) publishHold();
-      });
-    }
-  }
-
-  void publishHold() {
-    std_msgs::Header h;
-    h.stamp = ros::Time(last_out_ + hold_ahead_);
-    h.frame_id = hold_name_;
-    hold_pub_.publish(h);
+    if (lockstep_) hold_.start(nh, &scan_sub_, hold_name_, hold_ahead_);
   }
 
  private:
@@ -124,10 +112,9 @@ class SonarProcessor {
     if (auto d = doors_.update(s)) addDoor(*d, frame, m->header.stamp);
     if (marker_pub_.getNumSubscribers() > 0) publishMarkers(out);
     if (lockstep_) {
-      double done = m->header.stamp.toSec();
-      for (float o : m->time_offsets) done = std::max(done, m->header.stamp.toSec() + o);
-      last_out_ = done;
-      publishHold();
+      double out = m->header.stamp.toSec();  // when the scan went out: its last bank's firing
+      for (float o : m->time_offsets) out = std::max(out, m->header.stamp.toSec() + o);
+      hold_.taken(out);
     }
   }
 
@@ -214,10 +201,9 @@ class SonarProcessor {
   double door_merge_ = 0.9144;  // m: 3 ft, the same door seen again
   ros::Publisher obstacles_pub_, doors_pub_, marker_pub_;
   ros::Subscriber scan_sub_;
-  ros::Publisher hold_pub_;
-  ros::WallTimer hold_timer_;
+  LockstepHold hold_;
   bool lockstep_ = false;
-  double hold_ahead_ = 0.3, last_out_ = 0.0;
+  double hold_ahead_ = 0.3;
   std::string hold_name_;
 };
 

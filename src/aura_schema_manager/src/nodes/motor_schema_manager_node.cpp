@@ -489,9 +489,12 @@ class MotorSchemaManager {
     const std::string& frame = percepts_msg_->header.frame_id;
     if (!frame.empty() && frame != map_frame_) {
       const uint64_t gen = tf_generation_.load();
-      if (!percept_tf_valid_ || gen != percept_tf_gen_ || frame != percept_tf_frame_) {
+      // In lockstep at the cycle's instant (awaitInputs has waited for the pose of it, and
+      // map -> odom moves with ground-truth localization), looked up every cycle.
+      const bool exact = lockstep_ && wait_pose_;
+      if (exact || !percept_tf_valid_ || gen != percept_tf_gen_ || frame != percept_tf_frame_) {
         try {
-          const auto t = tf_.lookupTransform(map_frame_, frame, ros::Time(0));
+          const auto t = tf_.lookupTransform(map_frame_, frame, exact && tf_.canTransform(map_frame_, frame, now) ? now : ros::Time(0));
           tf2::Quaternion q(t.transform.rotation.x, t.transform.rotation.y, t.transform.rotation.z, t.transform.rotation.w);
           double r, pi, yaw;
           tf2::Matrix3x3(q).getRPY(r, pi, yaw);

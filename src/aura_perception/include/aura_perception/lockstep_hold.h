@@ -1,0 +1,60 @@
+// A perception node's part in drv_sim's lockstep (~lockstep): it holds the simulation `ahead`
+// seconds past the last input it has taken in (taken()), so that it takes in every scan however
+// loaded the machine is, and from t = 0 until its input subscription is connected. The hold goes
+// out again every half second of wall time (one sent before drv_sim connected is lost).
+#pragma once
+
+#include <ros/ros.h>
+#include <std_msgs/Header.h>
+
+#include <algorithm>
+#include <mutex>
+#include <string>
+
+namespace aura {
+namespace perception {
+
+class LockstepHold {
+ public:
+  // input: the subscription whose messages are taken in; name: the client's name in drv_sim's
+  // lockstep_clients. The subscription must outlive this object.
+  void start(ros::NodeHandle& nh, const ros::Subscriber* input, const std::string& name, double ahead) {
+    input_ = input;
+    name_ = name;
+    ahead_ = ahead;
+    pub_ = nh.advertise<std_msgs::Header>("drv_sim/lockstep_hold", 10);
+    timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
+      if (input_->getNumPublishers() > 0) publish();
+    });
+  }
+
+  // The input stamped `t` (s) has been taken in: the simulation may run to t + ahead.
+  void taken(double t) {
+    {
+      std::lock_guard<std::mutex> l(mu_);
+      last_ = std::max(last_, t);
+    }
+    publish();
+  }
+
+ private:
+  void publish() {
+    std_msgs::Header h;
+    {
+      std::lock_guard<std::mutex> l(mu_);
+      h.stamp = ros::Time(last_ + ahead_);
+    }
+    h.frame_id = name_;
+    pub_.publish(h);
+  }
+
+  const ros::Subscriber* input_ = nullptr;
+  std::string name_;
+  double ahead_ = 0.3, last_ = 0.0;
+  std::mutex mu_;
+  ros::Publisher pub_;
+  ros::WallTimer timer_;
+};
+
+}  // namespace perception
+}  // namespace aura
