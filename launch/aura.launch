@@ -12,6 +12,7 @@
   <arg name="search" default="a1"/>         <!-- a1 | a3: the navigator's A* variant (L1565) -->
   <arg name="tf_prefix" default="$(eval (arg('ns') + '/') if arg('ns') else '')"/>
   <arg name="lockstep" default="false"/>    <!-- with sim.launch lockstep:=true lockstep_motor_period:=0.1 -->
+  <arg name="lockstep_panic_delay" default="0.25"/>  <!-- s: the panic monitor's hold past each scan (sim.launch's, the same) -->
   <arg name="pilot" default="true"/>        <!-- false: no pilot (a test drives the legs itself) -->
   <arg name="pilot_rules" default="$(find aura_pilot)/config/pilot_rules.yaml"/>
 
@@ -51,6 +52,7 @@
     <node pkg="aura_perception" type="panic_monitor" name="panic_monitor" output="screen" respawn="true">
       <rosparam file="$(find aura_perception)/config/panic_monitor.yaml" command="load"/>
       <param name="lockstep" value="$(arg lockstep)"/>
+      <param name="lockstep_delay" value="$(arg lockstep_panic_delay)"/>
     </node>
     <node if="$(arg edit)" pkg="aura_cartographer" type="map_editor.py" name="map_editor" output="screen">
       <param name="map" value="$(arg map)"/>

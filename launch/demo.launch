@@ -18,6 +18,9 @@
   <arg name="search" default="a1"/>
   <arg name="pilot" default="true"/>
   <arg name="record" default=""/>
+  <!-- s: in lockstep a panic stamped s acts at the vehicle interface's first control step at or
+       after s + this; the panic monitor holds the simulation that long past each scan -->
+  <arg name="lockstep_panic_delay" default="0.25"/>
   <arg name="localization" default="odometry"/>  <!-- odometry | ground_truth (see sim.launch) -->             <!-- a bag file path: rosbag records the run there -->
 
   <include file="$(dirname)/sim.launch">
@@ -31,7 +34,7 @@
     <!-- In lockstep the AuRA nodes that join it (the pilot, STM, the sonar processor, the panic
          monitor) hold t = 0 too, until each is connected and has said so. -->
     <arg name="lockstep_clients" value="$(eval ','.join([c for c in [arg('lockstep_clients')] + (['pilot', 'cartographer_stm', 'sonar_processor', 'panic_monitor'] if arg('lockstep') and arg('pilot') else []) if c]))"/>
-    <arg name="lockstep_panic_delay" value="$(eval 0.25 if arg('lockstep') and arg('pilot') else 0)"/>
+    <arg name="lockstep_panic_delay" value="$(eval arg('lockstep_panic_delay') if arg('lockstep') and arg('pilot') else 0)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="localization" value="$(arg localization)"/>
   </include>
@@ -41,6 +44,7 @@
     <arg name="search" value="$(arg search)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="pilot" value="$(arg pilot)"/>
+    <arg name="lockstep_panic_delay" value="$(arg lockstep_panic_delay)"/>
   </include>
   <node if="$(eval bool(arg('record')))" pkg="rosbag" type="record" name="record"
         args="-O $(arg record) /clock /tf /tf_static /drv_sim/ground_truth /drv_sim/collisions /odom /sonar/scan

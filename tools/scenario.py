@@ -247,7 +247,7 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     from aura_drv_sim.lockstep import LockstepClient
     from aura_msgs.msg import Collision, LegStatus, NavigateAction, NavigateGoal, Route
     from nav_msgs.msg import Odometry
-    from std_msgs.msg import String
+    from std_msgs.msg import Header, String
 
     def alive():
         return all(p.poll() is None for p in procs)
@@ -303,6 +303,8 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     rospy.Subscriber('drv_sim/ground_truth', Odometry, on_truth)
     rospy.Subscriber('drv_sim/collisions', Collision, collisions.append)
     rospy.Subscriber('aura/leg_status', LegStatus, on_leg)
+    stm_acks = []
+    rospy.Subscriber('aura/stm/leg_status_ack', Header, stm_acks.append)
     rospy.Subscriber('aura/route', Route, on_route)
     rospy.Subscriber('aura/pilot/decisions', String, on_decision)
     end = time.monotonic() + 120
@@ -340,6 +342,12 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     end = time.monotonic() + 120
     while (not any(m.status == LegStatus.STARTED for m in legs) and client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE)
            and time.monotonic() < end and alive()):
+        time.sleep(0.002)
+    # ... and STM has it (the pilot waits for STM's receipt; so does this runner, which holds
+    # the simulation too): STM re-anchors its grid before the first scan after the start.
+    started = [m for m in legs if m.status == LegStatus.STARTED][:1]
+    end = time.monotonic() + 10
+    while started and not any(h.stamp == started[0].header.stamp for h in stm_acks) and time.monotonic() < end and alive():
         time.sleep(0.002)
     shapes = static_shapes(w)
     radius = w['map']['robot']['radius']

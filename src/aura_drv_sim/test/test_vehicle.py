@@ -16,6 +16,7 @@ from aura_msgs.msg import Collision, DrvCommand, MotorCommand, Panic
 from aura_msgs.srv import DrvPrimitive, DrvPrimitiveRequest, GetDrvStatus
 from aura_drv_sim.lockstep import LockstepClient
 from nav_msgs.msg import Odometry, Path
+from std_msgs.msg import Header
 from visualization_msgs.msg import MarkerArray
 
 
@@ -32,6 +33,8 @@ class VehicleTest(unittest.TestCase):
         rospy.Subscriber('odom', Odometry, cls._on_odom)
         cls.motor = rospy.Publisher('motor_command', MotorCommand, queue_size=10)
         cls.panic = rospy.Publisher('aura/panic', Panic, queue_size=10, latch=False)
+        cls.panic_acks = []
+        rospy.Subscriber('aura/panic_ack', Header, cls.panic_acks.append)
         rospy.wait_for_service('drv/primitive', timeout=60)
         cls.primitive = rospy.ServiceProxy('drv/primitive', DrvPrimitive)
         rospy.wait_for_service('drv/get_status', timeout=60)
@@ -114,6 +117,11 @@ class VehicleTest(unittest.TestCase):
             self.assertLess(time.monotonic(), deadline, 'the vehicle interface never saw the panic')
             time.sleep(0.001)
         self.assertEqual(rospy.get_time(), t0, 'simulated time was held')
+        # Its receipt, addressed to this node (a lockstep panic monitor waits for it).
+        deadline = time.monotonic() + 10.0
+        while not any(a.stamp == p.header.stamp and a.frame_id == rospy.get_name() for a in self.panic_acks):
+            self.assertLess(time.monotonic(), deadline, 'no receipt of the panic on aura/panic_ack: %s' % self.panic_acks)
+            time.sleep(0.001)
         m = MotorCommand()
         m.velocity.x = 0.3
         while rospy.get_time() < t0 + 2.0:

@@ -28,8 +28,9 @@ With ~lockstep (drv_sim's lockstep) the pilot is a lockstep client: it lets simu
 0.1 s at a time, and at each step decides on what was published at least ~seen_lag (0.1 s)
 before it (schema status) or ~stm_lag (0.5 s: the cartographer holds the simulation 0.3 s past
 its last scan, and a ring takes 0.14 s) before it (STM), with the pose of that instant, waiting
-for each to have come (await_inputs); its schema commands are stamped
-and acknowledged (aura_drv_sim.lockstep.AckedPublisher); after it fails a leg it holds the
+for each to have come (await_inputs); its schema commands and leg statuses are stamped and
+acknowledged (by the schema manager and STM: aura_drv_sim.lockstep.AckedPublisher, acks on
+aura/schema_command_ack and aura/stm/leg_status_ack); after it fails a leg it holds the
 simulation until the navigator's new route (or its verdict) is in. So a mission repeats exactly
 however loaded the machine is.
 """
@@ -140,12 +141,17 @@ class Pilot:
             self.cmd_pub = rospy.Publisher('aura/schema_command', SchemaCommand, queue_size=5, latch=True)
         # Lockstep: what came in, taken up at the step it is due (see run_lockstep).
         self.status_in, self.stm_in = [], []
+        self.first_scan_out = None
         self.last_status_stamp = self.last_stm_stamp = None  # lockstep: the newest stamps that came
         self.wait_for = {'pose': True, 'status': True, 'stm': True}
         self.pose_at = None         # lockstep: the instant pose() looks the robot up at
         self.awaiting = None        # lockstep: (route id, time) of a failed leg's wait for a new route
         self.nav_state = None
-        self.leg_pub = rospy.Publisher('aura/leg_status', LegStatus, queue_size=20)
+        if self.lockstep:
+            # STM re-anchors its grid on a leg's STARTED: held at the stamp until STM has it.
+            self.leg_pub = AckedPublisher('aura/leg_status', LegStatus, 'aura/stm/leg_status_ack', queue_size=20)
+        else:
+            self.leg_pub = rospy.Publisher('aura/leg_status', LegStatus, queue_size=20)
         self.say_pub = rospy.Publisher('aura/pilot/decisions', String, queue_size=20, latch=True)
         self.marker_pub = rospy.Publisher('aura/pilot/markers', MarkerArray, queue_size=5, latch=True)
         rospy.Subscriber('aura/mission_params', MissionParams, self.on_params)
@@ -229,10 +235,17 @@ class Pilot:
                 missing = []
                 if self.wait_for['pose'] and not self.tf.can_transform(self.map_frame, self.robot_frame, self.pose_at):
                     missing.append('pose')
-                if self.wait_for['status'] and self.last_status_stamp is not None and \
-                        self.last_status_stamp < t - self.seen_lag - 1e-6:
+                # None yet: the schema manager's first status comes at its first cycle (0.1 s),
+                # STM's first with drv_sim's first scan (~first_scan_out; unknown: not waited for).
+                status = self.last_status_stamp if self.last_status_stamp is not None else 0.1 - 2e-6
+                if self.wait_for['status'] and status < t - self.seen_lag - 1e-6:
                     missing.append('status')
-                if self.wait_for['stm'] and self.last_stm_stamp is not None and self.last_stm_stamp <= t - self.stm_lag + 1e-6:
+                stm = self.last_stm_stamp
+                if stm is None:
+                    if self.first_scan_out is None or self.first_scan_out < 0:
+                        self.first_scan_out = rospy.get_param('drv_sim/first_scan_out', -1.0)
+                    stm = self.first_scan_out - 2e-6 if self.first_scan_out >= 0 else float('inf')
+                if self.wait_for['stm'] and stm <= t - self.stm_lag + 1e-6:
                     missing.append('stm')
             if not missing:
                 return

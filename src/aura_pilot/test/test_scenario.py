@@ -139,15 +139,11 @@ class Scenario(unittest.TestCase):
             self.assertTrue(r['reason'])
         self.assertNotIn('the launch ended early', r['reason'])
 
-    def test_a_mission_repeats_exactly_under_load(self):
-        # Lockstep end to end (the pilot, STM, the sonar processor and the panic monitor are
-        # lockstep clients; the runner starts the mission at t = 0): the blocked sidewalk (a
-        # yield, a local path reorientation) twice, the second time with both cores kept busy by
-        # other processes: the same true pose, to the nanometre, at the same simulated instant.
-        rc1, r1, out1 = run(SIDEWALK, '--timeout', '1500')
+    def repeats_under_load(self, world):
+        rc1, r1, out1 = run(world, '--timeout', '1500')
         hogs = [subprocess.Popen(['/usr/bin/python3', '-c', 'while True: pass']) for _ in range(2)]
         try:
-            rc2, r2, out2 = run(SIDEWALK, '--timeout', '1500')
+            rc2, r2, out2 = run(world, '--timeout', '1500')
         finally:
             for h in hogs:
                 h.kill()
@@ -156,6 +152,19 @@ class Scenario(unittest.TestCase):
         self.assertIn('fingerprint', r1)
         for k in ('success', 'sim_time_s', 'path_length_m', 'replans', 'local_reorientations', 'final_error_m', 'fingerprint'):
             self.assertEqual(r1[k], r2[k], '%s: %s quiet, %s under load (see %s, %s)' % (k, r1[k], r2[k], out1, out2))
+
+    def test_a_mission_repeats_exactly_under_load(self):
+        # Lockstep end to end (the pilot, STM, the sonar processor and the panic monitor are
+        # lockstep clients; the runner starts the mission at t = 0): the blocked sidewalk (a
+        # yield, a local path reorientation) twice, the second time with both cores kept busy by
+        # other processes: the same true pose, to the nanometre, at the same simulated instant.
+        self.repeats_under_load(SIDEWALK)
+
+    def test_a_mission_with_panics_and_replans_repeats_exactly_under_load(self):
+        # The blocked hall the same way: panic-stops and their releases (acknowledged by the
+        # vehicle interface before the panic monitor lets the simulation on), two replans (each
+        # new leg's STARTED acknowledged by STM, which re-anchors its grid between two scans).
+        self.repeats_under_load(HALL)
 
     def test_seeded_random_fields_are_crossed_without_contact(self):
         # Issue 7: a field of random unmodeled obstacles, seeded, at least 20 runs: zero collisions

@@ -8,12 +8,17 @@
 //                                  in parts of at most ~stm_piece_cells squared cells, without
 //                                  the parts the map already holds: walls and mapped obstacles)
 //              drv_sim/lockstep_hold  std_msgs/Header (~lockstep only)
+//              aura/stm/leg_status_ack  std_msgs/Header (~lockstep only: each leg status as it is
+//                                  taken in, a STARTED once its route is here too: seq, stamp, sender)
 // With ~lockstep (drv_sim's lockstep), STM is published from the scans, not a timer: after every
 // scan, stamped with the instant that scan went out (its stamp + its largest time offset), and
 // the node holds the
 // simulation ~lockstep_hold_ahead (0.3 s) past the last scan it has taken in, so that what it
 // publishes is the same, at the same instants, however loaded the machine is: a consumer that
-// decides at t on STM stamped at most t - hold_ahead has all of it.
+// decides at t on STM stamped at most t - hold_ahead has all of it. A leg's STARTED (stamped t
+// by the pilot, which holds the simulation at t until it is acknowledged) re-anchors the grid
+// just before the first scan that went out after t, never before a scan that went out at or
+// before it, whichever of the two came first over their two connections.
 #pragma once
 
 #include "aura_cartographer/stm_grid.h"
@@ -31,6 +36,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <cmath>
+#include <deque>
 #include <functional>
 
 namespace aura {
@@ -60,8 +66,9 @@ class StmManager {
     const auto hints = ros::TransportHints().tcpNoDelay();
     scan_sub_ = nh.subscribe("sonar/scan", lockstep_ ? 50 : 5, &StmManager::onScan, this, hints);
     route_sub_ = nh.subscribe("aura/route", 2, &StmManager::onRoute, this, hints);
-    leg_sub_ = nh.subscribe("aura/leg_status", 10, &StmManager::onLeg, this, hints);
+    leg_sub_ = nh.subscribe("aura/leg_status", 10, &StmManager::onLegEvent, this, hints);
     if (lockstep_) {
+      leg_ack_pub_ = nh.advertise<std_msgs::Header>("aura/stm/leg_status_ack", 20);
       hold_pub_ = nh.advertise<std_msgs::Header>("drv_sim/lockstep_hold", 10);
       pnh.param<std::string>("lockstep_client", hold_name_, "cartographer_stm");
       // The hold again every half second of wall time (one sent before drv_sim connected is
@@ -85,19 +92,58 @@ class StmManager {
     route_ = r;
     // The pilot's STARTED for this route's leg may have come first (it comes from the pilot, the
     // route from the navigator): take it up now.
-    if (pending_start_ && pending_start_->route_id == r->id) onLeg(pending_start_);
+    if (pending_start_ && pending_start_->route_id == r->id) {
+      if (lockstep_) {
+        starts_.push_back(pending_start_);
+        ack(pending_start_, pending_sender_);
+      } else {
+        reanchorTo(*pending_start_);
+      }
+    }
     pending_start_.reset();
   }
 
-  void onLeg(const aura_msgs::LegStatus::ConstPtr& s) {
-    if (s->status != aura_msgs::LegStatus::STARTED) return;
-    if (!route_ || s->route_id != route_->id) {
-      pending_start_ = s;
+  void onLegEvent(const ros::MessageEvent<aura_msgs::LegStatus const>& ev) {
+    const auto& s = ev.getConstMessage();
+    if (s->status != aura_msgs::LegStatus::STARTED) {
+      if (lockstep_) ack(s, ev.getPublisherName());
       return;
     }
-    if (s->leg_index >= route_->legs.size()) return;
+    if (!route_ || s->route_id != route_->id) {
+      // Acknowledged (and, in lockstep, queued) when its route comes.
+      pending_start_ = s;
+      pending_sender_ = ev.getPublisherName();
+      return;
+    }
+    if (!lockstep_) {
+      reanchorTo(*s);
+      return;
+    }
+    starts_.push_back(s);
+    ack(s, ev.getPublisherName());
+  }
+
+  void ack(const aura_msgs::LegStatus::ConstPtr& s, const std::string& sender) {
+    std_msgs::Header a;
+    a.seq = s->header.seq;
+    a.stamp = s->header.stamp;
+    a.frame_id = sender;
+    leg_ack_pub_.publish(a);
+  }
+
+  // In lockstep: the leg starts stamped before `out` (a scan's going-out instant; 1 us of slack,
+  // the simulator's clock is a sum of 2 ms steps), in the order they came.
+  void takeStarts(double out) {
+    while (!starts_.empty() && starts_.front()->header.stamp.toSec() < out - 1e-6) {
+      reanchorTo(*starts_.front());
+      starts_.pop_front();
+    }
+  }
+
+  void reanchorTo(const aura_msgs::LegStatus& s) {
+    if (!route_ || s.route_id != route_->id || s.leg_index >= route_->legs.size()) return;
     // The grid moves with each new leg: along it, the leg's start a little inside its back edge.
-    const auto& leg = route_->legs[s->leg_index];
+    const auto& leg = route_->legs[s.leg_index];
     const Eigen::Vector2d a(leg.start.x, leg.start.y), b(leg.end.x, leg.end.y);
     const Eigen::Vector2d d = b - a;
     const double len = d.norm(), yaw = len > 1e-9 ? std::atan2(d.y(), d.x()) : 0.0;
@@ -105,7 +151,7 @@ class StmManager {
     const double ahead = std::min(0.5 * len, std::max(0.0, half - 2 * grid_.params().resolution));
     grid_.reanchor(a + (len > 1e-9 ? Eigen::Vector2d(d / len * ahead) : Eigen::Vector2d::Zero()), yaw);
     anchored_ = true;
-    ROS_INFO("cartographer: STM grid re-anchored to leg %u of route %u", s->leg_index, s->route_id);
+    ROS_INFO("cartographer: STM grid re-anchored to leg %u of route %u", s.leg_index, s.route_id);
   }
 
   void onScan(const aura_msgs::SonarScan::ConstPtr& s) {
@@ -142,6 +188,9 @@ class StmManager {
         return;
       }
     }
+    double out = s->header.stamp.toSec();
+    for (float o : s->time_offsets) out = std::max(out, s->header.stamp.toSec() + o);
+    if (lockstep_) takeStarts(out);
     if (!anchored_) {
       grid_.reanchor(Eigen::Vector2d(x, y), yaw);
       anchored_ = true;
@@ -163,8 +212,6 @@ class StmManager {
     }
     dirty_ = true;
     if (lockstep_) {
-      double out = s->header.stamp.toSec();
-      for (float o : s->time_offsets) out = std::max(out, s->header.stamp.toSec() + o);
       // Every scan: a lockstep consumer (the pilot) knows it has all STM up to an instant once
       // one stamped after it has come (one connection keeps their order).
       publishAt(ros::Time(out));
@@ -226,6 +273,8 @@ class StmManager {
   ltm::StmGrid grid_;
   aura_msgs::Route::ConstPtr route_;
   aura_msgs::LegStatus::ConstPtr pending_start_;
+  std::string pending_sender_;
+  std::deque<aura_msgs::LegStatus::ConstPtr> starts_;  // lockstep: acknowledged, not yet applied
   bool anchored_ = false, dirty_ = false;
   long dropped_reported_ = 0;
   double threshold_ = 0.5;       // A26: cells at or above +0.5 are obstacles
@@ -241,7 +290,7 @@ class StmManager {
   std::function<bool(const Eigen::Vector2d&, double)> known_;
   double ring_radius_ = 0.4572;  // m: the transducers on the 1.5 ft body (L4359)
   std::string map_frame_ = "map";
-  ros::Publisher grid_pub_, obstacles_pub_, hold_pub_;
+  ros::Publisher grid_pub_, obstacles_pub_, hold_pub_, leg_ack_pub_;
   bool lockstep_ = false;
   double hold_ahead_ = 0.3;  // s: more than a ring's period, or the simulation would wait for a scan it holds back
   double period_ = 1.0, last_out_ = 0.0;

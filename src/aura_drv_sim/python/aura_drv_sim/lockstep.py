@@ -89,6 +89,16 @@ class AckedPublisher:
             del self._acks[:-100]
             self._cond.notify_all()
 
+    def _connected(self):
+        """The nodes that acknowledge (publishers of the ack topic we are connected to) all
+        subscribe to the topic through a connection of ours."""
+        try:
+            ackers = {c.callerid_pub for c in list(self.sub.impl.connections)}
+            readers = {c.endpoint_id for c in list(self.pub.impl.connections)}
+        except AttributeError:  # another rospy: by the counts only
+            return self.pub.get_num_connections() > 0 and self.sub.get_num_connections() > 0
+        return bool(ackers) and ackers <= readers
+
     def get_num_connections(self):
         return self.pub.get_num_connections()
 
@@ -96,9 +106,10 @@ class AckedPublisher:
         """Publish and wait up to `timeout` wall seconds for the acknowledgement; True if it came."""
         if msg.header.stamp.is_zero():
             msg.header.stamp = rospy.Time.now()
-        # Both ends connected first: a message sent before would be acknowledged to nobody.
+        # Both ends connected first: a message sent before would be acknowledged to nobody, or
+        # not reach the node that acknowledges (other nodes may subscribe to the topic too).
         end = time.monotonic() + timeout
-        while (self.pub.get_num_connections() == 0 or self.sub.get_num_connections() == 0) and not rospy.is_shutdown():
+        while not self._connected() and not rospy.is_shutdown():
             if time.monotonic() > end:
                 break
             time.sleep(0.005)

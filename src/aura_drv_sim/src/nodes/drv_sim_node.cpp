@@ -120,6 +120,19 @@ class DrvSim {
       banks_[s.plugin->bank()].push_back(sensors_.size());
       sensors_.push_back(std::move(s));
     }
+    // When the first scan goes out (its last bank fires; the ring starts at t = 0), for lockstep
+    // consumers that must know whether a scan is owed before any has come: ~first_scan_out.
+    if (!banks_.empty()) {
+      double t = 0.0;
+      size_t b = 0;
+      for (const auto& bank : banks_) {
+        if (++b == banks_.size()) break;
+        double ping = 0.0;
+        for (size_t idx : bank.second) ping = std::max(ping, sensors_[idx].plugin->pingDuration());
+        t = std::ceil((t + ping - 1e-6) / dt_ - 1e-9) * dt_;  // the first physics step at or after it
+      }
+      pnh.setParam("first_scan_out", t);
+    }
     ROS_INFO("drv_sim: %s, %zu sensor plugins in %zu banks, physics step %.4f s, real-time factor %s",
              world_path.c_str(), sensors_.size(), banks_.size(), dt_, rtf_ == 0 ? "max" : std::to_string(rtf_).c_str());
 

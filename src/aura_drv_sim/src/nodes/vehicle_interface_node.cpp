@@ -2,7 +2,8 @@
 // move-robot motor command (a velocity vector) and the Appendix B primitives, and drives the
 // DRV's motor controllers with a setpoint each control period on drv/cmd. A panic command on
 // aura/panic, straight from perception (L961, L2896-2906), takes effect at once and overrides
-// everything until released. A deadman stops a robot whose motor commands cease.
+// everything until released; each panic's receipt goes out on aura/panic_ack (std_msgs/Header:
+// its seq, stamp and sender) as it comes. A deadman stops a robot whose motor commands cease.
 #include <aura_msgs/DrvCommand.h>
 #include <aura_msgs/DrvPrimitive.h>
 #include <aura_msgs/DrvSetpoint.h>
@@ -12,6 +13,7 @@
 #include <aura_msgs/Panic.h>
 #include <aura_msgs/ShaftEncoders.h>
 #include <ros/ros.h>
+#include <std_msgs/Header.h>
 
 #include <algorithm>
 #include <cmath>
@@ -45,6 +47,7 @@ class VehicleInterface {
     pnh.param("lockstep_panic_delay", lockstep_panic_delay_, 0.0);
     setpoint_pub_ = nh.advertise<aura_msgs::DrvSetpoint>("drv/cmd", 10);
     status_pub_ = nh.advertise<aura_msgs::DrvStatus>("drv/status", 10);
+    panic_ack_pub_ = nh.advertise<std_msgs::Header>("aura/panic_ack", 20);
     motor_sub_ = nh.subscribe("motor_command", 10, &VehicleInterface::onMotor, this, ros::TransportHints().tcpNoDelay());
     panic_sub_ = nh.subscribe("aura/panic", 10, &VehicleInterface::onPanic, this, ros::TransportHints().tcpNoDelay());
     enc_sub_ = nh.subscribe("drv/encoders", 10, &VehicleInterface::onEncoders, this, ros::TransportHints().tcpNoDelay());
@@ -68,8 +71,16 @@ class VehicleInterface {
     if (lockstep_) tryLockstepStep();
   }
 
-  void onPanic(const aura_msgs::Panic::ConstPtr& p) {
+  void onPanic(const ros::MessageEvent<aura_msgs::Panic const>& ev) {
+    const auto& p = ev.getConstMessage();
     std::lock_guard<std::mutex> l(mutex_);
+    // Its receipt, as it comes (a lockstep panic monitor waits for it before letting the
+    // simulation run on).
+    std_msgs::Header ack;
+    ack.seq = p->header.seq;
+    ack.stamp = p->header.stamp;
+    ack.frame_id = ev.getPublisherName();
+    panic_ack_pub_.publish(ack);
     if (lockstep_ && lockstep_panic_delay_ > 0 && !p->header.stamp.isZero()) {
       pending_panics_.push_back(p);
       return;
@@ -131,12 +142,19 @@ class VehicleInterface {
   // Runs the control step for the pending encoder tick once its inputs are in (mutex held).
   void tryLockstepStep() {
     if (!tick_pending_) return;
-    if (lockstep_motor_period_ > 0 && mode_ != Mode::kPrimitive && !panic_) {
+    // The panics due at the tick first: a release due now means this step drives on the motor
+    // command of the tick, which must then be waited for like any other.
+    if (!pending_panics_.empty()) takePanics(pending_tick_);
+    if (lockstep_motor_period_ > 0) {
       // The motor source answers every lockstep_motor_period; the tick it owes is the last
-      // multiple of its period not after t.
+      // multiple of its period not after t. In a panic or a primitive it is waited for while it
+      // still answers (it answered the tick before: the schema manager does, idle or not), or
+      // the simulation would run ahead of it and its cycles would fall between the ticks.
       const double t = pending_tick_.toSec();
       const double owed = std::floor(t / lockstep_motor_period_ + 1e-6) * lockstep_motor_period_;
-      if (!have_motor_ || last_motor_.toSec() + 1e-6 < owed) return;
+      const bool answering = have_motor_ && last_motor_.toSec() + 1e-6 >= owed - lockstep_motor_period_;
+      if ((mode_ != Mode::kPrimitive && !panic_) || answering)
+        if (!have_motor_ || last_motor_.toSec() + 1e-6 < owed) return;
     }
     tick_pending_ = false;
     control(pending_tick_);
@@ -386,7 +404,7 @@ class VehicleInterface {
   std::deque<aura_msgs::DrvCommand> queue_;
   std::optional<Running> current_;
   double v_ = 0.0, w_ = 0.0, hold_v_ = 0.0, hold_w_ = 0.0;
-  ros::Publisher setpoint_pub_, status_pub_;
+  ros::Publisher setpoint_pub_, status_pub_, panic_ack_pub_;
   ros::Subscriber motor_sub_, panic_sub_, enc_sub_, command_sub_;
   ros::ServiceServer primitive_srv_, status_srv_;
   ros::ServiceClient setxy_client_;

@@ -336,7 +336,7 @@ class MotorSchemaManager {
   // In lockstep, before the cycle at t: the odometric pose of t (drv_sim publishes it with the
   // clock, and it may come a little after the clock), the last scan that went out before t (the
   // ring fires at a steady period and a scan goes out when its last bank has fired: the next is
-  // owed at the last one's stamp + period + that delay) and, for SIs bound to find-obstacle, the
+  // owed at the last one's stamp + period + that delay; the first at drv_sim's ~first_scan_out) and, for SIs bound to find-obstacle, the
   // sonar processor's tracks from that scan: without these waits a cycle used whichever had come
   // first, and two runs of an experiment parted. Each wait gives up after ~lockstep_input_timeout
   // (wall time) and is then dropped for the rest of the run.
@@ -345,6 +345,11 @@ class MotorSchemaManager {
     auto poseIn = [&] { return !wait_pose_ || tf_.canTransform(map_frame_, robot_frame_, t); };
     auto scanIn = [&] {
       std::lock_guard<std::mutex> l(mu_);
+      if (wait_scan_ && !scan_) {
+        // None yet: the first is owed at drv_sim's ~first_scan_out (unknown: not waited for).
+        if (first_scan_out_ < 0) ros::NodeHandle().getParam("drv_sim/first_scan_out", first_scan_out_);
+        return first_scan_out_ < 0 || first_scan_out_ >= t.toSec() - 1e-3;
+      }
       return !wait_scan_ || !scan_ || scan_period_ <= 0 ||
              scan_->header.stamp.toSec() + scan_period_ + scan_delay_ >= t.toSec() - 1e-3;  // float32 fields: 1 ms of slack
     };
@@ -364,7 +369,7 @@ class MotorSchemaManager {
         }
         if (!scan_in) {
           ROS_WARN("motor_schema_manager: the scan owed at %.3f s (period %.3f s) had not come at t=%.3f after %.1f s; "
-                   "cycles no longer wait for scans", scan_->header.stamp.toSec() + scan_period_ + scan_delay_, scan_period_,
+                   "cycles no longer wait for scans", scan_ ? scan_->header.stamp.toSec() + scan_period_ + scan_delay_ : first_scan_out_, scan_period_,
                    t.toSec(), input_timeout_);
           wait_scan_ = false;
         } else if (!percepts_in) {
@@ -902,6 +907,7 @@ class MotorSchemaManager {
   std::deque<aura_msgs::SchemaCommand::ConstPtr> pending_cmds_;
   double input_timeout_ = 0.5;  // s (wall) a lockstep cycle waits for its pose and tracks
   bool wait_pose_ = true, wait_scan_ = true, wait_percepts_ = true;
+  double first_scan_out_ = -1.0;  // s: when drv_sim's first scan goes out (-1: not known)
   double scan_period_ = 0, scan_delay_ = 0;  // s: onScan
   dynamic_reconfigure::Server<aura_schema_manager::MotorSchemaManagerConfig> reconfigure_;
   aura_schema_manager::MotorSchemaManagerConfig scale_ = aura_schema_manager::MotorSchemaManagerConfig::__getDefault__();
