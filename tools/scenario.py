@@ -351,8 +351,6 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
         time.sleep(0.002)
     shapes = static_shapes(w)
     radius = w['map']['robot']['radius']
-    min_clear = float('inf')
-    seen = 0
     reason = None
     killed = None
     while True:
@@ -377,10 +375,11 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
             kp = subprocess.run(['rosnode', 'kill', '/pilot'], capture_output=True, text=True)
             say('pilot killed at %.1f s simulated: %s' % (killed, (kp.stdout + kp.stderr).strip().splitlines()[-1:]))
         lock.sleep(0.5)
-        for p in truth[seen:]:
-            min_clear = min(min_clear, clearance(p, shapes, radius))
-        seen = len(truth)
     sim_time = (rospy.Time.now() - t0).to_sec()
+    # The truth up to now in (this runner holds the simulation; drv_sim sends it every 0.1 s).
+    end = time.monotonic() + 5.0
+    while (not truth_t or truth_t[-1] < rospy.Time.now().to_sec() - 0.2) and time.monotonic() < end:
+        time.sleep(0.005)
     # Freeze what the callbacks collect (they keep running while the picture is drawn).
     truth, collisions, routes, failures, legs, decisions = (list(truth), list(collisions), list(routes), list(failures),
                                                              list(legs), list(decisions))
@@ -396,20 +395,21 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
         reason = res.reason if res else 'no result from the mission planner'
     if success and collisions:
         success, reason = False, 'goal reached but touched %s' % ', '.join(sorted({c.other for c in collisions}))
+    done = {(s.route_id, s.leg_index) for s in legs if s.status == LegStatus.COMPLETE}
+    if success and done:
+        # The pilot's word that the last leg is complete, not when this runner happened to see
+        # the mission end (up to its 0.5 s step later): the same in every run.
+        sim_time = max(s.header.stamp.to_sec() for s in legs if s.status == LegStatus.COMPLETE) - t0.to_sec()
     # The path until the mission ended (the truth that came in after it, while this runner
     # noticed, is not the mission's).
     t_end = t0.to_sec() + sim_time + 1e-6
     upto = [p for t, p in zip(truth_t, truth) if t <= t_end] or truth
     length = sum(math.hypot(q[0] - p[0], q[1] - p[1]) for p, q in zip(upto, upto[1:]))
-    final = math.hypot(truth[-1][0] - goal[0], truth[-1][1] - goal[1]) if truth else float('nan')
+    min_clear = min((clearance(p, shapes, radius) for p in upto), default=float('inf'))
+    final = math.hypot(upto[-1][0] - goal[0], upto[-1][1] - goal[1]) if upto else float('nan')
     if success and not final <= a.goal_tolerance:
         # The mission planner takes the pilot's word; the runner checks where the robot is.
         success, reason = False, 'reported as reached, but the robot stands %.2f m from the goal' % final
-    done = {(s.route_id, s.leg_index) for s in legs if s.status == LegStatus.COMPLETE}
-    if success and legs:
-        # The pilot's word that the last leg is complete, not when this runner happened to see
-        # the mission end (up to its 0.5 s step later): the same in every run.
-        sim_time = max(s.header.stamp.to_sec() for s in legs if s.status == LegStatus.COMPLETE) - t0.to_sec()
     result = {'success': success, 'reason': reason, 'sim_time_s': round(sim_time, 2), 'wall_time_s': 0.0,
               'path_length_m': round(length, 3), 'collisions': len(collisions),
               'min_clearance_m': round(min_clear, 3) if math.isfinite(min_clear) else None,
