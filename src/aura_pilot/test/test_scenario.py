@@ -139,19 +139,21 @@ class Scenario(unittest.TestCase):
             self.assertTrue(r['reason'])
         self.assertNotIn('the launch ended early', r['reason'])
 
-    def repeats_under_load(self, world):
-        rc1, r1, out1 = run(world, '--timeout', '1500')
+    def repeats_under_load(self, world, *args):
+        rc1, r1, out1 = run(world, '--timeout', '1500', *args)
         hogs = [subprocess.Popen(['/usr/bin/python3', '-c', 'while True: pass']) for _ in range(2)]
         try:
-            rc2, r2, out2 = run(world, '--timeout', '1500')
+            rc2, r2, out2 = run(world, '--timeout', '1500', *args)
         finally:
             for h in hogs:
                 h.kill()
                 h.wait()
         self.assertTrue(r1['success'], r1['reason'])
         self.assertIn('fingerprint', r1)
+        self.assertGreaterEqual(r1['local_reorientations'], 1, 'the run was to exercise a local path reorientation (%s)' % out1)
         for k in ('success', 'sim_time_s', 'path_length_m', 'replans', 'local_reorientations', 'final_error_m', 'fingerprint'):
             self.assertEqual(r1[k], r2[k], '%s: %s quiet, %s under load (see %s, %s)' % (k, r1[k], r2[k], out1, out2))
+        return r1
 
     def test_a_mission_repeats_exactly_under_load(self):
         # Lockstep end to end (the pilot, STM, the sonar processor and the panic monitor are
@@ -160,11 +162,14 @@ class Scenario(unittest.TestCase):
         # other processes: the same true pose, to the nanometre, at the same simulated instant.
         self.repeats_under_load(SIDEWALK)
 
-    def test_a_mission_with_panics_and_replans_repeats_exactly_under_load(self):
-        # The blocked hall the same way: panic-stops and their releases (acknowledged by the
-        # vehicle interface before the panic monitor lets the simulation on), two replans (each
-        # new leg's STARTED acknowledged by STM, which re-anchors its grid between two scans).
-        self.repeats_under_load(HALL)
+    def test_a_mission_with_a_panic_and_a_replan_repeats_exactly_under_load(self):
+        # Random field 2 (seed 2) the same way: a panic-stop and its release (the vehicle
+        # interface acknowledges each panic before the panic monitor lets the simulation on), a
+        # local path reorientation and a replan (the new leg's STARTED acknowledged by STM, which
+        # re-anchors its grid between two scans).
+        world, _ = random_field.write(2, tempfile.mkdtemp(prefix='aura_repeat_'))
+        r = self.repeats_under_load(world, '--seed', '2')
+        self.assertGreaterEqual(r['replans'], 1, 'the run was to exercise a replan')
 
     def test_seeded_random_fields_are_crossed_without_contact(self):
         # Issue 7: a field of random unmodeled obstacles, seeded, at least 20 runs: zero collisions
