@@ -198,5 +198,22 @@ std::vector<StmObstacle> StmGrid::obstacles(double threshold, int tile) const {
   return out;
 }
 
+bool ViewpointGate::admit(size_t i, const Vector2d& origin, double bearing, double range) {
+  if (distance_ <= 0 || !std::isfinite(range) || !std::isfinite(bearing) || !std::isfinite(origin.x()) || !std::isfinite(origin.y()))
+    return true;
+  if (last_.size() <= i) last_.resize(i + 1);
+  Last& l = last_[i];
+  if (l.set && (origin - l.origin).norm() < distance_ && std::fabs(std::remainder(bearing - l.bearing, 2 * M_PI)) < angle_ &&
+      std::fabs(range - l.range) < range_) {
+    ++refused_;
+    return false;
+  }
+  l.origin = origin;
+  l.bearing = bearing;
+  l.range = range;
+  l.set = true;
+  return true;
+}
+
 }  // namespace ltm
 }  // namespace aura

@@ -180,3 +180,48 @@ TEST(StmGrid, AWallIsReportedAsARowOfSmallParts) {
   }
   EXPECT_EQ(cells, whole[0].cells) << "every occupied cell in some part";
 }
+
+// Once per viewpoint: the same reading from the same place is refused; moving 5 cm, turning
+// 2 degrees or reading 5 cm otherwise is new evidence; each sensor keeps its own last reading;
+// a reset (the grid re-anchored and forgot) admits everything again; distance 0 admits all.
+TEST(ViewpointGate, TheSameReadingFromTheSamePlaceIsTakenInOnce) {
+  aura::ltm::ViewpointGate g(0.05, 0.035, 0.05);
+  const Vector2d at(1.0, 2.0);
+  EXPECT_TRUE(g.admit(0, at, 0.3, 2.0));
+  EXPECT_FALSE(g.admit(0, at + Vector2d(0.01, 0), 0.31, 2.02)) << "the same, near enough";
+  EXPECT_TRUE(g.admit(1, at, 0.3, 2.0)) << "another sensor";
+  EXPECT_TRUE(g.admit(0, at + Vector2d(0.06, 0), 0.3, 2.0)) << "moved 6 cm";
+  EXPECT_TRUE(g.admit(0, at + Vector2d(0.06, 0), 0.34, 2.0)) << "turned 2.3 degrees";
+  EXPECT_TRUE(g.admit(0, at + Vector2d(0.06, 0), 0.34, 2.1)) << "reads 10 cm farther: something moved";
+  EXPECT_FALSE(g.admit(0, at + Vector2d(0.06, 0), 0.34 + 2 * M_PI, 2.1)) << "bearings compared round the circle";
+  EXPECT_TRUE(g.admit(0, at, 0.3, std::nan(""))) << "not finite: for the grid to drop and count";
+  EXPECT_EQ(g.refused(), 2);
+  g.reset();
+  EXPECT_TRUE(g.admit(0, at + Vector2d(0.06, 0), 0.34, 2.1)) << "after a reset every viewpoint is new";
+  aura::ltm::ViewpointGate off(0.0);
+  EXPECT_TRUE(off.admit(0, at, 0.3, 2.0));
+  EXPECT_TRUE(off.admit(0, at, 0.3, 2.0));
+}
+
+// A robot standing before a cone 8 m off: every scan's reading taken in pushes the edges of the
+// 3.5 m arc over the threshold; taken in once, only the arc's middle may be an obstacle.
+TEST(ViewpointGate, StandingStillBeforeAFarConeDoesNotGrowAWall) {
+  const Vector2d from(0, 0);
+  const double range = 7.0;  // m: the cone 7 m east
+  auto width = [&](bool gated) {
+    StmGrid g;
+    g.reanchor(Vector2d(4, 0), 0.0);
+    aura::ltm::ViewpointGate gate(gated ? 0.05 : 0.0);
+    for (int scan = 0; scan < 100; ++scan)
+      if (gate.admit(0, from, 0.0, range)) g.addReading(from, 0.0, range);
+    double lo = 1e9, hi = -1e9;
+    for (const auto& o : g.obstacles(0.5)) {
+      lo = std::min(lo, o.centre.y() - o.radius);
+      hi = std::max(hi, o.centre.y() + o.radius);
+    }
+    return hi > lo ? hi - lo : 0.0;
+  };
+  const double every = width(false), once = width(true);
+  EXPECT_GT(every, 2.0) << "every reading: the arc's full width is an obstacle";
+  EXPECT_LT(once, 1.0) << "once: at most the arc's middle";
+}

@@ -88,5 +88,33 @@ class StmGrid {
   long dropped_ = 0;
 };
 
+// A ring's readings taken in once per viewpoint (beyond the text). Log-odds updates assume
+// independent readings, but a robot standing still reads the same thing from the same place
+// scan after scan: before a cone 8 m off, the edges of the 3.5 m arc it reads (Elfes weight 0.5)
+// crossed the threshold too, and the arcs of a few cones closed a lot's gaps (random field 13).
+// A sensor's reading is new evidence unless it comes from within `distance` (m) and `angle`
+// (rad) of where that sensor's last admitted reading came from and reads within `range` (m) of
+// it. distance 0: every reading is admitted.
+class ViewpointGate {
+ public:
+  explicit ViewpointGate(double distance = 0.0, double angle = 0.035, double range = 0.05)
+      : distance_(distance), angle_(angle), range_(range) {}
+  // Whether sensor `i`'s reading is new evidence (then it becomes the sensor's last); readings
+  // that are not finite are admitted (the grid drops and counts them).
+  bool admit(size_t i, const Eigen::Vector2d& origin, double bearing, double range);
+  void reset() { last_.clear(); }  // the grid forgot what it held: every viewpoint is new again
+  long refused() const { return refused_; }
+
+ private:
+  struct Last {
+    Eigen::Vector2d origin;
+    double bearing = 0, range = -1;
+    bool set = false;
+  };
+  double distance_, angle_, range_;
+  std::vector<Last> last_;
+  long refused_ = 0;
+};
+
 }  // namespace ltm
 }  // namespace aura

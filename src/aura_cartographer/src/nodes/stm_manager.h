@@ -36,6 +36,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <cmath>
+#include <vector>
 #include <deque>
 #include <functional>
 
@@ -53,6 +54,11 @@ class StmManager {
     pnh.param("stm_piece_cells", piece_cells_, piece_cells_);
     pnh.param("stm_known_tolerance", known_tolerance_, known_tolerance_);
     pnh.param("stm_known_radius_fraction", known_radius_fraction_, known_radius_fraction_);
+    double gate_distance = 0.05, gate_angle = 0.035, gate_range = 0.05;
+    pnh.param("stm_viewpoint_gate", gate_distance, gate_distance);
+    pnh.param("stm_viewpoint_gate_angle", gate_angle, gate_angle);
+    pnh.param("stm_viewpoint_gate_range", gate_range, gate_range);
+    gate_ = ltm::ViewpointGate(gate_distance, gate_angle, gate_range);
     pnh.param("sonar_ring_radius", ring_radius_, ring_radius_);
     pnh.param("map_frame", map_frame_, map_frame_);
     double rate = 1.0;
@@ -150,6 +156,7 @@ class StmManager {
     const double half = 0.5 * grid_.params().width * grid_.params().resolution;
     const double ahead = std::min(0.5 * len, std::max(0.0, half - 2 * grid_.params().resolution));
     grid_.reanchor(a + (len > 1e-9 ? Eigen::Vector2d(d / len * ahead) : Eigen::Vector2d::Zero()), yaw);
+    gate_.reset();
     anchored_ = true;
     ROS_INFO("cartographer: STM grid re-anchored to leg %u of route %u", s.leg_index, s.route_id);
   }
@@ -193,6 +200,7 @@ class StmManager {
     if (lockstep_) takeStarts(out);
     if (!anchored_) {
       grid_.reanchor(Eigen::Vector2d(x, y), yaw);
+      gate_.reset();
       anchored_ = true;
     }
     // A leg longer than the grid: once the robot is within a quarter of the grid of its front
@@ -204,7 +212,9 @@ class StmManager {
     for (size_t i = 0; i < s->ranges.size() && i < s->angles.size(); ++i) {
       const double bearing = yaw + s->angles[i];
       const Eigen::Vector2d origin(x + ring_radius_ * std::cos(bearing), y + ring_radius_ * std::sin(bearing));
-      grid_.addReading(origin, bearing, s->ranges[i]);
+      const double r = s->ranges[i];
+      if (!gate_.admit(i, origin, bearing, r)) continue;  // the same reading from the same place
+      grid_.addReading(origin, bearing, r);
     }
     if (grid_.dropped() > dropped_reported_) {
       ROS_WARN_THROTTLE(10, "cartographer: STM: %ld invalid sonar readings dropped so far", grid_.dropped());
@@ -288,6 +298,7 @@ class StmManager {
   // free to the navigator, replan after replan).
   double known_radius_fraction_ = 0.5;
   std::function<bool(const Eigen::Vector2d&, double)> known_;
+  ltm::ViewpointGate gate_;  // ~stm_viewpoint_gate (m), ~stm_viewpoint_gate_angle (rad), ~stm_viewpoint_gate_range (m)
   double ring_radius_ = 0.4572;  // m: the transducers on the 1.5 ft body (L4359)
   std::string map_frame_ = "map";
   ros::Publisher grid_pub_, obstacles_pub_, hold_pub_, leg_ack_pub_;
