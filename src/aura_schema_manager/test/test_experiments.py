@@ -100,7 +100,17 @@ class Experiment(unittest.TestCase):
     SEEN_LAG = 0.1
 
     def cutoff(self):
-        return rospy.Time.now().to_sec() - self.SEEN_LAG + 1e-6
+        cut = rospy.Time.now().to_sec() - self.SEEN_LAG + 1e-6
+        # Each topic comes on a connection of its own: at many times real time the ground truth
+        # and the status may still be on their way when the clock is past them (a deep queue
+        # keeps them all); wait (wall time) until both have come up to the cutoff.
+        # (Both at 10 Hz in lockstep, on the 0.1 s grid: the last at or before the cutoff.)
+        last = math.floor(cut * 10.0 + 1e-6) / 10.0 - 1e-6
+        end = time.monotonic() + 10.0
+        while not rospy.is_shutdown() and time.monotonic() < end and cut > 0.0 and not (
+                self.truth and self.truth[-1][0] >= last and self.status and self.status[-1].header.stamp.to_sec() >= last):
+            time.sleep(0.001)
+        return cut
 
     def run_until(self, seconds, done=None):
         """Simulated seconds, or until done() holds; True when done() held."""

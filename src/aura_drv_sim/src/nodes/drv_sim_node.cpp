@@ -137,7 +137,10 @@ class DrvSim {
              world_path.c_str(), sensors_.size(), banks_.size(), dt_, rtf_ == 0 ? "max" : std::to_string(rtf_).c_str());
 
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    truth_pub_ = nh.advertise<nav_msgs::Odometry>("drv_sim/ground_truth", 10);
+    // Ground truth is for observers (test checkers, the scenario runner) that measure the whole
+    // run from it: a deep queue, so a Python observer behind a run at many times real time gets
+    // every pose late rather than losing some (10 lost 1-8 of the last poses before a goal).
+    truth_pub_ = nh.advertise<nav_msgs::Odometry>("drv_sim/ground_truth", 2000);
     collision_pub_ = nh.advertise<aura_msgs::Collision>("drv_sim/collisions", 10, true);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
     enc_pub_ = nh.advertise<aura_msgs::ShaftEncoders>("drv/encoders", 10);

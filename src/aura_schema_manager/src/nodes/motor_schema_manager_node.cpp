@@ -181,7 +181,8 @@ class MotorSchemaManager {
     tf_changed_ = tf_._addTransformsChangedListener([this] { tf_generation_.fetch_add(1); });
     motor_pub_ = nh.advertise<aura_msgs::MotorCommand>("motor_command", 10);
     vectors_pub_ = nh.advertise<aura_msgs::SchemaVectors>("aura/schema_vectors", 10);
-    status_pub_ = nh.advertise<aura_msgs::SchemaStatus>("aura/schema_status", 10, true);
+    // Deep: in lockstep one per cycle, and a Python consumer many times real time may lag.
+    status_pub_ = nh.advertise<aura_msgs::SchemaStatus>("aura/schema_status", 200, true);
     marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("aura/schema_markers", 10);
     ack_pub_ = nh.advertise<std_msgs::Header>("aura/schema_command_ack", 20);
     // No Nagle delay on the inputs: a small message held back for tens of milliseconds reached a
