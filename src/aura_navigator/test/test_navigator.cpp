@@ -37,6 +37,22 @@ Fixture load(const ltm::MapFile& m, const ltm::BuildParams& bp = ltm::BuildParam
 Fixture loadFile(const std::string& name, const ltm::BuildParams& bp = ltm::BuildParams()) {
   return load(ltm::loadMap(std::string(AURA_ROOT) + "/maps/" + name), bp);
 }
+// A seeded random map in a 40 m square, its corners alternately extended and arced; false (and
+// nothing loaded) when the obstacles leave no free space (the builder's own tests cover refusals).
+bool loadRandom(uint32_t seed, int obstacles, int max_vertices, Fixture* f) {
+  ltm::RandomMapSpec spec;
+  spec.obstacles = obstacles;
+  spec.size = 40.0;
+  if (max_vertices > 0) spec.max_obstacle_vertices = max_vertices;
+  ltm::BuildParams bp;
+  bp.corner = seed % 2 ? ltm::CornerMode::kExtend : ltm::CornerMode::kArc;
+  try {
+    *f = load(ltm::randomMap(seed, spec), bp);
+  } catch (const ltm::BuildError&) {
+    return false;
+  }
+  return true;
+}
 Vec2 ft(double x, double y) { return Vec2(x * kFt, y * kFt); }
 
 // Index of the longest leg of a path (its first waypoint).
@@ -312,18 +328,8 @@ TEST(Navigator, ThousandRandomQueriesStayFreeAndNeverBeatTheOptimum) {
   int queries = 0, maps = 0;
   double worst_ratio = 0, sum_ratio = 0, sum_funnel = 0;
   for (uint32_t seed = 1; queries < 1000; ++seed) {
-    ltm::RandomMapSpec spec;
-    spec.obstacles = 1 + static_cast<int>(seed % 8);
-    spec.size = 40.0;
-    spec.max_obstacle_vertices = 7;
-    ltm::BuildParams bp;
-    bp.corner = seed % 2 ? ltm::CornerMode::kExtend : ltm::CornerMode::kArc;
     Fixture f;
-    try {
-      f = load(ltm::randomMap(seed, spec), bp);
-    } catch (const ltm::BuildError&) {
-      continue;  // no free space left: the builder's own tests cover refusals
-    }
+    if (!loadRandom(seed, 1 + static_cast<int>(seed % 8), 7, &f)) continue;
     ++maps;
     std::mt19937 rng(seed);
     const auto box = geom::boundingBox(f.map->border);
@@ -527,17 +533,8 @@ TEST(Navigator, OmplBaselineStaysInTheSameFreeSpace) {
 TEST(Navigator, ReducedVisibilityGraphMatchesTheExactOptimum) {
   int compared = 0;
   for (uint32_t seed = 300; seed < 330; ++seed) {
-    ltm::RandomMapSpec spec;
-    spec.obstacles = 2 + static_cast<int>(seed % 6);
-    spec.size = 40.0;
-    ltm::BuildParams bp;
-    bp.corner = seed % 2 ? ltm::CornerMode::kExtend : ltm::CornerMode::kArc;
     Fixture f;
-    try {
-      f = load(ltm::randomMap(seed, spec), bp);
-    } catch (const ltm::BuildError&) {
-      continue;
-    }
+    if (!loadRandom(seed, 2 + static_cast<int>(seed % 6), 0, &f)) continue;
     const nav::VisibilityGraph vg(*f.nav);
     std::mt19937 rng(seed);
     const auto box = geom::boundingBox(f.map->border);

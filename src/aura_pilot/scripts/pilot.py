@@ -230,6 +230,8 @@ class Pilot:
         after t - stm_lag (STM publishes one every scan and holds the simulation 0.3 s past its
         last: one is always out by then). Under load this node's threads fall behind the simulation."""
         end = time.monotonic() + self.input_timeout
+        if self.last_stm_stamp is None and (self.first_scan_out is None or self.first_scan_out < 0):
+            self.first_scan_out = rospy.get_param('drv_sim/first_scan_out', -1.0)  # once a step, not every poll
         while not rospy.is_shutdown():
             with self.lock:
                 missing = []
@@ -242,8 +244,6 @@ class Pilot:
                     missing.append('status')
                 stm = self.last_stm_stamp
                 if stm is None:
-                    if self.first_scan_out is None or self.first_scan_out < 0:
-                        self.first_scan_out = rospy.get_param('drv_sim/first_scan_out', -1.0)
                     stm = self.first_scan_out - 2e-6 if self.first_scan_out >= 0 else float('inf')
                 if self.wait_for['stm'] and stm <= t - self.stm_lag + 1e-6:
                     missing.append('stm')

@@ -343,12 +343,16 @@ class MotorSchemaManager {
   // (wall time) and is then dropped for the rest of the run.
   void awaitInputs(const ros::Time& t) {
     const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(input_timeout_);
+    {
+      // Asked of the master once a cycle (not at every poll below) until it is known.
+      std::lock_guard<std::mutex> l(mu_);
+      if (wait_scan_ && !scan_ && first_scan_out_ < 0) ros::NodeHandle().getParam("drv_sim/first_scan_out", first_scan_out_);
+    }
     auto poseIn = [&] { return !wait_pose_ || tf_.canTransform(map_frame_, robot_frame_, t); };
     auto scanIn = [&] {
       std::lock_guard<std::mutex> l(mu_);
       if (wait_scan_ && !scan_) {
         // None yet: the first is owed at drv_sim's ~first_scan_out (unknown: not waited for).
-        if (first_scan_out_ < 0) ros::NodeHandle().getParam("drv_sim/first_scan_out", first_scan_out_);
         return first_scan_out_ < 0 || first_scan_out_ >= t.toSec() - 1e-3;
       }
       return !wait_scan_ || !scan_ || scan_period_ <= 0 ||
