@@ -4,7 +4,7 @@ system crosses a walled lot strewn with cones it has no map of (`./aura scenario
 ground-truth localization), and the run is set beside the global plan and the exact optimum
 (the navigator's exact interval search over the lot with the cones mapped, `aura_plan --funnel`).
 
-  bench/random_fields.py [--seeds 1-20] [--cones 8] [--out DIR] [--timeout 1500] [--jobs 1]
+  bench/random_fields.py [--seeds 1-20] [--cones 8] [--out DIR] [--timeout 1500] [--jobs 1] [--free-running RTF]
 
 Prints one line per run and the figures: success rate, collisions, mean time to goal
 (simulated), path length against the plan's and the optimum's, replans and local
@@ -54,7 +54,8 @@ def one(seed, a):
     t0 = time.time()
     # The runner needs the workspace's environment (its Python modules, its packages).
     p = subprocess.run(['bash', '-c', 'source "$0/devel/setup.bash" && exec /usr/bin/python3 "$0/tools/scenario.py" "$@"', ROOT,
-                        world, '--out', d, '--quiet', '--timeout', str(a.timeout), '--seed', str(seed)],
+                        world, '--out', d, '--quiet', '--timeout', str(a.timeout), '--seed', str(seed)] +
+                       (['--free-running', str(a.free_running)] if a.free_running is not None else []),
                        capture_output=True, text=True)
     wall = time.time() - t0
     try:
@@ -76,6 +77,8 @@ def main():
     ap.add_argument('--timeout', type=float, default=1500.0)
     ap.add_argument('--out', default='/tmp/aura_random_fields')
     ap.add_argument('--jobs', type=int, default=1, help='missions at once (each has its own master)')
+    ap.add_argument('--free-running', type=float, default=None, metavar='RTF',
+                    help='without the lockstep, the simulator at RTF times real time (as on the robot)')
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     runs = []
@@ -98,7 +101,7 @@ def main():
         'mean_replans': statistics.mean(r.get('replans', 0) for r in runs) if runs else None,
         'mean_local_reorientations': statistics.mean(r.get('local_reorientations', 0) for r in runs) if runs else None,
         'mean_mission_wall_s': statistics.mean(r['mission_wall_s'] for r in runs) if runs else None,
-        'cones': a.cones, 'gap_ft': a.gap, 'runs_detail': runs,
+        'cones': a.cones, 'gap_ft': a.gap, 'free_running_rtf': a.free_running, 'runs_detail': runs,
     }
     with open(os.path.join(a.out, 'summary.json'), 'w') as f:
         json.dump(summary, f, indent=1)

@@ -163,6 +163,9 @@ def main():
     ap.add_argument('--impassable', nargs='+', default=[], metavar='TYPE', help='terrain types made impassable')
     ap.add_argument('--search', default='', choices=['', 'a1', 'a3'])
     ap.add_argument('--record', default='', metavar='BAG', help='record the run with rosbag')
+    ap.add_argument('--free-running', type=float, default=None, metavar='RTF',
+                    help='no lockstep: the simulator runs at RTF times real time and every node takes '
+                         'its inputs as they come, as on the robot (the run then depends on the load)')
     ap.add_argument('--quiet', action='store_true', help='no progress lines')
     ap.add_argument('--localization', default='ground_truth', choices=['ground_truth', 'odometry'])
     ap.add_argument('--wall-limit', type=float, default=3600.0, help='wall-clock guard, s (default 3600)')
@@ -219,9 +222,11 @@ def main():
         procs.append(subprocess.Popen(['roscore', '-p', str(port)], stdout=log, stderr=subprocess.STDOUT, env=env,
                                       start_new_session=True))
         args = ['roslaunch', '--wait', os.path.join(ROOT, 'launch', 'demo.launch'), 'world:=' + world, 'map:=' + map_path,
-                'rviz:=%s' % ('true' if a.rviz else 'false'), 'real_time_factor:=%s' % ('1' if a.rviz else '0'),
-                'lockstep:=true', 'lockstep_clients:=scenario_runner', 'seed:=%d' % a.seed,
-                'localization:=' + a.localization]
+                'rviz:=%s' % ('true' if a.rviz else 'false'), 'seed:=%d' % a.seed, 'localization:=' + a.localization]
+        if a.free_running is not None:
+            args += ['real_time_factor:=%g' % a.free_running, 'lockstep:=false']
+        else:
+            args += ['real_time_factor:=%s' % ('1' if a.rviz else '0'), 'lockstep:=true', 'lockstep_clients:=scenario_runner']
         if a.search:
             args.append('search:=' + a.search)
         if a.record:
@@ -238,6 +243,18 @@ def main():
     say('%s: %s (%.0f s simulated, %.1f s wall); wrote %s/result.json and trajectory.png' % (
         'SUCCESS' if result['success'] else 'FAILURE', result['reason'], result['sim_time_s'], result['wall_time_s'], out))
     return 0 if result['success'] else 1
+
+
+class FreeRunning:
+    """Stands in for the lockstep client with --free-running: simulated time runs on its own."""
+
+    @staticmethod
+    def sleep(seconds):
+        import rospy
+        rospy.sleep(seconds)
+
+    def leave(self):
+        pass
 
 
 def run(a, w, goal, map_path, out, say, wall0, procs):
@@ -308,13 +325,15 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     rospy.Subscriber('aura/route', Route, on_route)
     rospy.Subscriber('aura/pilot/decisions', String, on_decision)
     end = time.monotonic() + 120
-    while True:
+    while a.free_running is None:
         try:
             lock = LockstepClient('scenario_runner', connect_timeout=2.0)
             break
         except RuntimeError:
             if time.monotonic() > end or not alive():
                 raise SystemExit('scenario: the simulator did not come up (see %s/ros.log)' % out)
+    if a.free_running is not None:
+        lock = FreeRunning()
     client = actionlib.SimpleActionClient('aura/navigate', NavigateAction)
     # Simulated time stays at 0 while the nodes come up (the pilot, STM and the sonar processor
     # hold it too until they are connected): the mission starts at t = 0 in every run. The
@@ -347,7 +366,7 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     # the simulation too): STM re-anchors its grid before the first scan after the start.
     started = [m for m in legs if m.status == LegStatus.STARTED][:1]
     end = time.monotonic() + 10
-    while started and not any(h.stamp == started[0].header.stamp for h in stm_acks) and time.monotonic() < end and alive():
+    while started and a.free_running is None and not any(h.stamp == started[0].header.stamp for h in stm_acks) and time.monotonic() < end and alive():
         time.sleep(0.002)
     shapes = static_shapes(w)
     radius = w['map']['robot']['radius']
@@ -417,7 +436,7 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
               'legs_completed': len(done), 'final_error_m': round(final, 3),
               'planned_length_m': round(routes[0].length, 3) if routes and routes[0].legs else None,
               'world': w['source_file'], 'map': map_path, 'goal_m': [round(goal[0], 4), round(goal[1], 4)],
-              'seed': a.seed, 'localization': a.localization, 'leg_failures': [why for _, why in failures],
+              'seed': a.seed, 'localization': a.localization, 'lockstep': a.free_running is None, 'leg_failures': [why for _, why in failures],
               'local_reorientations': sum(1 for s in legs if s.status == LegStatus.REPLANNING_LOCALLY)}
     if killed is not None:
         result['pilot_killed_at_s'] = killed
