@@ -36,6 +36,7 @@ add_message_files(FILES
   ShaftEncoders.msg
   SonarScan.msg
   SpatialUncertaintyMap.msg
+  TerrainRegion.msg
   TerrainStats.msg
   TransitionZone.msg
 )

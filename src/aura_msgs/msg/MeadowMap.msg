@@ -13,3 +13,12 @@ geometry_msgs/Polygon[] obstacles     # m, map frame: the original (ungrown) mod
 string[] obstacle_names               # name of each obstacle, in the order of obstacles
 string[] terrain_types                # every terrain type of the map ...
 float64[] terrain_traversability      # ... and its traversability factor from the map file (L1890)
+# What the meadows were built from and how, so that a consumer can build them again with changes
+# (the navigator's local path reorientation adds STM's obstacles and re-decomposes, L2057-2063):
+string default_terrain                # terrain type outside every region
+TerrainRegion[] terrain_regions       # the map file's terrain regions, in file order
+string corner                         # arc | extend | chop (Fig. 17)
+float64 arc_tolerance                 # m (corner arc)
+string split                          # most | least | first (concave-vertex choice, Fig. 20)
+string victim                         # opposite | leftmost | rightmost (split partner, Fig. 21)
+bool multi_terrain                    # true: each terrain region built separately (Fig. 33)

@@ -192,6 +192,19 @@ class Cartographer {
       msg_.terrain_types.push_back(type);
       msg_.terrain_traversability.push_back(tau);
     }
+    msg_.default_terrain = map_.default_terrain;
+    for (const auto& r : map_.regions) {
+      aura_msgs::TerrainRegion t;
+      t.name = r.name;
+      t.type = r.type;
+      for (const Vec2& v : r.polygon) t.polygon.points.push_back(pt32(v));
+      msg_.terrain_regions.push_back(t);
+    }
+    msg_.corner = ltm::toString(params_.corner);
+    msg_.arc_tolerance = params_.arc_tolerance;
+    msg_.split = ltm::toString(params_.split);
+    msg_.victim = ltm::toString(params_.victim);
+    msg_.multi_terrain = params_.multi_terrain;
   }
 
   visualization_msgs::MarkerArray markers() const {

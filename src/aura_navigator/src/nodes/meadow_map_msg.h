@@ -92,6 +92,31 @@ inline std::pair<std::shared_ptr<ltm::MeadowMapData>, std::shared_ptr<ltm::MapFi
   for (size_t i = 0; i < msg.terrain_types.size() && i < msg.terrain_traversability.size(); ++i)
     map->traversability[msg.terrain_types[i]] = msg.terrain_traversability[i];
   for (const auto& p : msg.places) map->places.push_back({p.name, geom::Vec2(p.position.x, p.position.y)});
+  // What a re-decomposition needs to build the meadows as the cartographer did: the terrain
+  // (without it a local path reorientation planned over one concrete plane), the robot and how
+  // they were built. A publisher that leaves them empty gets the defaults.
+  if (!msg.default_terrain.empty()) map->default_terrain = msg.default_terrain;
+  for (const auto& r : msg.terrain_regions) {
+    ltm::TerrainRegion t;
+    t.name = r.name;
+    t.type = r.type;
+    for (const auto& q : r.polygon.points) t.polygon.emplace_back(q.x, q.y);
+    map->regions.push_back(std::move(t));
+  }
+  if (msg.robot_radius > 0) {
+    map->robot_radius = msg.robot_radius;
+    map->safety_margin = msg.safety_margin;
+    map->robot_given = true;
+  }
+  if (auto c = ltm::parseCornerMode(msg.corner)) data->params.corner = *c;
+  if (msg.arc_tolerance > 0) data->params.arc_tolerance = msg.arc_tolerance;
+  if (auto s = ltm::parseSplitMode(msg.split)) data->params.split = *s;
+  if (auto v = ltm::parseVictimMode(msg.victim)) data->params.victim = *v;
+  if (!msg.corner.empty()) data->params.multi_terrain = msg.multi_terrain;
+  if (msg.robot_radius > 0) {
+    data->params.robot_radius = msg.robot_radius;
+    data->params.safety_margin = msg.safety_margin;
+  }
   return {data, map};
 }
 
