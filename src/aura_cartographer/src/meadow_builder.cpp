@@ -1147,6 +1147,120 @@ struct Ring {
   std::vector<REdge> e;
 };
 
+// A large ring's vertices in order of squared distance from a point (the R-tree's own measure,
+// so its order wherever the distances differ), found lazily on a uniform grid over the ring's
+// box: squares of cells grow round the point's cell, and a vertex takes its place in the order
+// once no vertex outside the square searched can come before it.
+class RingNearest {
+ public:
+  using Entry = std::pair<double, unsigned>;  // squared distance, vertex
+  explicit RingNearest(const std::vector<RVertex>& v) : v_(v) {
+    Vec2 lo = v.front().p, hi = lo;
+    for (const RVertex& x : v) {
+      lo = lo.cwiseMin(x.p);
+      hi = hi.cwiseMax(x.p);
+    }
+    lo_ = lo;
+    const Vec2 span = hi - lo;
+    const double n = static_cast<double>(v.size()), ext = std::max(span.x(), span.y());
+    // About two vertices per cell (a thin box: cells as wide as it is).
+    double h = std::sqrt(std::max(span.x() * span.y(), ext * ext / n) / std::max(1.0, n / 2));
+    if (!(h > 0)) h = 1.0;
+    nx_ = std::max(1L, std::min(1024L, static_cast<long>(std::ceil(span.x() / h))));
+    ny_ = std::max(1L, std::min(1024L, static_cast<long>(std::ceil(span.y() / h))));
+    h_ = std::max({h, span.x() / static_cast<double>(nx_), span.y() / static_cast<double>(ny_)});
+    // Far above the rounding of a cell boundary; it only delays a vertex's placing.
+    margin_ = 1e-9 * (h_ + ext + std::max(std::fabs(lo.x()), std::fabs(lo.y())));
+    start_.assign(static_cast<size_t>(nx_ * ny_) + 1, 0);
+    for (const RVertex& x : v) ++start_[cellOf(x.p) + 1];
+    for (size_t c = 0; c + 1 < start_.size(); ++c) start_[c + 1] += start_[c];
+    idx_.resize(v.size());
+    std::vector<unsigned> fill(start_.begin(), start_.end() - 1);
+    for (size_t k = 0; k < v.size(); ++k) idx_[fill[cellOf(v[k].p)]++] = static_cast<unsigned>(k);
+  }
+  // A new query point.
+  void reset(const Vec2& q) {
+    q_ = q;
+    found_.clear();
+    pending_.clear();
+    layer_ = -1;
+    done_ = false;
+    cx_ = col(q.x());
+    cy_ = row(q.y());
+  }
+  // The i-th nearest vertex (i below the ring's size).
+  const Entry& at(size_t i) {
+    ensure(i);
+    return found_[i];
+  }
+  // The (i+1)-th nearest lies as far as the i-th.
+  bool tieAfter(size_t i) {
+    ensure(i);
+    return i + 1 < found_.size() && found_[i + 1].first == found_[i].first;
+  }
+
+ private:
+  long col(double x) const { return std::clamp(static_cast<long>(std::floor((x - lo_.x()) / h_)), 0L, nx_ - 1); }
+  long row(double y) const { return std::clamp(static_cast<long>(std::floor((y - lo_.y()) / h_)), 0L, ny_ - 1); }
+  size_t cellOf(const Vec2& p) const { return static_cast<size_t>(row(p.y()) * nx_ + col(p.x())); }
+  void ensure(size_t i) {
+    while (found_.size() < i + 2 && !done_) expand();
+  }
+  void addCell(long c, long r) {
+    const size_t cell = static_cast<size_t>(r * nx_ + c);
+    for (unsigned k = start_[cell]; k < start_[cell + 1]; ++k) {
+      const unsigned vi = idx_[k];
+      const Vec2& p = v_[vi].p;
+      const double dx = p.x() - q_.x(), dy = p.y() - q_.y();
+      pending_.push_back({dx * dx + dy * dy, vi});
+    }
+  }
+  // The next ring of cells round the query's cell; then the vertices nearer than everything
+  // outside the square so far, in order.
+  void expand() {
+    const long L = ++layer_;
+    const long c0 = cx_ - L, c1 = cx_ + L, r0 = cy_ - L, r1 = cy_ + L;
+    for (long r = std::max(r0, 0L); r <= std::min(r1, ny_ - 1); ++r) {
+      if (r == r0 || r == r1) {
+        for (long c = std::max(c0, 0L); c <= std::min(c1, nx_ - 1); ++c) addCell(c, r);
+      } else {
+        if (c0 >= 0) addCell(c0, r);
+        if (c1 < nx_ && c1 != c0) addCell(c1, r);
+      }
+    }
+    double bound2 = std::numeric_limits<double>::infinity();
+    if (c0 <= 0 && r0 <= 0 && c1 >= nx_ - 1 && r1 >= ny_ - 1) {
+      done_ = true;
+    } else {
+      double R = std::numeric_limits<double>::infinity();
+      if (c0 > 0) R = std::min(R, q_.x() - (lo_.x() + static_cast<double>(c0) * h_));
+      if (c1 < nx_ - 1) R = std::min(R, lo_.x() + static_cast<double>(c1 + 1) * h_ - q_.x());
+      if (r0 > 0) R = std::min(R, q_.y() - (lo_.y() + static_cast<double>(r0) * h_));
+      if (r1 < ny_ - 1) R = std::min(R, lo_.y() + static_cast<double>(r1 + 1) * h_ - q_.y());
+      R -= margin_;
+      bound2 = R > 0 ? R * R : -1.0;
+    }
+    const size_t first = found_.size();
+    size_t keep = 0;
+    for (const Entry& e : pending_) {
+      if (done_ || e.first < bound2) found_.push_back(e);
+      else pending_[keep++] = e;
+    }
+    pending_.resize(keep);
+    std::sort(found_.begin() + static_cast<long>(first), found_.end());
+  }
+
+  const std::vector<RVertex>& v_;
+  Vec2 lo_;
+  double h_ = 1.0, margin_ = 0.0;
+  long nx_ = 1, ny_ = 1;
+  std::vector<unsigned> start_, idx_;
+  Vec2 q_;
+  long cx_ = 0, cy_ = 0, layer_ = -1;
+  bool done_ = false;
+  std::vector<Entry> found_, pending_;
+};
+
 Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIndex& edges, int& next_link,
                        BuildStats& stats, double eps) {
   Region region;
@@ -1161,11 +1275,11 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   std::vector<const Ring*> ring(H + 1);
   ring[0] = &outer;
   for (size_t h = 0; h < H; ++h) ring[h + 1] = &holes[h];
-  // A ring's vertices nearest a point, in order: a large ring's come from its R-tree; a small
-  // ring's from a sort of all its vertices by squared distance, the R-tree's own measure, which
-  // gives the R-tree's order wherever the distances differ. Where equal distances meet in the
-  // part of the order a query used, the query is made again on the R-tree (built only then),
-  // whose order among equals is the one the build has always followed.
+  // A ring's vertices nearest a point, in order: a small ring's from a sort of all its vertices
+  // by squared distance, the R-tree's own measure, which gives the R-tree's order wherever the
+  // distances differ; a large ring's the same way from a grid over it (RingNearest). Where equal
+  // distances meet in the part of the order a query used, the query is made again on the R-tree
+  // (built only then), whose order among equals is the one the build has always followed.
   using VertexTree = bgi::rtree<PointValue, bgi::quadratic<16>>;
   std::vector<std::optional<VertexTree>> vtree(H + 1);
   auto treeOf = [&](size_t g) -> const VertexTree& {
@@ -1178,6 +1292,7 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
     return *vtree[g];
   };
   constexpr size_t kScanRing = 64;  // rings up to this many vertices are sorted, not searched
+  std::vector<std::optional<RingNearest>> vgrid(H + 1);  // larger rings' grids, built on first need
   std::vector<BBox> rbox(H + 1);
   for (size_t g = 0; g <= H; ++g) {
     Vec2 lo = ring[g]->v.front().p, hi = lo;
@@ -1320,6 +1435,35 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
               ++sorted;
             }
             step = visit(ring[g]->v[by_dist[i].second].p, by_dist[i].second);
+            if (step != Step::kNext) break;
+          }
+          if (tie || step != Step::kNext || want == total) break;
+        }
+        if (!tie) {
+          if (step == Step::kGiveUp) return best;
+          continue;
+        }
+        best = best_before;
+        blocked = blocked_before;
+      } else {
+        // The same from the ring's grid, position by position as the R-tree gives them.
+        if (!vgrid[g]) vgrid[g].emplace(ring[g]->v);
+        RingNearest& order_g = *vgrid[g];
+        order_g.reset(q);
+        const Link best_before = best;
+        const int blocked_before = blocked;
+        Step step = Step::kNext;
+        size_t placed = 0;  // positions checked for a tie with the next
+        bool tie = false;
+        for (size_t want = std::min<size_t>(16, total); !tie; want = std::min(total, want * 8)) {
+          for (size_t i = 0; i < want; ++i) {
+            if (i == placed) {
+              tie = order_g.tieAfter(i);
+              if (tie) break;
+              ++placed;
+            }
+            const unsigned vi = order_g.at(i).second;
+            step = visit(ring[g]->v[vi].p, vi);
             if (step != Step::kNext) break;
           }
           if (tie || step != Step::kNext || want == total) break;
