@@ -65,6 +65,53 @@ Polygon ringOf(const std::vector<BPoint>& r) {
   return out;
 }
 
+// Rings of the Boolean operation in a canonical form. Where Clipper starts a ring, and in what
+// order it lists rings, depends on geometry far away (its sweep over everything it was given);
+// the canonical form does not, so the free space is the same whether obstacles far apart are
+// unioned together or apart. It is the form Clipper itself gives a ring that nothing else
+// disturbs: the ring ends at its lowest vertex (least y, then greatest x; where that vertex
+// occurs more than once, at the occurrence that makes the least sequence), the holes of a
+// component come by their highest vertex from the top down (greatest y, then least x), and
+// the components, as they were taken off the operation's tree, from the bottom up.
+bool vecLess(const Vec2& a, const Vec2& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); }
+bool lowerThan(const Vec2& a, const Vec2& b) { return a.y() != b.y() ? a.y() < b.y() : a.x() > b.x(); }
+void canonicalStart(Polygon* ring) {
+  const size_t n = ring->size();
+  if (n < 2) return;
+  const Polygon& r = *ring;
+  size_t best = 0;  // the start: the vertex after the lowest
+  auto low = [&](size_t i) -> const Vec2& { return r[(i + n - 1) % n]; };
+  for (size_t i = 1; i < n; ++i) {
+    if (lowerThan(low(i), low(best))) {
+      best = i;
+    } else if (low(i) == low(best)) {
+      for (size_t k = 0; k < n; ++k) {  // the rotation from i against the one from best
+        const Vec2 &x = r[(i + k) % n], &y = r[(best + k) % n];
+        if (x == y) continue;
+        if (vecLess(x, y)) best = i;
+        break;
+      }
+    }
+  }
+  std::rotate(ring->begin(), ring->begin() + static_cast<long>(best), ring->end());
+}
+// The highest vertex (greatest y, then least x).
+const Vec2& topOf(const Polygon& r) {
+  size_t t = 0;
+  for (size_t i = 1; i < r.size(); ++i)
+    if (r[i].y() > r[t].y() || (r[i].y() == r[t].y() && r[i].x() < r[t].x())) t = i;
+  return r[t];
+}
+// a before b: holes from the top down; equal tops by length, then by sequence.
+bool ringLess(const Polygon& a, const Polygon& b) {
+  if (a.empty() || b.empty()) return a.size() < b.size();
+  const Vec2 &ta = topOf(a), &tb = topOf(b);
+  if (ta.y() != tb.y()) return ta.y() > tb.y();
+  if (ta.x() != tb.x()) return ta.x() < tb.x();
+  if (a.size() != b.size()) return a.size() < b.size();
+  return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), vecLess);
+}
+
 // Quantized-coordinate lookup from generated C-space vertices to the original vertex they came
 // from; Boolean operations keep input vertices exactly, new intersection points are looked up
 // by nearest original.
@@ -1902,6 +1949,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   std::vector<char> isolated(map.obstacles.size(), 0);
   std::vector<char> own_hole(map.obstacles.size(), 0);  // an isolated obstacle whose grown ring is a hole
   std::vector<geom::Box> ring_box(map.obstacles.size());
+  std::vector<geom::Box> any_box(map.obstacles.size());  // of all an obstacle's grown pieces
   {
     for (size_t i = 0; i < grown.size(); ++i) {
       if (grown[i].size() != 1) continue;
@@ -1913,7 +1961,6 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
                                                   std::max<double>(1.0, static_cast<double>(grown.size()))));
     std::unordered_map<long long, std::vector<size_t>> grid;
     auto key = [&](long cx, long cy) { return (static_cast<long long>(cx) << 32) ^ static_cast<long long>(cy & 0xffffffff); };
-    std::vector<geom::Box> any_box(grown.size());
     for (size_t i = 0; i < grown.size(); ++i) {
       geom::Box b{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
       for (const Polygon& pc : grown[i]) {
@@ -1937,6 +1984,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     ClipperLib::Paths subject, clip;
     std::vector<geom::Box> zone_boxes;  // wall zones and other terrains of this part
     std::vector<size_t> direct;         // isolated obstacles inside this part, holes as they are
+    std::vector<size_t> rest;           // the other obstacles of this part
     geom::Box part_box{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
     for (const auto& poly : part.domain) {
       const Polygon& outer = poly.front();
@@ -1974,7 +2022,62 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
         direct.push_back(i);
         continue;
       }
-      for (const Polygon& pc : grown[i]) clip.push_back(toClip(pc));
+      rest.push_back(i);
+    }
+    // The rest in groups of obstacles whose grown boxes come within `apart` of each other (far
+    // above Clipper's unit, so that no two groups meet even once rounded to it). A group that
+    // keeps as far from the wall zones, inside a part that is one simple polygon, is unioned on
+    // its own: the union's outlines are holes of the free space and its holes islands of it, as
+    // the one operation over everything would have found them (the rings made canonical, so in
+    // the same form too). One Clipper sweep over a map spans all of it at every scan line.
+    const double apart = 2 * eps + 1e-6;
+    std::vector<size_t> group_of(rest.size());
+    std::iota(group_of.begin(), group_of.end(), 0);
+    auto groupRoot = [&](size_t x) {
+      while (group_of[x] != x) x = group_of[x] = group_of[group_of[x]];
+      return x;
+    };
+    const bool simple_part = part.domain.size() == 1 && part.domain.front().size() == 1;
+    if (simple_part && rest.size() > 1) {
+      const double cell = std::max(4 * d, std::sqrt((part_box.max.x() - part_box.min.x()) * (part_box.max.y() - part_box.min.y()) /
+                                                    static_cast<double>(rest.size())));
+      std::unordered_map<long long, std::vector<size_t>> grid;
+      auto key = [&](long cx, long cy) { return (static_cast<long long>(cx) << 32) ^ static_cast<long long>(cy & 0xffffffff); };
+      for (size_t k = 0; k < rest.size(); ++k) {
+        const geom::Box& b = any_box[rest[k]];
+        for (long cx = static_cast<long>(std::floor((b.min.x() - apart) / cell)); cx <= static_cast<long>(std::floor((b.max.x() + apart) / cell)); ++cx)
+          for (long cy = static_cast<long>(std::floor((b.min.y() - apart) / cell)); cy <= static_cast<long>(std::floor((b.max.y() + apart) / cell)); ++cy)
+            grid[key(cx, cy)].push_back(k);
+      }
+      for (const auto& [k, ids] : grid)
+        for (size_t a = 0; a < ids.size(); ++a)
+          for (size_t b2 = a + 1; b2 < ids.size(); ++b2)
+            if (any_box[rest[ids[a]]].overlaps(any_box[rest[ids[b2]]], apart)) group_of[groupRoot(ids[a])] = groupRoot(ids[b2]);
+    }
+    // Groups (by their first member) that stand free: members in rest order.
+    std::vector<char> free_group(rest.size(), simple_part ? 1 : 0);
+    for (size_t k = 0; k < rest.size() && simple_part; ++k) {
+      const size_t i = rest[k];
+      bool ok = insideDomain(grown[i].front().front());
+      for (size_t z = 0; ok && z < zone_boxes.size(); ++z)
+        if (zone_boxes[z].overlaps(any_box[i], apart)) ok = false;
+      if (!ok) free_group[groupRoot(k)] = 0;
+    }
+    std::vector<std::vector<size_t>> groups;
+    {
+      std::vector<long> slot(rest.size(), -1);
+      for (size_t k = 0; k < rest.size(); ++k) {
+        const size_t g = groupRoot(k);
+        if (!free_group[g]) {
+          for (const Polygon& pc : grown[rest[k]]) clip.push_back(toClip(pc));
+          continue;
+        }
+        if (slot[g] < 0) {
+          slot[g] = static_cast<long>(groups.size());
+          groups.emplace_back();
+        }
+        groups[static_cast<size_t>(slot[g])].push_back(rest[k]);
+      }
     }
     for (auto& path : clip)
       if (!ClipperLib::Orientation(path)) ClipperLib::ReversePath(path);
@@ -1995,14 +2098,102 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       Component comp;
       comp.terrain = part.terrain;
       comp.outer = geom::counterClockwise(fromClip(node->Contour));
+      canonicalStart(&comp.outer);
       for (const ClipperLib::PolyNode* h : node->Childs) {
         Polygon hole = geom::counterClockwise(fromClip(h->Contour));
         std::reverse(hole.begin(), hole.end());
+        canonicalStart(&hole);
         if (std::fabs(geom::signedArea(hole)) >= sliver) comp.holes.push_back(hole);
         for (const ClipperLib::PolyNode* island : h->Childs) stack.push_back(island);
       }
+      std::sort(comp.holes.begin(), comp.holes.end(), ringLess);
       if (geom::area(comp.outer) >= sliver) comps.push_back(std::move(comp));
     }
+    // The free-standing groups: each union's outer rings are holes (their homes found below),
+    // its holes islands of free space, whose own holes are the union's rings inside them, and so on.
+    auto holeRing = [&](const ClipperLib::Path& path) {
+      Polygon hole = geom::counterClockwise(fromClip(path));
+      std::reverse(hole.begin(), hole.end());
+      canonicalStart(&hole);
+      return hole;
+    };
+    std::vector<Polygon> outlines;
+    for (const std::vector<size_t>& group : groups) {
+      ClipperLib::Paths paths;
+      for (size_t i : group)
+        for (const Polygon& pc : grown[i]) {
+          paths.push_back(toClip(pc));
+          if (!ClipperLib::Orientation(paths.back())) ClipperLib::ReversePath(paths.back());
+        }
+      ClipperLib::Clipper uc;
+      uc.AddPaths(paths, ClipperLib::ptSubject, true);
+      ClipperLib::PolyTree utree;
+      if (!uc.Execute(ClipperLib::ctUnion, utree, ClipperLib::pftNonZero, ClipperLib::pftNonZero))
+        throw fail("the configuration-space Boolean operation failed");
+      std::vector<const ClipperLib::PolyNode*> islands;
+      for (const ClipperLib::PolyNode* o : utree.Childs) {
+        if (o->IsHole()) continue;
+        Polygon hole = holeRing(o->Contour);
+        if (std::fabs(geom::signedArea(hole)) >= sliver) outlines.push_back(std::move(hole));
+        for (const ClipperLib::PolyNode* island : o->Childs) islands.push_back(island);
+      }
+      while (!islands.empty()) {
+        const ClipperLib::PolyNode* node = islands.back();
+        islands.pop_back();
+        Component comp;
+        comp.terrain = part.terrain;
+        comp.outer = geom::counterClockwise(fromClip(node->Contour));
+        canonicalStart(&comp.outer);
+        for (const ClipperLib::PolyNode* h : node->Childs) {
+          Polygon hole = holeRing(h->Contour);
+          if (std::fabs(geom::signedArea(hole)) >= sliver) comp.holes.push_back(std::move(hole));
+          for (const ClipperLib::PolyNode* island : h->Childs) islands.push_back(island);
+        }
+        if (geom::area(comp.outer) >= sliver) comps.push_back(std::move(comp));
+      }
+    }
+    std::sort(comps.begin() + static_cast<long>(comps_before), comps.end(),
+              [](const Component& a, const Component& b) { return ringLess(b.outer, a.outer); });
+    // The part's components' outer boxes, and the components smallest first.
+    std::vector<geom::Box> outer_box(comps.size());
+    std::vector<size_t> by_area;
+    {
+      std::vector<double> outer_area(comps.size(), 0.0);
+      for (size_t c = comps_before; c < comps.size(); ++c) {
+        outer_box[c] = geom::boundingBox(comps[c].outer);
+        outer_area[c] = geom::area(comps[c].outer);
+        by_area.push_back(c);
+      }
+      std::stable_sort(by_area.begin(), by_area.end(), [&](size_t a, size_t b) { return outer_area[a] < outer_area[b]; });
+    }
+    auto boxHolds = [&](size_t c, const Vec2& q) {
+      const geom::Box& b = outer_box[c];
+      return q.x() >= b.min.x() && q.x() <= b.max.x() && q.y() >= b.min.y() && q.y() <= b.max.y();
+    };
+    std::vector<std::optional<BPolygon>> outer_bp(comps.size());  // comps' outer rings, for strictlyInside
+    // An outline's home: the innermost component whose outer ring holds it (components nest:
+    // an island lies inside a hole of the one round it; the group keeps clear of every other
+    // ring, so no hole of that component holds it). Of the components whose boxes hold it,
+    // smallest first, the last needs no test: the outline lies in one of them.
+    std::vector<size_t> cands;
+    for (Polygon& hole : outlines) {
+      const Vec2& probe = hole.front();
+      cands.clear();
+      for (size_t c : by_area)
+        if (boxHolds(c, probe)) cands.push_back(c);
+      if (cands.empty()) throw fail("internal error: an obstacle group lies in no free-space component");
+      size_t home = cands.back();
+      for (size_t k = 0; k + 1 < cands.size(); ++k) {
+        const size_t c = cands[k];
+        if (!outer_bp[c]) outer_bp[c] = plainBoost(comps[c].outer);
+        if (bg::within(BPoint(probe.x(), probe.y()), *outer_bp[c])) {
+          home = c;
+          break;
+        }
+      }
+      comps[home].holes.push_back(std::move(hole));
+    }
+    for (size_t c = comps_before; c < comps.size(); ++c) std::sort(comps[c].holes.begin(), comps[c].holes.end(), ringLess);
     const size_t part_comps = comps.size() - comps_before;
     // The isolated obstacles join the component round them (the part is one simple polygon, so
     // that is the one whose outer ring holds them and no hole of which does).
@@ -2013,11 +2204,19 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       clip_holes[c] = comps[c].clip_holes = comps[c].holes.size();
       for (const Polygon& h : comps[c].holes) clip_hole_boxes[c].push_back(geom::boundingBox(h));
     }
-    std::vector<std::optional<BPolygon>> outer_bp(comps.size());  // comps' outer rings, for strictlyInside
     for (size_t i : direct) {
       const Vec2& probe = grown[i].front().front();
       Component* home = nullptr;
+      // (One component whose box holds it: that one, no test needed.)
+      size_t boxed = 0, last_boxed = 0;
+      for (size_t c = first_comp; c < comps.size() && boxed < 2; ++c)
+        if (boxHolds(c, probe)) {
+          ++boxed;
+          last_boxed = c;
+        }
+      if (boxed == 1) home = &comps[last_boxed];
       for (size_t c = first_comp; c < comps.size() && !home; ++c) {
+        if (!boxHolds(c, probe)) continue;
         if (!outer_bp[c]) outer_bp[c] = plainBoost(comps[c].outer);
         if (!bg::within(BPoint(probe.x(), probe.y()), *outer_bp[c])) continue;
         bool in_hole = false;
