@@ -1850,9 +1850,21 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     for (const Vec2& v : t.polygon) out.originals.push_back({v, "region:" + t.name});
   }
   out.stats.originals = static_cast<int>(out.originals.size());
-  // The original vertex nearest a point, from an R-tree built on first need.
+  // The original vertex nearest a point: from a grid over them (RingNearest, built on first
+  // need), which finds the R-tree's answer unless another vertex lies exactly as far; then
+  // from the R-tree (built on first such need), whose choice among equals the build follows.
+  std::vector<RVertex> original_list;
+  std::optional<RingNearest> original_grid;
   std::optional<bgi::rtree<PointValue, bgi::quadratic<16>>> original_points;
   auto nearestOriginal = [&](const Vec2& v) -> int {
+    if (out.originals.empty()) return -1;
+    if (!original_grid) {
+      original_list.reserve(out.originals.size());
+      for (size_t i = 0; i < out.originals.size(); ++i) original_list.push_back({out.originals[i].position, static_cast<int>(i), 0});
+      original_grid.emplace(original_list);
+    }
+    original_grid->reset(v);
+    if (!original_grid->tieAfter(0)) return static_cast<int>(original_grid->at(0).second);
     if (!original_points) {
       std::vector<PointValue> values;
       values.reserve(out.originals.size());
