@@ -65,6 +65,53 @@ Polygon ringOf(const std::vector<BPoint>& r) {
   return out;
 }
 
+// Rings of the Boolean operation in a canonical form. Where Clipper starts a ring, and in what
+// order it lists rings, depends on geometry far away (its sweep over everything it was given);
+// the canonical form does not, so the free space is the same whether obstacles far apart are
+// unioned together or apart. It is the form Clipper itself gives a ring that nothing else
+// disturbs: the ring ends at its lowest vertex (least y, then greatest x; where that vertex
+// occurs more than once, at the occurrence that makes the least sequence), the holes of a
+// component come by their highest vertex from the top down (greatest y, then least x), and
+// the components, as they were taken off the operation's tree, from the bottom up.
+bool vecLess(const Vec2& a, const Vec2& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); }
+bool lowerThan(const Vec2& a, const Vec2& b) { return a.y() != b.y() ? a.y() < b.y() : a.x() > b.x(); }
+void canonicalStart(Polygon* ring) {
+  const size_t n = ring->size();
+  if (n < 2) return;
+  const Polygon& r = *ring;
+  size_t best = 0;  // the start: the vertex after the lowest
+  auto low = [&](size_t i) -> const Vec2& { return r[(i + n - 1) % n]; };
+  for (size_t i = 1; i < n; ++i) {
+    if (lowerThan(low(i), low(best))) {
+      best = i;
+    } else if (low(i) == low(best)) {
+      for (size_t k = 0; k < n; ++k) {  // the rotation from i against the one from best
+        const Vec2 &x = r[(i + k) % n], &y = r[(best + k) % n];
+        if (x == y) continue;
+        if (vecLess(x, y)) best = i;
+        break;
+      }
+    }
+  }
+  std::rotate(ring->begin(), ring->begin() + static_cast<long>(best), ring->end());
+}
+// The highest vertex (greatest y, then least x).
+const Vec2& topOf(const Polygon& r) {
+  size_t t = 0;
+  for (size_t i = 1; i < r.size(); ++i)
+    if (r[i].y() > r[t].y() || (r[i].y() == r[t].y() && r[i].x() < r[t].x())) t = i;
+  return r[t];
+}
+// a before b: holes from the top down; equal tops by length, then by sequence.
+bool ringLess(const Polygon& a, const Polygon& b) {
+  if (a.empty() || b.empty()) return a.size() < b.size();
+  const Vec2 &ta = topOf(a), &tb = topOf(b);
+  if (ta.y() != tb.y()) return ta.y() > tb.y();
+  if (ta.x() != tb.x()) return ta.x() < tb.x();
+  if (a.size() != b.size()) return a.size() < b.size();
+  return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), vecLess);
+}
+
 // Quantized-coordinate lookup from generated C-space vertices to the original vertex they came
 // from; Boolean operations keep input vertices exactly, new intersection points are looked up
 // by nearest original.
@@ -1147,6 +1194,120 @@ struct Ring {
   std::vector<REdge> e;
 };
 
+// A large ring's vertices in order of squared distance from a point (the R-tree's own measure,
+// so its order wherever the distances differ), found lazily on a uniform grid over the ring's
+// box: squares of cells grow round the point's cell, and a vertex takes its place in the order
+// once no vertex outside the square searched can come before it.
+class RingNearest {
+ public:
+  using Entry = std::pair<double, unsigned>;  // squared distance, vertex
+  explicit RingNearest(const std::vector<RVertex>& v) : v_(v) {
+    Vec2 lo = v.front().p, hi = lo;
+    for (const RVertex& x : v) {
+      lo = lo.cwiseMin(x.p);
+      hi = hi.cwiseMax(x.p);
+    }
+    lo_ = lo;
+    const Vec2 span = hi - lo;
+    const double n = static_cast<double>(v.size()), ext = std::max(span.x(), span.y());
+    // About two vertices per cell (a thin box: cells as wide as it is).
+    double h = std::sqrt(std::max(span.x() * span.y(), ext * ext / n) / std::max(1.0, n / 2));
+    if (!(h > 0)) h = 1.0;
+    nx_ = std::max(1L, std::min(1024L, static_cast<long>(std::ceil(span.x() / h))));
+    ny_ = std::max(1L, std::min(1024L, static_cast<long>(std::ceil(span.y() / h))));
+    h_ = std::max({h, span.x() / static_cast<double>(nx_), span.y() / static_cast<double>(ny_)});
+    // Far above the rounding of a cell boundary; it only delays a vertex's placing.
+    margin_ = 1e-9 * (h_ + ext + std::max(std::fabs(lo.x()), std::fabs(lo.y())));
+    start_.assign(static_cast<size_t>(nx_ * ny_) + 1, 0);
+    for (const RVertex& x : v) ++start_[cellOf(x.p) + 1];
+    for (size_t c = 0; c + 1 < start_.size(); ++c) start_[c + 1] += start_[c];
+    idx_.resize(v.size());
+    std::vector<unsigned> fill(start_.begin(), start_.end() - 1);
+    for (size_t k = 0; k < v.size(); ++k) idx_[fill[cellOf(v[k].p)]++] = static_cast<unsigned>(k);
+  }
+  // A new query point.
+  void reset(const Vec2& q) {
+    q_ = q;
+    found_.clear();
+    pending_.clear();
+    layer_ = -1;
+    done_ = false;
+    cx_ = col(q.x());
+    cy_ = row(q.y());
+  }
+  // The i-th nearest vertex (i below the ring's size).
+  const Entry& at(size_t i) {
+    ensure(i);
+    return found_[i];
+  }
+  // The (i+1)-th nearest lies as far as the i-th.
+  bool tieAfter(size_t i) {
+    ensure(i);
+    return i + 1 < found_.size() && found_[i + 1].first == found_[i].first;
+  }
+
+ private:
+  long col(double x) const { return std::clamp(static_cast<long>(std::floor((x - lo_.x()) / h_)), 0L, nx_ - 1); }
+  long row(double y) const { return std::clamp(static_cast<long>(std::floor((y - lo_.y()) / h_)), 0L, ny_ - 1); }
+  size_t cellOf(const Vec2& p) const { return static_cast<size_t>(row(p.y()) * nx_ + col(p.x())); }
+  void ensure(size_t i) {
+    while (found_.size() < i + 2 && !done_) expand();
+  }
+  void addCell(long c, long r) {
+    const size_t cell = static_cast<size_t>(r * nx_ + c);
+    for (unsigned k = start_[cell]; k < start_[cell + 1]; ++k) {
+      const unsigned vi = idx_[k];
+      const Vec2& p = v_[vi].p;
+      const double dx = p.x() - q_.x(), dy = p.y() - q_.y();
+      pending_.push_back({dx * dx + dy * dy, vi});
+    }
+  }
+  // The next ring of cells round the query's cell; then the vertices nearer than everything
+  // outside the square so far, in order.
+  void expand() {
+    const long L = ++layer_;
+    const long c0 = cx_ - L, c1 = cx_ + L, r0 = cy_ - L, r1 = cy_ + L;
+    for (long r = std::max(r0, 0L); r <= std::min(r1, ny_ - 1); ++r) {
+      if (r == r0 || r == r1) {
+        for (long c = std::max(c0, 0L); c <= std::min(c1, nx_ - 1); ++c) addCell(c, r);
+      } else {
+        if (c0 >= 0) addCell(c0, r);
+        if (c1 < nx_ && c1 != c0) addCell(c1, r);
+      }
+    }
+    double bound2 = std::numeric_limits<double>::infinity();
+    if (c0 <= 0 && r0 <= 0 && c1 >= nx_ - 1 && r1 >= ny_ - 1) {
+      done_ = true;
+    } else {
+      double R = std::numeric_limits<double>::infinity();
+      if (c0 > 0) R = std::min(R, q_.x() - (lo_.x() + static_cast<double>(c0) * h_));
+      if (c1 < nx_ - 1) R = std::min(R, lo_.x() + static_cast<double>(c1 + 1) * h_ - q_.x());
+      if (r0 > 0) R = std::min(R, q_.y() - (lo_.y() + static_cast<double>(r0) * h_));
+      if (r1 < ny_ - 1) R = std::min(R, lo_.y() + static_cast<double>(r1 + 1) * h_ - q_.y());
+      R -= margin_;
+      bound2 = R > 0 ? R * R : -1.0;
+    }
+    const size_t first = found_.size();
+    size_t keep = 0;
+    for (const Entry& e : pending_) {
+      if (done_ || e.first < bound2) found_.push_back(e);
+      else pending_[keep++] = e;
+    }
+    pending_.resize(keep);
+    std::sort(found_.begin() + static_cast<long>(first), found_.end());
+  }
+
+  const std::vector<RVertex>& v_;
+  Vec2 lo_;
+  double h_ = 1.0, margin_ = 0.0;
+  long nx_ = 1, ny_ = 1;
+  std::vector<unsigned> start_, idx_;
+  Vec2 q_;
+  long cx_ = 0, cy_ = 0, layer_ = -1;
+  bool done_ = false;
+  std::vector<Entry> found_, pending_;
+};
+
 Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIndex& edges, int& next_link,
                        BuildStats& stats, double eps) {
   Region region;
@@ -1161,11 +1322,11 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   std::vector<const Ring*> ring(H + 1);
   ring[0] = &outer;
   for (size_t h = 0; h < H; ++h) ring[h + 1] = &holes[h];
-  // A ring's vertices nearest a point, in order: a large ring's come from its R-tree; a small
-  // ring's from a sort of all its vertices by squared distance, the R-tree's own measure, which
-  // gives the R-tree's order wherever the distances differ. Where equal distances meet in the
-  // part of the order a query used, the query is made again on the R-tree (built only then),
-  // whose order among equals is the one the build has always followed.
+  // A ring's vertices nearest a point, in order: a small ring's from a sort of all its vertices
+  // by squared distance, the R-tree's own measure, which gives the R-tree's order wherever the
+  // distances differ; a large ring's the same way from a grid over it (RingNearest). Where equal
+  // distances meet in the part of the order a query used, the query is made again on the R-tree
+  // (built only then), whose order among equals is the one the build has always followed.
   using VertexTree = bgi::rtree<PointValue, bgi::quadratic<16>>;
   std::vector<std::optional<VertexTree>> vtree(H + 1);
   auto treeOf = [&](size_t g) -> const VertexTree& {
@@ -1178,6 +1339,7 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
     return *vtree[g];
   };
   constexpr size_t kScanRing = 64;  // rings up to this many vertices are sorted, not searched
+  std::vector<std::optional<RingNearest>> vgrid(H + 1);  // larger rings' grids, built on first need
   std::vector<BBox> rbox(H + 1);
   for (size_t g = 0; g <= H; ++g) {
     Vec2 lo = ring[g]->v.front().p, hi = lo;
@@ -1320,6 +1482,35 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
               ++sorted;
             }
             step = visit(ring[g]->v[by_dist[i].second].p, by_dist[i].second);
+            if (step != Step::kNext) break;
+          }
+          if (tie || step != Step::kNext || want == total) break;
+        }
+        if (!tie) {
+          if (step == Step::kGiveUp) return best;
+          continue;
+        }
+        best = best_before;
+        blocked = blocked_before;
+      } else {
+        // The same from the ring's grid, position by position as the R-tree gives them.
+        if (!vgrid[g]) vgrid[g].emplace(ring[g]->v);
+        RingNearest& order_g = *vgrid[g];
+        order_g.reset(q);
+        const Link best_before = best;
+        const int blocked_before = blocked;
+        Step step = Step::kNext;
+        size_t placed = 0;  // positions checked for a tie with the next
+        bool tie = false;
+        for (size_t want = std::min<size_t>(16, total); !tie; want = std::min(total, want * 8)) {
+          for (size_t i = 0; i < want; ++i) {
+            if (i == placed) {
+              tie = order_g.tieAfter(i);
+              if (tie) break;
+              ++placed;
+            }
+            const unsigned vi = order_g.at(i).second;
+            step = visit(ring[g]->v[vi].p, vi);
             if (step != Step::kNext) break;
           }
           if (tie || step != Step::kNext || want == total) break;
@@ -1659,9 +1850,21 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     for (const Vec2& v : t.polygon) out.originals.push_back({v, "region:" + t.name});
   }
   out.stats.originals = static_cast<int>(out.originals.size());
-  // The original vertex nearest a point, from an R-tree built on first need.
+  // The original vertex nearest a point: from a grid over them (RingNearest, built on first
+  // need), which finds the R-tree's answer unless another vertex lies exactly as far; then
+  // from the R-tree (built on first such need), whose choice among equals the build follows.
+  std::vector<RVertex> original_list;
+  std::optional<RingNearest> original_grid;
   std::optional<bgi::rtree<PointValue, bgi::quadratic<16>>> original_points;
   auto nearestOriginal = [&](const Vec2& v) -> int {
+    if (out.originals.empty()) return -1;
+    if (!original_grid) {
+      original_list.reserve(out.originals.size());
+      for (size_t i = 0; i < out.originals.size(); ++i) original_list.push_back({out.originals[i].position, static_cast<int>(i), 0});
+      original_grid.emplace(original_list);
+    }
+    original_grid->reset(v);
+    if (!original_grid->tieAfter(0)) return static_cast<int>(original_grid->at(0).second);
     if (!original_points) {
       std::vector<PointValue> values;
       values.reserve(out.originals.size());
@@ -1758,6 +1961,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   std::vector<char> isolated(map.obstacles.size(), 0);
   std::vector<char> own_hole(map.obstacles.size(), 0);  // an isolated obstacle whose grown ring is a hole
   std::vector<geom::Box> ring_box(map.obstacles.size());
+  std::vector<geom::Box> any_box(map.obstacles.size());  // of all an obstacle's grown pieces
   {
     for (size_t i = 0; i < grown.size(); ++i) {
       if (grown[i].size() != 1) continue;
@@ -1769,7 +1973,6 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
                                                   std::max<double>(1.0, static_cast<double>(grown.size()))));
     std::unordered_map<long long, std::vector<size_t>> grid;
     auto key = [&](long cx, long cy) { return (static_cast<long long>(cx) << 32) ^ static_cast<long long>(cy & 0xffffffff); };
-    std::vector<geom::Box> any_box(grown.size());
     for (size_t i = 0; i < grown.size(); ++i) {
       geom::Box b{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
       for (const Polygon& pc : grown[i]) {
@@ -1793,6 +1996,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     ClipperLib::Paths subject, clip;
     std::vector<geom::Box> zone_boxes;  // wall zones and other terrains of this part
     std::vector<size_t> direct;         // isolated obstacles inside this part, holes as they are
+    std::vector<size_t> rest;           // the other obstacles of this part
     geom::Box part_box{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
     for (const auto& poly : part.domain) {
       const Polygon& outer = poly.front();
@@ -1830,7 +2034,62 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
         direct.push_back(i);
         continue;
       }
-      for (const Polygon& pc : grown[i]) clip.push_back(toClip(pc));
+      rest.push_back(i);
+    }
+    // The rest in groups of obstacles whose grown boxes come within `apart` of each other (far
+    // above Clipper's unit, so that no two groups meet even once rounded to it). A group that
+    // keeps as far from the wall zones, inside a part that is one simple polygon, is unioned on
+    // its own: the union's outlines are holes of the free space and its holes islands of it, as
+    // the one operation over everything would have found them (the rings made canonical, so in
+    // the same form too). One Clipper sweep over a map spans all of it at every scan line.
+    const double apart = 2 * eps + 1e-6;
+    std::vector<size_t> group_of(rest.size());
+    std::iota(group_of.begin(), group_of.end(), 0);
+    auto groupRoot = [&](size_t x) {
+      while (group_of[x] != x) x = group_of[x] = group_of[group_of[x]];
+      return x;
+    };
+    const bool simple_part = part.domain.size() == 1 && part.domain.front().size() == 1;
+    if (simple_part && rest.size() > 1) {
+      const double cell = std::max(4 * d, std::sqrt((part_box.max.x() - part_box.min.x()) * (part_box.max.y() - part_box.min.y()) /
+                                                    static_cast<double>(rest.size())));
+      std::unordered_map<long long, std::vector<size_t>> grid;
+      auto key = [&](long cx, long cy) { return (static_cast<long long>(cx) << 32) ^ static_cast<long long>(cy & 0xffffffff); };
+      for (size_t k = 0; k < rest.size(); ++k) {
+        const geom::Box& b = any_box[rest[k]];
+        for (long cx = static_cast<long>(std::floor((b.min.x() - apart) / cell)); cx <= static_cast<long>(std::floor((b.max.x() + apart) / cell)); ++cx)
+          for (long cy = static_cast<long>(std::floor((b.min.y() - apart) / cell)); cy <= static_cast<long>(std::floor((b.max.y() + apart) / cell)); ++cy)
+            grid[key(cx, cy)].push_back(k);
+      }
+      for (const auto& [k, ids] : grid)
+        for (size_t a = 0; a < ids.size(); ++a)
+          for (size_t b2 = a + 1; b2 < ids.size(); ++b2)
+            if (any_box[rest[ids[a]]].overlaps(any_box[rest[ids[b2]]], apart)) group_of[groupRoot(ids[a])] = groupRoot(ids[b2]);
+    }
+    // Groups (by their first member) that stand free: members in rest order.
+    std::vector<char> free_group(rest.size(), simple_part ? 1 : 0);
+    for (size_t k = 0; k < rest.size() && simple_part; ++k) {
+      const size_t i = rest[k];
+      bool ok = insideDomain(grown[i].front().front());
+      for (size_t z = 0; ok && z < zone_boxes.size(); ++z)
+        if (zone_boxes[z].overlaps(any_box[i], apart)) ok = false;
+      if (!ok) free_group[groupRoot(k)] = 0;
+    }
+    std::vector<std::vector<size_t>> groups;
+    {
+      std::vector<long> slot(rest.size(), -1);
+      for (size_t k = 0; k < rest.size(); ++k) {
+        const size_t g = groupRoot(k);
+        if (!free_group[g]) {
+          for (const Polygon& pc : grown[rest[k]]) clip.push_back(toClip(pc));
+          continue;
+        }
+        if (slot[g] < 0) {
+          slot[g] = static_cast<long>(groups.size());
+          groups.emplace_back();
+        }
+        groups[static_cast<size_t>(slot[g])].push_back(rest[k]);
+      }
     }
     for (auto& path : clip)
       if (!ClipperLib::Orientation(path)) ClipperLib::ReversePath(path);
@@ -1851,14 +2110,102 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       Component comp;
       comp.terrain = part.terrain;
       comp.outer = geom::counterClockwise(fromClip(node->Contour));
+      canonicalStart(&comp.outer);
       for (const ClipperLib::PolyNode* h : node->Childs) {
         Polygon hole = geom::counterClockwise(fromClip(h->Contour));
         std::reverse(hole.begin(), hole.end());
+        canonicalStart(&hole);
         if (std::fabs(geom::signedArea(hole)) >= sliver) comp.holes.push_back(hole);
         for (const ClipperLib::PolyNode* island : h->Childs) stack.push_back(island);
       }
+      std::sort(comp.holes.begin(), comp.holes.end(), ringLess);
       if (geom::area(comp.outer) >= sliver) comps.push_back(std::move(comp));
     }
+    // The free-standing groups: each union's outer rings are holes (their homes found below),
+    // its holes islands of free space, whose own holes are the union's rings inside them, and so on.
+    auto holeRing = [&](const ClipperLib::Path& path) {
+      Polygon hole = geom::counterClockwise(fromClip(path));
+      std::reverse(hole.begin(), hole.end());
+      canonicalStart(&hole);
+      return hole;
+    };
+    std::vector<Polygon> outlines;
+    for (const std::vector<size_t>& group : groups) {
+      ClipperLib::Paths paths;
+      for (size_t i : group)
+        for (const Polygon& pc : grown[i]) {
+          paths.push_back(toClip(pc));
+          if (!ClipperLib::Orientation(paths.back())) ClipperLib::ReversePath(paths.back());
+        }
+      ClipperLib::Clipper uc;
+      uc.AddPaths(paths, ClipperLib::ptSubject, true);
+      ClipperLib::PolyTree utree;
+      if (!uc.Execute(ClipperLib::ctUnion, utree, ClipperLib::pftNonZero, ClipperLib::pftNonZero))
+        throw fail("the configuration-space Boolean operation failed");
+      std::vector<const ClipperLib::PolyNode*> islands;
+      for (const ClipperLib::PolyNode* o : utree.Childs) {
+        if (o->IsHole()) continue;
+        Polygon hole = holeRing(o->Contour);
+        if (std::fabs(geom::signedArea(hole)) >= sliver) outlines.push_back(std::move(hole));
+        for (const ClipperLib::PolyNode* island : o->Childs) islands.push_back(island);
+      }
+      while (!islands.empty()) {
+        const ClipperLib::PolyNode* node = islands.back();
+        islands.pop_back();
+        Component comp;
+        comp.terrain = part.terrain;
+        comp.outer = geom::counterClockwise(fromClip(node->Contour));
+        canonicalStart(&comp.outer);
+        for (const ClipperLib::PolyNode* h : node->Childs) {
+          Polygon hole = holeRing(h->Contour);
+          if (std::fabs(geom::signedArea(hole)) >= sliver) comp.holes.push_back(std::move(hole));
+          for (const ClipperLib::PolyNode* island : h->Childs) islands.push_back(island);
+        }
+        if (geom::area(comp.outer) >= sliver) comps.push_back(std::move(comp));
+      }
+    }
+    std::sort(comps.begin() + static_cast<long>(comps_before), comps.end(),
+              [](const Component& a, const Component& b) { return ringLess(b.outer, a.outer); });
+    // The part's components' outer boxes, and the components smallest first.
+    std::vector<geom::Box> outer_box(comps.size());
+    std::vector<size_t> by_area;
+    {
+      std::vector<double> outer_area(comps.size(), 0.0);
+      for (size_t c = comps_before; c < comps.size(); ++c) {
+        outer_box[c] = geom::boundingBox(comps[c].outer);
+        outer_area[c] = geom::area(comps[c].outer);
+        by_area.push_back(c);
+      }
+      std::stable_sort(by_area.begin(), by_area.end(), [&](size_t a, size_t b) { return outer_area[a] < outer_area[b]; });
+    }
+    auto boxHolds = [&](size_t c, const Vec2& q) {
+      const geom::Box& b = outer_box[c];
+      return q.x() >= b.min.x() && q.x() <= b.max.x() && q.y() >= b.min.y() && q.y() <= b.max.y();
+    };
+    std::vector<std::optional<BPolygon>> outer_bp(comps.size());  // comps' outer rings, for strictlyInside
+    // An outline's home: the innermost component whose outer ring holds it (components nest:
+    // an island lies inside a hole of the one round it; the group keeps clear of every other
+    // ring, so no hole of that component holds it). Of the components whose boxes hold it,
+    // smallest first, the last needs no test: the outline lies in one of them.
+    std::vector<size_t> cands;
+    for (Polygon& hole : outlines) {
+      const Vec2& probe = hole.front();
+      cands.clear();
+      for (size_t c : by_area)
+        if (boxHolds(c, probe)) cands.push_back(c);
+      if (cands.empty()) throw fail("internal error: an obstacle group lies in no free-space component");
+      size_t home = cands.back();
+      for (size_t k = 0; k + 1 < cands.size(); ++k) {
+        const size_t c = cands[k];
+        if (!outer_bp[c]) outer_bp[c] = plainBoost(comps[c].outer);
+        if (bg::within(BPoint(probe.x(), probe.y()), *outer_bp[c])) {
+          home = c;
+          break;
+        }
+      }
+      comps[home].holes.push_back(std::move(hole));
+    }
+    for (size_t c = comps_before; c < comps.size(); ++c) std::sort(comps[c].holes.begin(), comps[c].holes.end(), ringLess);
     const size_t part_comps = comps.size() - comps_before;
     // The isolated obstacles join the component round them (the part is one simple polygon, so
     // that is the one whose outer ring holds them and no hole of which does).
@@ -1869,11 +2216,19 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       clip_holes[c] = comps[c].clip_holes = comps[c].holes.size();
       for (const Polygon& h : comps[c].holes) clip_hole_boxes[c].push_back(geom::boundingBox(h));
     }
-    std::vector<std::optional<BPolygon>> outer_bp(comps.size());  // comps' outer rings, for strictlyInside
     for (size_t i : direct) {
       const Vec2& probe = grown[i].front().front();
       Component* home = nullptr;
+      // (One component whose box holds it: that one, no test needed.)
+      size_t boxed = 0, last_boxed = 0;
+      for (size_t c = first_comp; c < comps.size() && boxed < 2; ++c)
+        if (boxHolds(c, probe)) {
+          ++boxed;
+          last_boxed = c;
+        }
+      if (boxed == 1) home = &comps[last_boxed];
       for (size_t c = first_comp; c < comps.size() && !home; ++c) {
+        if (!boxHolds(c, probe)) continue;
         if (!outer_bp[c]) outer_bp[c] = plainBoost(comps[c].outer);
         if (!bg::within(BPoint(probe.x(), probe.y()), *outer_bp[c])) continue;
         bool in_hole = false;
