@@ -43,6 +43,8 @@ class MapEditor:
         self.status = rospy.Publisher('~status', String, queue_size=10, latch=True)
         self.where = {}  # marker name -> (kind, feature name, x, y) in metres
         self.load()
+        # Ready (latched): a drag sent before the markers were in would find no marker to move.
+        self.status.publish(String(data='editing %s: %d features' % (self.path, len(self.where))))
 
     def load(self):
         m = map_file.load(self.path)
