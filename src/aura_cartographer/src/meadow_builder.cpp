@@ -43,6 +43,25 @@ double ccwAngle(const Vec2& a, const Vec2& b) {
   return t;
 }
 Vec2 leftNormal(const Vec2& d) { return Vec2(-d.y(), d.x()).normalized(); }
+// clamp(floor(t), 0, n - 1) for a grid index, without a call to libm's floor (the baseline
+// x86-64 target has no rounding instruction): a cast truncates, which is floor for t >= 0, and
+// below 0 (or NaN) both give 0.
+inline long gridIndex(double t, long n) {
+  if (!(t > 0)) return 0;
+  if (t >= static_cast<double>(n)) return n - 1;
+  return static_cast<long>(t);
+}
+// std::floor to an integer, inline (exact below 2^63 in magnitude).
+inline long long floorToInt(double x) {
+  const long long t = static_cast<long long>(x);
+  return static_cast<double>(t) > x ? t - 1 : t;
+}
+// std::llround, inline: x - trunc(x) is exact, so the half-way test is too.
+inline long long roundHalfAway(double x) {
+  const long long t = static_cast<long long>(x);
+  const double f = x - static_cast<double>(t);
+  return f >= 0.5 ? t + 1 : (f <= -0.5 ? t - 1 : t);
+}
 // A monotone stand-in for atan2(y, x) on (-2, 2] (the "diamond angle"): same order, same sign.
 double pseudoAngle(double x, double y) {
   const double s = std::fabs(x) + std::fabs(y);
@@ -145,7 +164,7 @@ class OriginLookup {
     Key k{0, 0};
     int value = -1;  // -1: empty
   };
-  static Key key(const Vec2& p) { return {std::llround(p.x() * 1e6), std::llround(p.y() * 1e6)}; }
+  static Key key(const Vec2& p) { return {roundHalfAway(p.x() * 1e6), roundHalfAway(p.y() * 1e6)}; }
   // The slot holding k, or the empty slot where it would go.
   size_t probe(const Key& k) const {
     uint64_t h = static_cast<uint64_t>(k.x) * 0x9E3779B97F4A7C15ULL ^ (static_cast<uint64_t>(k.y) + 0x632BE59BD9B4E019ULL) * 0xC2B2AE3D27D4EB4FULL;
@@ -331,8 +350,8 @@ struct GridFrame {
     ny = std::max(1L, std::min(4096L, static_cast<long>(std::ceil(span.y() / h))));
     h = std::max(h, std::max(span.x() / static_cast<double>(nx), span.y() / static_cast<double>(ny)));
   }
-  long col(double x) const { return std::clamp(static_cast<long>(std::floor((x - lo.x()) / h)), 0L, nx - 1); }
-  long row(double y) const { return std::clamp(static_cast<long>(std::floor((y - lo.y()) / h)), 0L, ny - 1); }
+  long col(double x) const { return gridIndex((x - lo.x()) / h, nx); }
+  long row(double y) const { return gridIndex((y - lo.y()) / h, ny); }
   size_t cells() const { return static_cast<size_t>(nx * ny); }
 };
 
@@ -691,7 +710,7 @@ class NearTies {
     int n = 0;
     bool used = false;
   };
-  static long long key(double v) { return static_cast<long long>(std::floor(v * 0x1p38)); }
+  static long long key(double v) { return floorToInt(v * 0x1p38); }
   size_t home(long long k) const {
     uint64_t h = static_cast<uint64_t>(k) * 0x9E3779B97F4A7C15ULL;
     h ^= h >> 31;
@@ -1247,8 +1266,8 @@ class RingNearest {
   }
 
  private:
-  long col(double x) const { return std::clamp(static_cast<long>(std::floor((x - lo_.x()) / h_)), 0L, nx_ - 1); }
-  long row(double y) const { return std::clamp(static_cast<long>(std::floor((y - lo_.y()) / h_)), 0L, ny_ - 1); }
+  long col(double x) const { return gridIndex((x - lo_.x()) / h_, nx_); }
+  long row(double y) const { return gridIndex((y - lo_.y()) / h_, ny_); }
   size_t cellOf(const Vec2& p) const { return static_cast<size_t>(row(p.y()) * nx_ + col(p.x())); }
   void ensure(size_t i) {
     while (found_.size() < i + 2 && !done_) expand();
@@ -1308,6 +1327,124 @@ class RingNearest {
   std::vector<Entry> found_, pending_;
 };
 
+// The k boxes nearest a box, by the squared gap between them (Boost's box-box comparable
+// distance, the same operations in the same order), from a uniform grid of the boxes: squares
+// of cells grow round the query's cells until no box outside them can come among the k. Where
+// the k-th and the next distance are equal, or within a hair, which k the R-tree returns is its
+// own affair: nearest() says so (false) and the caller asks the R-tree.
+class BoxNearest {
+ public:
+  explicit BoxNearest(const std::vector<BBox>& boxes) : boxes_(boxes) {
+    Vec2 lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max()), hi = -lo;
+    for (const BBox& b : boxes_) {
+      lo = lo.cwiseMin(Vec2(b.min_corner().x(), b.min_corner().y()));
+      hi = hi.cwiseMax(Vec2(b.max_corner().x(), b.max_corner().y()));
+    }
+    const Vec2 span = (hi - lo).cwiseMax(Vec2(1e-9, 1e-9));
+    lo_ = lo;
+    h_ = std::sqrt(span.x() * span.y() / std::max<double>(1.0, static_cast<double>(boxes_.size())));
+    nx_ = std::max(1L, std::min(1024L, static_cast<long>(std::ceil(span.x() / h_))));
+    ny_ = std::max(1L, std::min(1024L, static_cast<long>(std::ceil(span.y() / h_))));
+    h_ = std::max(h_, std::max(span.x() / static_cast<double>(nx_), span.y() / static_cast<double>(ny_)));
+    start_.assign(static_cast<size_t>(nx_ * ny_) + 1, 0);
+    forCells([&](size_t c, unsigned) { ++start_[c + 1]; });
+    for (size_t c = 0; c + 1 < start_.size(); ++c) start_[c + 1] += start_[c];
+    idx_.resize(start_.back());
+    std::vector<unsigned> fill(start_.begin(), start_.end() - 1);
+    forCells([&](size_t c, unsigned i) { idx_[fill[c]++] = i; });
+    mark_.assign(boxes_.size(), 0);
+  }
+  static double gap2(const BBox& a, const BBox& b) {
+    double r = 0;
+    if (a.max_corner().y() < b.min_corner().y()) {
+      const double d = b.min_corner().y() - a.max_corner().y();
+      r += d * d;
+    }
+    if (a.min_corner().y() > b.max_corner().y()) {
+      const double d = a.min_corner().y() - b.max_corner().y();
+      r += d * d;
+    }
+    if (a.max_corner().x() < b.min_corner().x()) {
+      const double d = b.min_corner().x() - a.max_corner().x();
+      r += d * d;
+    }
+    if (a.min_corner().x() > b.max_corner().x()) {
+      const double d = a.min_corner().x() - b.max_corner().x();
+      r += d * d;
+    }
+    return r;
+  }
+  // The k boxes nearest box q (q itself among them), by index, in *out; false on a tie at k.
+  bool nearest(size_t q, size_t k, std::vector<unsigned>* out) {
+    out->clear();
+    if (boxes_.size() <= k) {
+      for (unsigned i = 0; i < boxes_.size(); ++i) out->push_back(i);
+      return true;
+    }
+    if (++stamp_ == 0) {
+      std::fill(mark_.begin(), mark_.end(), 0u);
+      stamp_ = 1;
+    }
+    const BBox& Q = boxes_[q];
+    const long c0 = col(Q.min_corner().x()), c1 = col(Q.max_corner().x());
+    const long r0 = row(Q.min_corner().y()), r1 = row(Q.max_corner().y());
+    found_.clear();
+    for (long ring = 0;; ++ring) {
+      const long x0 = c0 - ring, x1 = c1 + ring, y0 = r0 - ring, y1 = r1 + ring;
+      for (long r = std::max(0L, y0); r <= std::min(ny_ - 1, y1); ++r) {
+        const bool edge_row = ring == 0 || r == y0 || r == y1;
+        for (long c = std::max(0L, x0); c <= std::min(nx_ - 1, x1); ++c) {
+          if (!edge_row && c != x0 && c != x1) {  // the inside was searched: jump to the right side
+            if (x1 > c) c = x1 - 1;
+            continue;
+          }
+          const size_t cell = static_cast<size_t>(r * nx_ + c);
+          for (unsigned j = start_[cell]; j < start_[cell + 1]; ++j) {
+            const unsigned i = idx_[j];
+            if (mark_[i] == stamp_) continue;
+            mark_[i] = stamp_;
+            found_.push_back({gap2(Q, boxes_[i]), i});
+          }
+        }
+      }
+      const bool all = x0 <= 0 && y0 <= 0 && x1 >= nx_ - 1 && y1 >= ny_ - 1;
+      // A box not met yet lies wholly in cells beyond this square: at least `ring` cells away.
+      const double reach = std::max(0.0, static_cast<double>(ring) - 1e-3) * h_;
+      if (found_.size() > k) {
+        std::nth_element(found_.begin(), found_.begin() + static_cast<long>(k), found_.end());
+        const double next = found_[k].first;  // the (k+1)-th smallest met
+        if (all || next < reach * reach) {
+          std::nth_element(found_.begin(), found_.begin() + static_cast<long>(k - 1), found_.begin() + static_cast<long>(k));
+          const double kth = found_[k - 1].first;
+          if (next <= kth + 1e-12 * std::max(1.0, kth)) return false;
+          for (size_t j = 0; j < k; ++j) out->push_back(found_[j].second);
+          return true;
+        }
+      }
+      if (all) return false;  // (not reached: more than k boxes exist and all were met)
+    }
+  }
+
+ private:
+  long col(double x) const { return gridIndex((x - lo_.x()) / h_, nx_); }
+  long row(double y) const { return gridIndex((y - lo_.y()) / h_, ny_); }
+  template <class F>
+  void forCells(F&& f) const {
+    for (unsigned i = 0; i < boxes_.size(); ++i) {
+      const BBox& b = boxes_[i];
+      for (long r = row(b.min_corner().y()); r <= row(b.max_corner().y()); ++r)
+        for (long c = col(b.min_corner().x()); c <= col(b.max_corner().x()); ++c) f(static_cast<size_t>(r * nx_ + c), i);
+    }
+  }
+  const std::vector<BBox>& boxes_;
+  Vec2 lo_;
+  double h_ = 1.0;
+  long nx_ = 1, ny_ = 1;
+  std::vector<unsigned> start_, idx_, mark_;
+  unsigned stamp_ = 0;
+  std::vector<std::pair<double, unsigned>> found_;
+};
+
 Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIndex& edges, int& next_link,
                        BuildStats& stats, double eps) {
   Region region;
@@ -1349,19 +1486,34 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
     }
     rbox[g] = BBox(BPoint(lo.x(), lo.y()), BPoint(hi.x(), hi.y()));
   }
-  std::vector<BoxValue> box_values;
-  for (size_t h = 1; h <= H; ++h) box_values.push_back({rbox[h], static_cast<int>(h)});
-  const bgi::rtree<BoxValue, bgi::quadratic<16>> hole_boxes(box_values.begin(), box_values.end());
+  // Each hole's nearest holes by box (the grid's answer, the R-tree's where it meets a tie).
   constexpr unsigned kNeighbours = 8;
   std::vector<std::vector<size_t>> near(H + 1);  // symmetric candidate graph
-  for (size_t h = 1; h <= H; ++h) {
-    std::vector<BoxValue> nn;
-    hole_boxes.query(bgi::nearest(rbox[h], kNeighbours + 1), std::back_inserter(nn));
-    for (const BoxValue& bv : nn) {
-      const size_t g = static_cast<size_t>(bv.second);
-      if (g == h) continue;
-      near[h].push_back(g);
-      near[g].push_back(h);
+  {
+    const std::vector<BBox> hole_box(rbox.begin() + 1, rbox.end());
+    BoxNearest grid(hole_box);
+    std::optional<bgi::rtree<BoxValue, bgi::quadratic<16>>> hole_boxes;
+    std::vector<unsigned> nn;
+    std::vector<BoxValue> tree_nn;
+    for (size_t h = 1; h <= H; ++h) near[h].reserve(2 * kNeighbours);
+    for (size_t h = 1; h <= H; ++h) {
+      auto tie = [&](size_t g) {
+        if (g == h) return;
+        near[h].push_back(g);
+        near[g].push_back(h);
+      };
+      if (grid.nearest(h - 1, kNeighbours + 1, &nn)) {
+        for (unsigned i : nn) tie(i + 1);
+        continue;
+      }
+      if (!hole_boxes) {
+        std::vector<BoxValue> box_values;
+        for (size_t g = 1; g <= H; ++g) box_values.push_back({rbox[g], static_cast<int>(g)});
+        hole_boxes.emplace(box_values.begin(), box_values.end());  // packed
+      }
+      tree_nn.clear();
+      hole_boxes->query(bgi::nearest(rbox[h], kNeighbours + 1), std::back_inserter(tree_nn));
+      for (const BoxValue& bv : tree_nn) tie(static_cast<size_t>(bv.second));
     }
   }
   for (auto& v : near) {
@@ -1939,8 +2091,8 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   auto toClip = [&](const Polygon& p) {
     ClipperLib::Path path;
     for (const Vec2& v : p)
-      path.push_back(ClipperLib::IntPoint(static_cast<ClipperLib::cInt>(std::llround(v.x() * kClipScale)),
-                                          static_cast<ClipperLib::cInt>(std::llround(v.y() * kClipScale))));
+      path.push_back(ClipperLib::IntPoint(static_cast<ClipperLib::cInt>(roundHalfAway(v.x() * kClipScale)),
+                                          static_cast<ClipperLib::cInt>(roundHalfAway(v.y() * kClipScale))));
     return path;
   };
   auto fromClip = [&](const ClipperLib::Path& path) {
@@ -1981,8 +2133,8 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
         b.max = b.max.cwiseMax(pb.max);
       }
       any_box[i] = b;
-      for (long cx = static_cast<long>(std::floor(b.min.x() / cell)); cx <= static_cast<long>(std::floor(b.max.x() / cell)); ++cx)
-        for (long cy = static_cast<long>(std::floor(b.min.y() / cell)); cy <= static_cast<long>(std::floor(b.max.y() / cell)); ++cy)
+      for (long cx = static_cast<long>(floorToInt(b.min.x() / cell)); cx <= static_cast<long>(floorToInt(b.max.x() / cell)); ++cx)
+        for (long cy = static_cast<long>(floorToInt(b.min.y() / cell)); cy <= static_cast<long>(floorToInt(b.max.y() / cell)); ++cy)
           grid[key(cx, cy)].push_back(i);
     }
     for (const auto& [k, ids] : grid)
@@ -2057,8 +2209,8 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       auto key = [&](long cx, long cy) { return (static_cast<long long>(cx) << 32) ^ static_cast<long long>(cy & 0xffffffff); };
       for (size_t k = 0; k < rest.size(); ++k) {
         const geom::Box& b = any_box[rest[k]];
-        for (long cx = static_cast<long>(std::floor((b.min.x() - apart) / cell)); cx <= static_cast<long>(std::floor((b.max.x() + apart) / cell)); ++cx)
-          for (long cy = static_cast<long>(std::floor((b.min.y() - apart) / cell)); cy <= static_cast<long>(std::floor((b.max.y() + apart) / cell)); ++cy)
+        for (long cx = static_cast<long>(floorToInt((b.min.x() - apart) / cell)); cx <= static_cast<long>(floorToInt((b.max.x() + apart) / cell)); ++cx)
+          for (long cy = static_cast<long>(floorToInt((b.min.y() - apart) / cell)); cy <= static_cast<long>(floorToInt((b.max.y() + apart) / cell)); ++cy)
             grid[key(cx, cy)].push_back(k);
       }
       for (const auto& [k, ids] : grid)
