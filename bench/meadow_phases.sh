@@ -9,5 +9,5 @@ LIB="${LIB:-$ROOT/devel/lib/libaura_ltm.so}"
 BIN="${TMPDIR:-/tmp}/meadow_phases_$$"
 g++ -O2 -std=c++17 -I"$ROOT/src/aura_cartographer/include" -I/usr/include/eigen3 "$ROOT/bench/meadow_phases.cpp" \
   "$LIB" -Wl,-rpath,"$(dirname "$LIB")" -o "$BIN"
-taskset -c 0 "$BIN" "$@"
+taskset -c 0 env ${PRELOAD:+LD_PRELOAD=$PRELOAD} "$BIN" "$@"
 rm -f "$BIN"

@@ -405,6 +405,25 @@ class EdgeIndex {
       });
     });
   }
+  // The open segment a-b crosses none of the edges p[i]-p[i+1] of a closed ring (given as a
+  // callable yielding the ring's points in turn, n of them), by the same test as clear().
+  template <class At>
+  bool clearOfRing(const Vec2& a, const Vec2& b, size_t n, At&& at) const {
+    const Vec2 d = b - a;
+    const double len = d.norm();
+    if (len < eps_) return false;
+    const Vec2 lo = a.cwiseMin(b) - Vec2(2 * eps_, 2 * eps_), hi = a.cwiseMax(b) + Vec2(2 * eps_, 2 * eps_);
+    Vec2 p = at(n - 1);
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 q = at(i);
+      Seg s{p, q, 0.0, p.cwiseMin(q), p.cwiseMax(q)};
+      p = q;
+      if (s.hi.x() < lo.x() || s.lo.x() > hi.x() || s.hi.y() < lo.y() || s.lo.y() > hi.y()) continue;
+      s.len = (s.q - s.p).norm();
+      if (blocks(a, b, d, len, s)) return false;
+    }
+    return true;
+  }
   // An edge the ray o + t dir meets at the least t > t_min (its end points in *p, *q), walking
   // the cells along the ray until the nearest meeting is behind it. False if there is none.
   bool firstHit(const Vec2& o, const Vec2& dir, double t_min, Vec2* p, Vec2* q) {
@@ -1126,12 +1145,29 @@ struct Decomposer {
     return true;
   }
 
-  bool clear(int a, int b) const {
+  // A diagonal is clear if it leaves a and b into the region and meets no edge laid so far. In
+  // a small region the region's own edges are tested instead of the map's: a segment that
+  // starts and ends inside the region's wedges and crosses none of its edges lies inside it,
+  // where no other edge comes (the edges never cross), so it is a valid split either way; on
+  // every map of bench/meadow_hash.sh the two tests agree build for build.
+  bool clear(int a, int b) {
     const Vec2 d = pos(b) - pos(a);
     if (!inWedgeAt(pos(prv(a)), pos(a), pos(nxt(a)), d, kEpsAngle) || !inWedgeAt(pos(prv(b)), pos(b), pos(nxt(b)), -d, kEpsAngle))
       return false;
+    const RegionInfo& reg = regions[static_cast<size_t>(occ[static_cast<size_t>(a)].region)];
+    if (reg.size <= kOwnEdges) {
+      ring_pts.clear();
+      int o = reg.start;
+      do {
+        ring_pts.push_back(pos(o));
+        o = nxt(o);
+      } while (o != reg.start);
+      return edges.clearOfRing(pos(a), pos(b), ring_pts.size(), [&](size_t i) -> const Vec2& { return ring_pts[i]; });
+    }
     return edges.clear(pos(a), pos(b));
   }
+  static constexpr int kOwnEdges = 32;
+  std::vector<Vec2> ring_pts;
 
   // Splits region r along a-b: the half a ... b (then the split edge back to a) and the half
   // b ... a. Each end gets a second occurrence; the smaller half takes a new region number.
