@@ -394,14 +394,22 @@ class EdgeIndex {
     // An edge blocks only if it comes within eps of the segment: one whose box is farther
     // from the segment's box cannot.
     const Vec2 lo = a.cwiseMin(b) - Vec2(2 * eps_, 2 * eps_), hi = a.cwiseMax(b) + Vec2(2 * eps_, 2 * eps_);
+    auto blocking = [&](int id) {
+      const Seg& s = segs_[static_cast<size_t>(id)];
+      if (s.hi.x() < lo.x() || s.lo.x() > hi.x() || s.hi.y() < lo.y() || s.lo.y() > hi.y()) return false;
+      return blocks(a, b, d, len, s);
+    };
+    // The edge that blocked the last query first: queries come in runs round one obstacle or
+    // one region, and what hid one candidate often hides the next.
+    if (last_blocker_ >= 0 && blocking(last_blocker_)) return false;
     return forCells(a, b, [&](size_t c) {
       return eachIn(c, [&](int id) {
         unsigned& m = mark_[static_cast<size_t>(id)];
         if (m == stamp_) return true;
         m = stamp_;
-        const Seg& s = segs_[static_cast<size_t>(id)];
-        if (s.hi.x() < lo.x() || s.lo.x() > hi.x() || s.hi.y() < lo.y() || s.lo.y() > hi.y()) return true;
-        return !blocks(a, b, d, len, s);
+        if (!blocking(id)) return true;
+        last_blocker_ = id;
+        return false;
       });
     });
   }
@@ -581,6 +589,7 @@ class EdgeIndex {
   std::vector<Seg> segs_;
   std::vector<unsigned> mark_;
   unsigned stamp_ = 0;
+  int last_blocker_ = -1;  // the edge found blocking last
 };
 
 // Points (vertex occurrences of the decomposition) on the edge index's grid, for "which
