@@ -145,6 +145,18 @@ class OriginLookup {
     s.k = k;
     s.value = orig;  // a later vertex at the same key replaces the earlier
   }
+  // Room for n entries without growing (the table's contents do not depend on its size).
+  void reserve(size_t n) {
+    size_t slots = 64;
+    while (slots < 2 * n + 2) slots *= 2;
+    if (slots > slots_.size()) {
+      std::vector<Slot> old;
+      old.swap(slots_);
+      slots_.assign(slots, Slot());
+      for (const Slot& s : old)
+        if (s.value >= 0) slots_[probe(s.k)] = s;
+    }
+  }
   int find(const Vec2& p) const {
     if (used_ == 0) return -1;
     const Key k = key(p);
@@ -1379,7 +1391,8 @@ class RingNearest {
 // own affair: nearest() says so (false) and the caller asks the R-tree.
 class BoxNearest {
  public:
-  explicit BoxNearest(const std::vector<BBox>& boxes) : boxes_(boxes) {
+  // Cells sized so that the square of nine round a box holds about twice k boxes.
+  BoxNearest(const std::vector<BBox>& boxes, size_t k) : boxes_(boxes) {
     Vec2 lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max()), hi = -lo;
     for (const BBox& b : boxes_) {
       lo = lo.cwiseMin(Vec2(b.min_corner().x(), b.min_corner().y()));
@@ -1387,7 +1400,7 @@ class BoxNearest {
     }
     const Vec2 span = (hi - lo).cwiseMax(Vec2(1e-9, 1e-9));
     lo_ = lo;
-    h_ = std::sqrt(span.x() * span.y() / std::max<double>(1.0, static_cast<double>(boxes_.size())));
+    h_ = std::sqrt(span.x() * span.y() * static_cast<double>(2 * k) / (9.0 * std::max<double>(1.0, static_cast<double>(boxes_.size()))));
     nx_ = std::max(1L, std::min(1024L, static_cast<long>(std::ceil(span.x() / h_))));
     ny_ = std::max(1L, std::min(1024L, static_cast<long>(std::ceil(span.y() / h_))));
     h_ = std::max(h_, std::max(span.x() / static_cast<double>(nx_), span.y() / static_cast<double>(ny_)));
@@ -1536,7 +1549,7 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   std::vector<std::vector<size_t>> near(H + 1);  // symmetric candidate graph
   {
     const std::vector<BBox> hole_box(rbox.begin() + 1, rbox.end());
-    BoxNearest grid(hole_box);
+    BoxNearest grid(hole_box, kNeighbours + 1);
     std::optional<bgi::rtree<BoxValue, bgi::quadratic<16>>> hole_boxes;
     std::vector<unsigned> nn;
     std::vector<BoxValue> tree_nn;
@@ -2084,6 +2097,13 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   const double guard = 5e-7 * scale;
   const double sliver = 1e-8 * scale * scale;  // m^2: holes and pieces below this are rounding debris
   OriginLookup origins;
+  {
+    // Each original vertex gives a corner chain of about three C-space points, arcs more.
+    size_t n = map.border.size();
+    for (const Obstacle& o : map.obstacles) n += o.polygon.size();
+    for (const TerrainRegion& t : map.regions) n += 2 * t.polygon.size();
+    origins.reserve((params.corner == CornerMode::kArc ? 6 : 4) * n);
+  }
   Grower grower{d + guard, params, params.chop_distance + guard, chop_max, &origins, 1e-7 * scale, {}};
 
   // --- Configuration space --------------------------------------------------------------
