@@ -27,6 +27,7 @@ namespace {
 
 BPolygon toBoost(const Polygon& p) {
   BPolygon out;
+  out.outer().reserve(p.size());
   for (const Vec2& v : counterClockwise(p)) out.outer().emplace_back(v.x(), v.y());
   return out;
 }

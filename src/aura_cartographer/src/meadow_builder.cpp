@@ -253,9 +253,7 @@ struct Grower {
   // corner piece at every convex corner. Strips are symmetric about their edge (their inner
   // half lies within d of the edge, inside the grown shape whatever the corner rule) and
   // overlap their neighbours, so the union never rests on pieces that merely abut.
-  void growObstacle(const Polygon& poly_in, const std::vector<int>& ids_in, std::vector<Polygon>* pieces) const {
-    Polygon poly = poly_in;
-    std::vector<int> ids = ids_in;
+  void growObstacle(Polygon poly, std::vector<int> ids, std::vector<Polygon>* pieces) const {
     if (geom::signedArea(poly) < 0) {
       std::reverse(poly.begin(), poly.end());
       std::reverse(ids.begin(), ids.end());
@@ -272,13 +270,14 @@ struct Grower {
       // The chains' end points (the offset edges' feet, V + d n) lie on the segments joining
       // neighbouring chains: collinear vertices that would only lengthen every ring scan.
       Polygon ring;
+      ring.reserve(3 * n);
       for (size_t i = 0; i < n; ++i) {
         std::vector<Vec2>& chain = chain_;
         corner(poly[i], normal((i + n - 1) % n), normal(i), ids[i], &chain);
         if (chain.size() > 2) ring.insert(ring.end(), chain.begin() + 1, chain.end() - 1);
         else ring.insert(ring.end(), chain.begin(), chain.end());
       }
-      pieces->push_back(ring);
+      pieces->push_back(std::move(ring));
       return;
     }
     pieces->push_back(poly);
@@ -864,6 +863,7 @@ struct Decomposer {
     bool wedge;
   };
   std::vector<Cand> cands;
+  std::vector<long> pick_heap;
   std::vector<int> band;
   std::vector<Ranked> popped;
 
@@ -1107,7 +1107,7 @@ struct Decomposer {
         if ((!p.resolving_wedge || k.wedge) && (!top || worse(*top, k))) top = &k;
       if (top && clear(c, top->o)) return {top - cands.data(), p.resolving_wedge ? 0 : 1};
     }
-    std::vector<long> heap;
+    std::vector<long>& heap = pick_heap;
     for (int pass = p.resolving_wedge ? 0 : 1; pass < 2; ++pass) {
       heap.clear();
       for (size_t i = 0; i < cands.size(); ++i)
@@ -2004,6 +2004,19 @@ std::optional<VictimMode> parseVictimMode(const std::string& s) {
   return std::nullopt;
 }
 
+namespace {
+// Calls f(a, b) for every two items listed in one cell ((cell, item) entries, sorted here).
+template <class F>
+void forCellPairs(std::vector<std::pair<long long, size_t>>* entries, F&& f) {
+  std::sort(entries->begin(), entries->end());
+  for (size_t lo = 0, hi = 0; lo < entries->size(); lo = hi) {
+    while (hi < entries->size() && (*entries)[hi].first == (*entries)[lo].first) ++hi;
+    for (size_t a = lo; a < hi; ++a)
+      for (size_t b = a + 1; b < hi; ++b) f((*entries)[a].second, (*entries)[b].second);
+  }
+}
+}  // namespace
+
 int meadowAt(const MeadowMapData& m, const Vec2& q) {
   for (const BuiltMeadow& md : m.meadows)
     if (geom::coveredBy(q, md.polygon)) return md.id;
@@ -2116,7 +2129,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   for (size_t i = 0; i < map.obstacles.size(); ++i) {
     std::vector<int> ids(map.obstacles[i].polygon.size());
     std::iota(ids.begin(), ids.end(), obstacle_base[i]);
-    grower.growObstacle(map.obstacles[i].polygon, ids, &grown[i]);
+    grower.growObstacle(map.obstacles[i].polygon, std::move(ids), &grown[i]);
     grown_box[i] = geom::boundingBox(map.obstacles[i].polygon);
     grown_box[i].min -= Vec2(3 * d, 3 * d);
     grown_box[i].max += Vec2(3 * d, 3 * d);
@@ -2155,6 +2168,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   constexpr double kClipScale = 1e7;  // integer units of 0.1 um
   auto toClip = [&](const Polygon& p) {
     ClipperLib::Path path;
+    path.reserve(p.size());
     for (const Vec2& v : p)
       path.push_back(ClipperLib::IntPoint(static_cast<ClipperLib::cInt>(roundHalfAway(v.x() * kClipScale)),
                                           static_cast<ClipperLib::cInt>(roundHalfAway(v.y() * kClipScale))));
@@ -2162,6 +2176,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   };
   auto fromClip = [&](const ClipperLib::Path& path) {
     Polygon p;
+    p.reserve(path.size());
     for (const auto& q : path) p.emplace_back(static_cast<double>(q.X) / kClipScale, static_cast<double>(q.Y) / kClipScale);
     return p;
   };
@@ -2188,7 +2203,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     // Pairwise overlaps of grown boxes through a uniform grid.
     const double cell = std::max(4 * d, std::sqrt((bb.max.x() - bb.min.x()) * (bb.max.y() - bb.min.y()) /
                                                   std::max<double>(1.0, static_cast<double>(grown.size()))));
-    std::unordered_map<long long, std::vector<size_t>> grid;
+    std::vector<std::pair<long long, size_t>> grid;  // (cell, obstacle), sorted into cells below
     auto key = [&](long cx, long cy) { return (static_cast<long long>(cx) << 32) ^ static_cast<long long>(cy & 0xffffffff); };
     for (size_t i = 0; i < grown.size(); ++i) {
       geom::Box b{Vec2(1e300, 1e300), Vec2(-1e300, -1e300)};
@@ -2200,12 +2215,11 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       any_box[i] = b;
       for (long cx = static_cast<long>(floorToInt(b.min.x() / cell)); cx <= static_cast<long>(floorToInt(b.max.x() / cell)); ++cx)
         for (long cy = static_cast<long>(floorToInt(b.min.y() / cell)); cy <= static_cast<long>(floorToInt(b.max.y() / cell)); ++cy)
-          grid[key(cx, cy)].push_back(i);
+          grid.push_back({key(cx, cy), i});
     }
-    for (const auto& [k, ids] : grid)
-      for (size_t a = 0; a < ids.size(); ++a)
-        for (size_t b2 = a + 1; b2 < ids.size(); ++b2)
-          if (any_box[ids[a]].overlaps(any_box[ids[b2]], 2 * eps)) isolated[ids[a]] = isolated[ids[b2]] = 0;
+    forCellPairs(&grid, [&](size_t a, size_t b) {
+      if (any_box[a].overlaps(any_box[b], 2 * eps)) isolated[a] = isolated[b] = 0;
+    });
   }
 
   std::vector<Component> comps;
@@ -2229,7 +2243,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       for (size_t h = 1; h < poly.size(); ++h) {
         std::vector<int> hids;
         for (const Vec2& v : poly[h]) hids.push_back(nearestOriginal(v));
-        grower.growObstacle(poly[h], hids, &pieces);
+        grower.growObstacle(poly[h], std::move(hids), &pieces);
       }
       for (const Polygon& pc : pieces) {
         clip.push_back(toClip(pc));
@@ -2270,18 +2284,17 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     if (simple_part && rest.size() > 1) {
       const double cell = std::max(4 * d, std::sqrt((part_box.max.x() - part_box.min.x()) * (part_box.max.y() - part_box.min.y()) /
                                                     static_cast<double>(rest.size())));
-      std::unordered_map<long long, std::vector<size_t>> grid;
+      std::vector<std::pair<long long, size_t>> grid;
       auto key = [&](long cx, long cy) { return (static_cast<long long>(cx) << 32) ^ static_cast<long long>(cy & 0xffffffff); };
       for (size_t k = 0; k < rest.size(); ++k) {
         const geom::Box& b = any_box[rest[k]];
         for (long cx = static_cast<long>(floorToInt((b.min.x() - apart) / cell)); cx <= static_cast<long>(floorToInt((b.max.x() + apart) / cell)); ++cx)
           for (long cy = static_cast<long>(floorToInt((b.min.y() - apart) / cell)); cy <= static_cast<long>(floorToInt((b.max.y() + apart) / cell)); ++cy)
-            grid[key(cx, cy)].push_back(k);
+            grid.push_back({key(cx, cy), k});
       }
-      for (const auto& [k, ids] : grid)
-        for (size_t a = 0; a < ids.size(); ++a)
-          for (size_t b2 = a + 1; b2 < ids.size(); ++b2)
-            if (any_box[rest[ids[a]]].overlaps(any_box[rest[ids[b2]]], apart)) group_of[groupRoot(ids[a])] = groupRoot(ids[b2]);
+      forCellPairs(&grid, [&](size_t a, size_t b) {
+        if (any_box[rest[a]].overlaps(any_box[rest[b]], apart)) group_of[groupRoot(a)] = groupRoot(b);
+      });
     }
     // Groups (by their first member) that stand free: members in rest order.
     std::vector<char> free_group(rest.size(), simple_part ? 1 : 0);
@@ -2554,6 +2567,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     std::vector<Ring> holes;
     auto ringPoly = [](const Ring& r) {
       Polygon p;
+      p.reserve(r.v.size());
       for (const RVertex& v : r.v) p.push_back(v.p);
       return p;
     };
