@@ -376,6 +376,7 @@ class EdgeIndex {
       : eps_(eps), g_(lo, hi, expected_edges, eps), head_(g_.cells(), -1), tail_(g_.cells(), -1) {
     segs_.reserve(2 * expected_edges);
     mark_.reserve(2 * expected_edges);
+    chain_.reserve(4 * expected_edges);
   }
   const GridFrame& frame() const { return g_; }
   // The edges laid before the first query are filed in one block per cell (counted, then
@@ -910,6 +911,11 @@ struct Decomposer {
   // split first, the two halves of a split are pushed in ring order.
   std::vector<Region> run(const std::vector<Region>& initial) {
     Vec2 lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max()), hi = -lo;
+    // A split adds two occurrences and a region; there are fewer splits than reflex vertices.
+    size_t total = 0;
+    for (const Region& r : initial) total += r.v.size();
+    occ.reserve(3 * total);
+    regions.reserve(initial.size() + total + 1);
     for (size_t ri = 0; ri < initial.size(); ++ri) {
       const Region& r = initial[ri];
       const int base = static_cast<int>(occ.size()), n = static_cast<int>(r.v.size());
@@ -938,6 +944,7 @@ struct Decomposer {
     std::vector<int> stack;
     for (size_t ri = 0; ri < initial.size(); ++ri) stack.push_back(static_cast<int>(ri));
     std::vector<Region> out;
+    out.reserve(initial.size() + total / 2);
     while (!stack.empty()) {
       const int r = stack.back();
       stack.pop_back();
@@ -1195,7 +1202,10 @@ struct Decomposer {
   // Returns the halves' regions in that order.
   std::pair<int, int> split(int r, int a, int b) {
     const int link = next_link++;
-    edges.add(pos(a), pos(b));
+    // Only a large region's diagonals go into the map's edge grid: the halves of a small one
+    // are small, and test their diagonals against their own edges (clear); the grid's other
+    // users, the large regions, lie outside it.
+    if (regions[static_cast<size_t>(r)].size > kOwnEdges) edges.add(pos(a), pos(b));
     const int a2 = static_cast<int>(occ.size()), b2 = a2 + 1;
     for (int o : {a, b}) {
       Occ x = occ[static_cast<size_t>(o)];
@@ -1461,7 +1471,17 @@ class BoxNearest {
             const unsigned i = idx_[j];
             if (mark_[i] == stamp_) continue;
             mark_[i] = stamp_;
-            found_.push_back({gap2(Q, boxes_[i]), i});
+            // Keep the k + 1 smallest met, in order.
+            const double g = gap2(Q, boxes_[i]);
+            if (found_.size() > k && !(g < found_.back().first)) continue;
+            if (found_.size() > k) found_.pop_back();
+            size_t at = found_.size();
+            found_.push_back({g, i});
+            while (at > 0 && found_[at - 1].first > g) {
+              found_[at] = found_[at - 1];
+              --at;
+            }
+            found_[at] = {g, i};
           }
         }
       }
@@ -1469,10 +1489,8 @@ class BoxNearest {
       // A box not met yet lies wholly in cells beyond this square: at least `ring` cells away.
       const double reach = std::max(0.0, static_cast<double>(ring) - 1e-3) * h_;
       if (found_.size() > k) {
-        std::nth_element(found_.begin(), found_.begin() + static_cast<long>(k), found_.end());
         const double next = found_[k].first;  // the (k+1)-th smallest met
         if (all || next < reach * reach) {
-          std::nth_element(found_.begin(), found_.begin() + static_cast<long>(k - 1), found_.begin() + static_cast<long>(k));
           const double kth = found_[k - 1].first;
           if (next <= kth + 1e-12 * std::max(1.0, kth)) return false;
           for (size_t j = 0; j < k; ++j) out->push_back(found_[j].second);
