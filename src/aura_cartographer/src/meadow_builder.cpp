@@ -1674,8 +1674,36 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
         }
         return Step::kNext;
       };
-      // The vertices nearest q first, in growing batches (16, 128, ...) as the R-tree gave them.
+      // The vertices nearest q first, in growing batches (16, 128, ...) as the R-tree gave them:
+      // place(i) settles position i of the order (false: it ties with the next, and the R-tree
+      // decides; what the walk found is then undone), vertex(i) is the vertex there.
       const size_t total = ring[g]->v.size();
+      auto walk = [&](auto&& place, auto&& vertex) -> std::pair<bool, Step> {
+        const Link best_before = best;
+        const int blocked_before = blocked;
+        Step step = Step::kNext;
+        size_t placed = 0;  // positions checked for a tie with the next
+        bool tie = false;
+        for (size_t want = std::min<size_t>(16, total); !tie; want = std::min(total, want * 8)) {
+          for (size_t i = 0; i < want; ++i) {
+            if (i == placed) {
+              tie = !place(i);
+              if (tie) break;
+              ++placed;
+            }
+            const size_t vi = vertex(i);
+            step = visit(ring[g]->v[vi].p, vi);
+            if (step != Step::kNext) break;
+          }
+          if (tie || step != Step::kNext || want == total) break;
+        }
+        if (tie) {
+          best = best_before;
+          blocked = blocked_before;
+        }
+        return {tie, step};
+      };
+      std::pair<bool, Step> walked;
       if (total <= kScanRing) {
         by_dist.clear();
         for (size_t vi = 0; vi < total; ++vi) {
@@ -1683,16 +1711,9 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
           const double dx = r.x() - q.x(), dy = r.y() - q.y();
           by_dist.push_back({dx * dx + dy * dy, static_cast<unsigned>(vi)});
         }
-        // Sorted lazily, by selection: a query seldom looks past its first few vertices. Each
-        // position visited is checked against the next (a tie: the R-tree decides).
-        const Link best_before = best;
-        const int blocked_before = blocked;
-        Step step = Step::kNext;
-        size_t sorted = 0;
-        bool tie = false;
-        for (size_t want = std::min<size_t>(16, total); !tie; want = std::min(total, want * 8)) {
-          for (size_t i = 0; i < want; ++i) {
-            if (i == sorted) {
+        // Sorted lazily, by selection: a query seldom looks past its first few vertices.
+        walked = walk(
+            [&](size_t i) {
               // The nearest left, and whether its distance occurs twice among those left.
               size_t m = i;
               bool twice = false;
@@ -1705,50 +1726,19 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
                 }
               }
               std::swap(by_dist[i], by_dist[m]);
-              tie = twice;
-              if (tie) break;
-              ++sorted;
-            }
-            step = visit(ring[g]->v[by_dist[i].second].p, by_dist[i].second);
-            if (step != Step::kNext) break;
-          }
-          if (tie || step != Step::kNext || want == total) break;
-        }
-        if (!tie) {
-          if (step == Step::kGiveUp) return best;
-          continue;
-        }
-        best = best_before;
-        blocked = blocked_before;
+              return !twice;
+            },
+            [&](size_t i) { return static_cast<size_t>(by_dist[i].second); });
       } else {
-        // The same from the ring's grid, position by position as the R-tree gives them.
+        // The same from the ring's grid.
         if (!vgrid[g]) vgrid[g].emplace(ring[g]->v);
         RingNearest& order_g = *vgrid[g];
         order_g.reset(q);
-        const Link best_before = best;
-        const int blocked_before = blocked;
-        Step step = Step::kNext;
-        size_t placed = 0;  // positions checked for a tie with the next
-        bool tie = false;
-        for (size_t want = std::min<size_t>(16, total); !tie; want = std::min(total, want * 8)) {
-          for (size_t i = 0; i < want; ++i) {
-            if (i == placed) {
-              tie = order_g.tieAfter(i);
-              if (tie) break;
-              ++placed;
-            }
-            const unsigned vi = order_g.at(i).second;
-            step = visit(ring[g]->v[vi].p, vi);
-            if (step != Step::kNext) break;
-          }
-          if (tie || step != Step::kNext || want == total) break;
-        }
-        if (!tie) {
-          if (step == Step::kGiveUp) return best;
-          continue;
-        }
-        best = best_before;
-        blocked = blocked_before;
+        walked = walk([&](size_t i) { return !order_g.tieAfter(i); }, [&](size_t i) { return static_cast<size_t>(order_g.at(i).second); });
+      }
+      if (!walked.first) {
+        if (walked.second == Step::kGiveUp) return best;
+        continue;
       }
       const VertexTree& tree = treeOf(g);
       bool stop = false;
