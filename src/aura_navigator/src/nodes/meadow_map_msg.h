@@ -104,8 +104,8 @@ inline std::pair<std::shared_ptr<ltm::MeadowMapData>, std::shared_ptr<ltm::MapFi
     map->regions.push_back(std::move(t));
   }
   if (msg.robot_radius > 0) {
-    map->robot_radius = msg.robot_radius;
-    map->safety_margin = msg.safety_margin;
+    map->robot_radius = data->params.robot_radius = msg.robot_radius;
+    map->safety_margin = data->params.safety_margin = msg.safety_margin;
     map->robot_given = true;
   }
   if (auto c = ltm::parseCornerMode(msg.corner)) data->params.corner = *c;
@@ -113,10 +113,6 @@ inline std::pair<std::shared_ptr<ltm::MeadowMapData>, std::shared_ptr<ltm::MapFi
   if (auto s = ltm::parseSplitMode(msg.split)) data->params.split = *s;
   if (auto v = ltm::parseVictimMode(msg.victim)) data->params.victim = *v;
   if (!msg.corner.empty()) data->params.multi_terrain = msg.multi_terrain;
-  if (msg.robot_radius > 0) {
-    data->params.robot_radius = msg.robot_radius;
-    data->params.safety_margin = msg.safety_margin;
-  }
   return {data, map};
 }
 

@@ -344,9 +344,18 @@ class MotorSchemaManager {
   void awaitInputs(const ros::Time& t) {
     const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(input_timeout_);
     {
-      // Asked of the master once a cycle (not at every poll below) until it is known.
-      std::lock_guard<std::mutex> l(mu_);
-      if (wait_scan_ && !scan_ && first_scan_out_ < 0) ros::NodeHandle().getParam("drv_sim/first_scan_out", first_scan_out_);
+      // Asked of the master once a cycle (not at every poll below) until it is known, and not
+      // under the lock the callbacks take (an XML-RPC call can take a while).
+      bool ask;
+      {
+        std::lock_guard<std::mutex> l(mu_);
+        ask = wait_scan_ && !scan_ && first_scan_out_ < 0;
+      }
+      double first = -1.0;
+      if (ask && ros::NodeHandle().getParam("drv_sim/first_scan_out", first)) {
+        std::lock_guard<std::mutex> l(mu_);
+        first_scan_out_ = first;
+      }
     }
     auto poseIn = [&] { return !wait_pose_ || tf_.canTransform(map_frame_, robot_frame_, t); };
     auto scanIn = [&] {
