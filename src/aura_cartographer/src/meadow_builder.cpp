@@ -1070,8 +1070,13 @@ struct Decomposer {
     // angle, odd, no atan2.
     const double phi = pseudoAngle(u.dot(d), cross(u, d));
     // The resolving wedge: both new angles at c at most 180 degrees.
-    const double dn = d.norm();
-    const bool wedge = cross(out, d) >= -1e-9 * out_n * dn && cross(d, in) >= -1e-9 * in_n * dn;
+    // (Its length only where a cross product is negative: a tolerance below zero passes the rest.)
+    const double co = cross(out, d), ci = cross(d, in);
+    bool wedge = co >= 0 && ci >= 0;
+    if (!wedge) {
+      const double dn = d.norm();
+      wedge = co >= -1e-9 * out_n * dn && ci >= -1e-9 * in_n * dn;
+    }
     double key;
     switch (p.victim) {
       case VictimMode::kOpposite: key = std::fabs(phi) + (phi < 0 ? 0.0 : 1e-12); break;
