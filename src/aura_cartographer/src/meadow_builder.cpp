@@ -2691,13 +2691,15 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     md.traversability = traversability;
     md.stats = terrain_stats;
   }
+  const std::string kind_names[] = {kindName(EdgeKind::kWall), kindName(EdgeKind::kObstacle), kindName(EdgeKind::kSplit),
+                                    kindName(EdgeKind::kBridge)};
   for (size_t pi = 0; pi < pieces.size(); ++pi) {
     if (!alive[pi]) continue;
     BuiltMeadow& md = out.meadows[static_cast<size_t>(meadow_of[pi])];
     for (size_t k = 0; k < pieces[pi].e.size(); ++k) {
       const REdge& e = pieces[pi].e[k];
-      BuiltEdge be;
-      be.kind = kindName(e.kind);
+      BuiltEdge& be = md.edges.emplace_back();  // (in place: one copy of its kind's name)
+      be.kind = kind_names[static_cast<size_t>(e.kind)];
       be.link_id = e.link;
       be.passable = e.link >= 0;
       if (e.link >= 0) {
@@ -2706,7 +2708,6 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
           if (owners[j].first != pi && alive[owners[j].first]) be.neighbor = meadow_of[owners[j].first];
         if (be.neighbor < 0) throw fail("internal: a passable link lost its twin");
       }
-      md.edges.push_back(be);
     }
   }
   // --- Transition zones (Fig. 34, L1825-1858, digest A19) -------------------------------------
