@@ -2528,18 +2528,20 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   // Rings as the Boolean operations left them, cleaned of their rounding debris: vertices
   // closer than `dup` merged, needle spikes (the ring doubling back on itself) removed.
   const double dup = 1e-7 * scale;
+  std::vector<Vec2> ring_q, ring_next;  // makeRing's buffers, kept from ring to ring
   auto makeRing = [&](const Polygon& pts, EdgeKind kind) {
-    std::vector<Vec2> q = pts;
+    std::vector<Vec2>& q = ring_q;
+    q.assign(pts.begin(), pts.end());
     bool changed = true;
     while (changed && q.size() >= 3) {
       changed = false;
-      std::vector<Vec2> next;
-      next.reserve(q.size());
+      std::vector<Vec2>& next = ring_next;
+      next.clear();
       for (const Vec2& v : q)
         if (next.empty() || (next.back() - v).norm() >= dup) next.push_back(v);
       while (next.size() > 1 && (next.back() - next.front()).norm() < dup) next.pop_back();
       changed = next.size() != q.size();
-      q.swap(next);
+      if (changed) q.swap(next);  // (unchanged: the same points)
       for (size_t i = 0; q.size() >= 3 && i < q.size(); ++i) {
         const size_t n = q.size();
         const Vec2 a = q[(i + n - 1) % n] - q[i], b = q[(i + 1) % n] - q[i];
