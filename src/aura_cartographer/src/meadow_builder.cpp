@@ -2596,7 +2596,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       holes.push_back(std::move(h));
     }
     free_area += a;
-    out.free_space.push_back(fs);
+    out.free_space.push_back(std::move(fs));
     out.stats.cspace_vertices += static_cast<int>(outer.v.size());
     for (const Ring& h : holes) out.stats.cspace_vertices += static_cast<int>(h.v.size());
     if (outer.v.size() < 3) continue;
