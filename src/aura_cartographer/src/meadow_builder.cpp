@@ -1407,19 +1407,8 @@ class RingNearest {
 class BoxNearest {
  public:
   // Cells sized so that the square of nine round a box holds about twice k boxes.
-  BoxNearest(const std::vector<BBox>& boxes, size_t k) : boxes_(boxes) {
-    Vec2 lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max()), hi = -lo;
-    for (const BBox& b : boxes_) {
-      lo = lo.cwiseMin(Vec2(b.min_corner().x(), b.min_corner().y()));
-      hi = hi.cwiseMax(Vec2(b.max_corner().x(), b.max_corner().y()));
-    }
-    const Vec2 span = (hi - lo).cwiseMax(Vec2(1e-9, 1e-9));
-    lo_ = lo;
-    h_ = std::sqrt(span.x() * span.y() * static_cast<double>(2 * k) / (9.0 * std::max<double>(1.0, static_cast<double>(boxes_.size()))));
-    nx_ = std::max(1L, std::min(1024L, static_cast<long>(std::ceil(span.x() / h_))));
-    ny_ = std::max(1L, std::min(1024L, static_cast<long>(std::ceil(span.y() / h_))));
-    h_ = std::max(h_, std::max(span.x() / static_cast<double>(nx_), span.y() / static_cast<double>(ny_)));
-    start_.assign(static_cast<size_t>(nx_ * ny_) + 1, 0);
+  BoxNearest(const std::vector<BBox>& boxes, size_t k, double eps) : boxes_(boxes), g_(frameOf(boxes, k, eps)) {
+    start_.assign(g_.cells() + 1, 0);
     forCells([&](size_t c, unsigned) { ++start_[c + 1]; });
     for (size_t c = 0; c + 1 < start_.size(); ++c) start_[c + 1] += start_[c];
     idx_.resize(start_.back());
@@ -1427,24 +1416,16 @@ class BoxNearest {
     forCells([&](size_t c, unsigned i) { idx_[fill[c]++] = i; });
     mark_.assign(boxes_.size(), 0);
   }
+  // The squared gap along one axis between [a0, a1] and [b0, b1] (at most one side is apart).
+  static double axisGap2(double a0, double a1, double b0, double b1) {
+    const double d = a1 < b0 ? b0 - a1 : (a0 > b1 ? a0 - b1 : 0.0);
+    return d * d;
+  }
+  // y first, then x: Boost's order.
   static double gap2(const BBox& a, const BBox& b) {
     double r = 0;
-    if (a.max_corner().y() < b.min_corner().y()) {
-      const double d = b.min_corner().y() - a.max_corner().y();
-      r += d * d;
-    }
-    if (a.min_corner().y() > b.max_corner().y()) {
-      const double d = a.min_corner().y() - b.max_corner().y();
-      r += d * d;
-    }
-    if (a.max_corner().x() < b.min_corner().x()) {
-      const double d = b.min_corner().x() - a.max_corner().x();
-      r += d * d;
-    }
-    if (a.min_corner().x() > b.max_corner().x()) {
-      const double d = a.min_corner().x() - b.max_corner().x();
-      r += d * d;
-    }
+    r += axisGap2(a.min_corner().y(), a.max_corner().y(), b.min_corner().y(), b.max_corner().y());
+    r += axisGap2(a.min_corner().x(), a.max_corner().x(), b.min_corner().x(), b.max_corner().x());
     return r;
   }
   // The k boxes nearest box q (q itself among them), by index, in *out; false on a tie at k.
@@ -1464,14 +1445,14 @@ class BoxNearest {
     found_.clear();
     for (long ring = 0;; ++ring) {
       const long x0 = c0 - ring, x1 = c1 + ring, y0 = r0 - ring, y1 = r1 + ring;
-      for (long r = std::max(0L, y0); r <= std::min(ny_ - 1, y1); ++r) {
+      for (long r = std::max(0L, y0); r <= std::min(g_.ny - 1, y1); ++r) {
         const bool edge_row = ring == 0 || r == y0 || r == y1;
-        for (long c = std::max(0L, x0); c <= std::min(nx_ - 1, x1); ++c) {
+        for (long c = std::max(0L, x0); c <= std::min(g_.nx - 1, x1); ++c) {
           if (!edge_row && c != x0 && c != x1) {  // the inside was searched: jump to the right side
             if (x1 > c) c = x1 - 1;
             continue;
           }
-          const size_t cell = static_cast<size_t>(r * nx_ + c);
+          const size_t cell = static_cast<size_t>(r * g_.nx + c);
           for (unsigned j = start_[cell]; j < start_[cell + 1]; ++j) {
             const unsigned i = idx_[j];
             if (mark_[i] == stamp_) continue;
@@ -1490,9 +1471,9 @@ class BoxNearest {
           }
         }
       }
-      const bool all = x0 <= 0 && y0 <= 0 && x1 >= nx_ - 1 && y1 >= ny_ - 1;
+      const bool all = x0 <= 0 && y0 <= 0 && x1 >= g_.nx - 1 && y1 >= g_.ny - 1;
       // A box not met yet lies wholly in cells beyond this square: at least `ring` cells away.
-      const double reach = std::max(0.0, static_cast<double>(ring) - 1e-3) * h_;
+      const double reach = std::max(0.0, static_cast<double>(ring) - 1e-3) * g_.h;
       if (found_.size() > k) {
         const double next = found_[k].first;  // the (k+1)-th smallest met
         if (all || next < reach * reach) {
@@ -1507,20 +1488,26 @@ class BoxNearest {
   }
 
  private:
-  long col(double x) const { return gridIndex((x - lo_.x()) / h_, nx_); }
-  long row(double y) const { return gridIndex((y - lo_.y()) / h_, ny_); }
+  static GridFrame frameOf(const std::vector<BBox>& boxes, size_t k, double eps) {
+    Vec2 lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max()), hi = -lo;
+    for (const BBox& b : boxes) {
+      lo = lo.cwiseMin(Vec2(b.min_corner().x(), b.min_corner().y()));
+      hi = hi.cwiseMax(Vec2(b.max_corner().x(), b.max_corner().y()));
+    }
+    return GridFrame(lo, hi, (9 * boxes.size() + 2 * k - 1) / (2 * k), eps);
+  }
+  long col(double x) const { return g_.col(x); }
+  long row(double y) const { return g_.row(y); }
   template <class F>
   void forCells(F&& f) const {
     for (unsigned i = 0; i < boxes_.size(); ++i) {
       const BBox& b = boxes_[i];
       for (long r = row(b.min_corner().y()); r <= row(b.max_corner().y()); ++r)
-        for (long c = col(b.min_corner().x()); c <= col(b.max_corner().x()); ++c) f(static_cast<size_t>(r * nx_ + c), i);
+        for (long c = col(b.min_corner().x()); c <= col(b.max_corner().x()); ++c) f(static_cast<size_t>(r * g_.nx + c), i);
     }
   }
   const std::vector<BBox>& boxes_;
-  Vec2 lo_;
-  double h_ = 1.0;
-  long nx_ = 1, ny_ = 1;
+  GridFrame g_;
   std::vector<unsigned> start_, idx_, mark_;
   unsigned stamp_ = 0;
   std::vector<std::pair<double, unsigned>> found_;
@@ -1572,7 +1559,7 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   std::vector<std::vector<size_t>> near(H + 1);  // symmetric candidate graph
   {
     const std::vector<BBox> hole_box(rbox.begin() + 1, rbox.end());
-    BoxNearest grid(hole_box, kNeighbours + 1);
+    BoxNearest grid(hole_box, kNeighbours + 1, eps);
     std::optional<bgi::rtree<BoxValue, bgi::quadratic<16>>> hole_boxes;
     std::vector<unsigned> nn;
     std::vector<BoxValue> tree_nn;
