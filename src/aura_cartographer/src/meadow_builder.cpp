@@ -347,6 +347,26 @@ struct Region {
   std::string terrain;
 };
 
+// The convex pieces of the decomposition and of the merge: each a range of one pool of
+// vertices and edges (two allocations for them all, not two per piece).
+struct Pieces {
+  struct Piece {
+    size_t first = 0, n = 0;  // its ring: v[first, first + n), e likewise
+    int component = 0;
+    const std::string* terrain = nullptr;  // its initial region's
+  };
+  std::vector<RVertex> v;
+  std::vector<REdge> e;  // e[i]: v[i] -> v[i+1] (within a piece, round)
+  std::vector<Piece> list;
+  // Room for n more vertices, growing geometrically.
+  void reserveMore(size_t n) {
+    if (v.capacity() < v.size() + n) {
+      v.reserve(std::max(2 * v.capacity(), v.size() + n));
+      e.reserve(v.capacity());
+    }
+  }
+};
+
 // The cells of a uniform grid over the map's box, about one item per cell on average.
 struct GridFrame {
   Vec2 lo;
@@ -819,7 +839,7 @@ struct Decomposer {
   struct Occ {
     Vec2 p;
     int orig = -1;
-    long label = 0;     // index in its initial region's ring: the order of the region's scans
+    int label = 0;      // index in its initial region's ring: the order of the region's scans
     double th = 2.0;    // reflexPseudoAngle in the current region
     REdge e;            // the edge to next
     int next = -1, prev = -1;
@@ -909,7 +929,7 @@ struct Decomposer {
 
   // Splits until every region is convex; explicit stack (L1504): the last region pushed is
   // split first, the two halves of a split are pushed in ring order.
-  std::vector<Region> run(const std::vector<Region>& initial) {
+  Pieces run(const std::vector<Region>& initial) {
     Vec2 lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max()), hi = -lo;
     // A split adds two occurrences and a region; there are fewer splits than reflex vertices.
     size_t total = 0;
@@ -943,17 +963,28 @@ struct Decomposer {
     delta = occ.empty() ? 0.0 : eps / (2 * std::max(eps, (hi - lo).norm()));
     std::vector<int> stack;
     for (size_t ri = 0; ri < initial.size(); ++ri) stack.push_back(static_cast<int>(ri));
-    std::vector<Region> out;
-    out.reserve(initial.size() + total / 2);
+    Pieces out;
+    out.list.reserve(initial.size() + total / 2);
+    out.reserveMore(occ.capacity());  // every occurrence ends in one piece
     while (!stack.empty()) {
       const int r = stack.back();
       stack.pop_back();
       const int c = concave(r);
       if (c < 0) {
         std::vector<Ranked>().swap(regions[static_cast<size_t>(r)].heap);
-        out.push_back(flatten(r));
-        out.back().component = initial[static_cast<size_t>(regions[static_cast<size_t>(r)].root)].component;
-        out.back().terrain = initial[static_cast<size_t>(regions[static_cast<size_t>(r)].root)].terrain;
+        const Region& root = initial[static_cast<size_t>(regions[static_cast<size_t>(r)].root)];
+        Pieces::Piece piece{out.v.size(), 0, root.component, &root.terrain};
+        out.reserveMore(static_cast<size_t>(regions[static_cast<size_t>(r)].size));
+        const int start = regions[static_cast<size_t>(r)].start;
+        int o = start;
+        do {
+          const Occ& x = occ[static_cast<size_t>(o)];
+          out.v.push_back({x.p, x.orig, x.label});
+          out.e.push_back(x.e);
+          o = x.next;
+        } while (o != start);
+        piece.n = out.v.size() - piece.first;
+        out.list.push_back(piece);
         continue;
       }
       const int v = victim(c);
@@ -1189,24 +1220,34 @@ struct Decomposer {
       return false;
     const RegionInfo& reg = regions[static_cast<size_t>(occ[static_cast<size_t>(a)].region)];
     if (reg.size <= kOwnEdges) {
-      ring_pts.clear();
-      int o = reg.start;
-      do {
-        ring_pts.push_back(pos(o));
-        o = nxt(o);
-      } while (o != reg.start);
+      // (The ring's points are gathered once per region and split: pick tests several
+      // diagonals of one region in a row.)
+      const int r = occ[static_cast<size_t>(a)].region;
+      if (r != ring_region || ring_split != split_count) {
+        ring_region = r;
+        ring_split = split_count;
+        ring_pts.clear();
+        int o = reg.start;
+        do {
+          ring_pts.push_back(pos(o));
+          o = nxt(o);
+        } while (o != reg.start);
+      }
       return edges.clearOfRing(pos(a), pos(b), ring_pts.size(), [&](size_t i) -> const Vec2& { return ring_pts[i]; });
     }
     return edges.clear(pos(a), pos(b));
   }
   static constexpr int kOwnEdges = 32;
-  std::vector<Vec2> ring_pts;
+  std::vector<Vec2> ring_pts;  // region ring_region's points, as of split number ring_split
+  int ring_region = -1;
+  long ring_split = -1, split_count = 0;
 
   // Splits region r along a-b: the half a ... b (then the split edge back to a) and the half
   // b ... a. Each end gets a second occurrence; the smaller half takes a new region number.
   // Returns the halves' regions in that order.
   std::pair<int, int> split(int r, int a, int b) {
     const int link = next_link++;
+    ++split_count;
     // Only a large region's diagonals go into the map's edge grid: the halves of a small one
     // are small, and test their diagonals against their own edges (clear); the grid's other
     // users, the large regions, lie outside it.
@@ -1922,12 +1963,16 @@ class LinkOwners {
   std::vector<Entry> more_;
 };
 
-// Union of two meadows across shared link edge ia (in a) / ib (in b), if it is convex.
-bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Region* out, double eps) {
-  const size_t na = a.v.size(), nb = b.v.size();
+// Union of two meadows across shared link edge ia (of piece pa) / ib (of pb), if it is convex:
+// then appended to the pieces (true).
+bool mergeIfConvex(Pieces& P, size_t pa, size_t ia, size_t pb, size_t ib, double eps) {
+  const Pieces::Piece a = P.list[pa], b = P.list[pb];
+  const size_t na = a.n, nb = b.n;
   // The union's ring, as built below, judged before it is built (most unions are refused).
   const size_t n = na + nb - 2;
-  auto at = [&](size_t j) -> const Vec2& { return j < na ? a.v[(ia + 1 + j) % na].p : b.v[(ib + 2 + j - na) % nb].p; };
+  auto at = [&](size_t j) -> const Vec2& {
+    return j < na ? P.v[a.first + (ia + 1 + j) % na].p : P.v[b.first + (ib + 2 + j - na) % nb].p;
+  };
   // Every turn a left turn: the two seam vertices (q at 0, p at na - 1), where a refusal
   // nearly always shows, first; the turning sum only for a union that passes.
   auto turnsLeft = [&](size_t i) {
@@ -1952,25 +1997,22 @@ bool mergeIfConvex(const Region& a, size_t ia, const Region& b, size_t ib, Regio
   }
   // Convex and simple: the exterior angles add up to one full turn.
   if (std::fabs(turning - 2 * kPi) > 1e-6) return false;
-  Region u;
-  u.component = a.component;
-  u.terrain = a.terrain;
-  u.v.reserve(n);
-  u.e.reserve(n);
+  P.reserveMore(n);  // (so that the copies below read from where they are)
+  const Pieces::Piece u{P.v.size(), n, a.component, a.terrain};
   // a from q = a[ia+1] round to p = a[ia], then b after p: b[ib+2] ... b[ib-1], back to q.
   for (size_t j = 0; j < na; ++j) {
-    const size_t i = (ia + 1 + j) % na;
-    u.v.push_back(a.v[i]);
-    u.e.push_back(a.e[i]);
+    const size_t i = a.first + (ia + 1 + j) % na;
+    P.v.push_back(P.v[i]);
+    P.e.push_back(P.e[i]);
   }
-  // u.e.back() is a.e[ia] (the shared edge p->q): replace by b's edge leaving p.
-  u.e.back() = b.e[(ib + 1) % nb];
+  // The last edge is a's shared edge p->q: replace it by b's edge leaving p.
+  P.e.back() = P.e[b.first + (ib + 1) % nb];
   for (size_t j = 2; j < nb; ++j) {
-    const size_t i = (ib + j) % nb;
-    u.v.push_back(b.v[i]);
-    u.e.push_back(b.e[i]);
+    const size_t i = b.first + (ib + j) % nb;
+    P.v.push_back(P.v[i]);
+    P.e.push_back(P.e[i]);
   }
-  *out = std::move(u);
+  P.list.push_back(u);
   return true;
 }
 
@@ -2603,7 +2645,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
 
   t0 = Clock::now();
   Decomposer dec(params, edge_index, next_link, out.stats, eps);
-  std::vector<Region> pieces;
+  Pieces pieces;
   try {
     pieces = dec.run(regions);
   } catch (const BuildError& e) {
@@ -2613,14 +2655,15 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
 
   // --- Clean-up merge (L1508, A9) -----------------------------------------------------------
   t0 = Clock::now();
-  std::vector<bool> alive(pieces.size(), true);
+  std::vector<bool> alive(pieces.list.size(), true);
   // link -> (piece, edge) for both copies
   std::vector<LinkOwners> link_owner(static_cast<size_t>(next_link));
+  auto edgeOf = [&](size_t pi, size_t k) -> const REdge& { return pieces.e[pieces.list[pi].first + k]; };
   auto index_piece = [&](size_t pi) {
-    for (size_t k = 0; k < pieces[pi].e.size(); ++k)
-      if (pieces[pi].e[k].link >= 0) link_owner[static_cast<size_t>(pieces[pi].e[k].link)].push_back({pi, k});
+    for (size_t k = 0; k < pieces.list[pi].n; ++k)
+      if (edgeOf(pi, k).link >= 0) link_owner[static_cast<size_t>(edgeOf(pi, k).link)].push_back({pi, k});
   };
-  for (size_t pi = 0; pi < pieces.size(); ++pi) index_piece(pi);
+  for (size_t pi = 0; pi < pieces.list.size(); ++pi) index_piece(pi);
   bool changed = true;
   while (changed) {
     changed = false;
@@ -2629,20 +2672,18 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       const auto [pa, ea] = link_owner[link][0];
       const auto [pb, eb] = link_owner[link][1];
       if (pa == pb || !alive[pa] || !alive[pb]) continue;
-      Region u;
-      if (!mergeIfConvex(pieces[pa], ea, pieces[pb], eb, &u, 1e-9)) continue;
-      // Drop every link entry of both pieces, then index the union.
+      if (!mergeIfConvex(pieces, pa, ea, pb, eb, 1e-9)) continue;
+      // Drop every link entry of both pieces, then index the union (now the last piece).
       for (size_t pi : {pa, pb})
-        for (size_t k = 0; k < pieces[pi].e.size(); ++k) {
-          const int l = pieces[pi].e[k].link;
+        for (size_t k = 0; k < pieces.list[pi].n; ++k) {
+          const int l = edgeOf(pi, k).link;
           if (l < 0) continue;
           link_owner[static_cast<size_t>(l)].dropPiece(pi);
         }
       link_owner[link].clear();
       alive[pa] = alive[pb] = false;
-      pieces.push_back(std::move(u));
       alive.push_back(true);
-      index_piece(pieces.size() - 1);
+      index_piece(pieces.list.size() - 1);
       ++out.stats.merges;
       changed = true;
     }
@@ -2651,28 +2692,30 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   out.stats.ms_merge = msSince(t0);
 
   // --- Meadows with their attributes (§1.2) ----------------------------------------------------
-  std::vector<int> meadow_of(pieces.size(), -1);
+  std::vector<int> meadow_of(pieces.list.size(), -1);
   out.meadows.reserve(static_cast<size_t>(std::count(alive.begin(), alive.end(), true)));
   // A terrain's traversability and statistics, looked up when the terrain changes.
   const std::string* looked_up = nullptr;
   double traversability = 1.0;
   std::optional<TerrainErrorStats> terrain_stats;
-  for (size_t pi = 0; pi < pieces.size(); ++pi) {
+  for (size_t pi = 0; pi < pieces.list.size(); ++pi) {
     if (!alive[pi]) continue;
+    const Pieces::Piece& piece = pieces.list[pi];
     meadow_of[pi] = static_cast<int>(out.meadows.size());
     BuiltMeadow& md = out.meadows.emplace_back();
     md.id = meadow_of[pi];
-    md.component = pieces[pi].component;
-    md.terrain = pieces[pi].terrain;
-    md.polygon.reserve(pieces[pi].v.size());
-    md.original_vertex.reserve(pieces[pi].v.size());
-    md.edges.reserve(pieces[pi].v.size());
-    for (const RVertex& v : pieces[pi].v) {
+    md.component = piece.component;
+    md.terrain = *piece.terrain;
+    md.polygon.reserve(piece.n);
+    md.original_vertex.reserve(piece.n);
+    md.edges.reserve(piece.n);
+    for (size_t k = 0; k < piece.n; ++k) {
+      const RVertex& v = pieces.v[piece.first + k];
       md.polygon.push_back(v.p);
       md.original_vertex.push_back(v.orig);
     }
     if (!looked_up || *looked_up != md.terrain) {
-      looked_up = &pieces[pi].terrain;
+      looked_up = piece.terrain;
       auto tit = map.traversability.find(md.terrain);
       traversability = tit != map.traversability.end() ? tit->second : 1.0;
       terrain_stats = table3Stats(md.terrain);
@@ -2682,11 +2725,11 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   }
   const std::string kind_names[] = {kindName(EdgeKind::kWall), kindName(EdgeKind::kObstacle), kindName(EdgeKind::kSplit),
                                     kindName(EdgeKind::kBridge)};
-  for (size_t pi = 0; pi < pieces.size(); ++pi) {
+  for (size_t pi = 0; pi < pieces.list.size(); ++pi) {
     if (!alive[pi]) continue;
     BuiltMeadow& md = out.meadows[static_cast<size_t>(meadow_of[pi])];
-    for (size_t k = 0; k < pieces[pi].e.size(); ++k) {
-      const REdge& e = pieces[pi].e[k];
+    for (size_t k = 0; k < pieces.list[pi].n; ++k) {
+      const REdge& e = edgeOf(pi, k);
       BuiltEdge& be = md.edges.emplace_back();  // (in place: one copy of its kind's name)
       be.kind = kind_names[static_cast<size_t>(e.kind)];
       be.link_id = e.link;
