@@ -722,8 +722,14 @@ class PointGrid {
 // 2^-38 (3.6e-12): whether another angle lies within 2e-12 of one, in constant time.
 class NearTies {
  public:
+  // Room for n angles without growing (what the table answers does not depend on its size).
+  void reserve(size_t n) {
+    size_t slots = 256;
+    while (slots < 2 * (n + 1)) slots *= 2;
+    if (slots > slots_.size()) grow(slots);
+  }
   void add(double v) {
-    if (2 * (used_ + 1) > slots_.size()) grow();
+    if (2 * (used_ + 1) > slots_.size()) grow(std::max<size_t>(256, 2 * slots_.size()));
     const long long k = key(v);
     for (size_t i = home(k);; i = (i + 1) & (slots_.size() - 1)) {
       Slot& s = slots_[i];
@@ -776,10 +782,10 @@ class NearTies {
     h ^= h >> 31;
     return static_cast<size_t>(h) & (slots_.size() - 1);
   }
-  void grow() {
+  void grow(size_t slots) {
     std::vector<Slot> old;
     old.swap(slots_);
-    slots_.assign(std::max<size_t>(256, 2 * old.size()), Slot());
+    slots_.assign(slots, Slot());
     used_ = 0;
     for (const Slot& s : old)
       if (s.used && s.n > 0) {
@@ -792,6 +798,22 @@ class NearTies {
   std::vector<Slot> slots_;
   size_t used_ = 0;
 };
+
+// q strictly inside the simple ring p (either orientation), by the parity of the edges a ray
+// from q towards +x crosses, exact orientation signs deciding; false on an edge. (What
+// geom::strictlyInside answers, without a copy of the ring for Boost.)
+bool insideRing(const Vec2& q, const Polygon& p) {
+  bool in = false;
+  for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
+    const Vec2 &a = p[j], &b = p[i];
+    const double o = orient(a, b, q);
+    if (o == 0 && q.x() >= std::min(a.x(), b.x()) && q.x() <= std::max(a.x(), b.x()) && q.y() >= std::min(a.y(), b.y()) &&
+        q.y() <= std::max(a.y(), b.y()))
+      return false;
+    if ((a.y() > q.y()) != (b.y() > q.y()) && (b.y() > a.y() ? o > 0 : o < 0)) in = !in;
+  }
+  return in;
+}
 
 // Direction dir leaves vertex cur (ring neighbours prev, next; free space on the left) into the
 // free space strictly inside its wedge (by more than eps_angle radians from either side), by
@@ -936,6 +958,7 @@ struct Decomposer {
     for (const Region& r : initial) total += r.v.size();
     occ.reserve(3 * total);
     regions.reserve(initial.size() + total + 1);
+    ties.reserve(total);
     for (size_t ri = 0; ri < initial.size(); ++ri) {
       const Region& r = initial[ri];
       const int base = static_cast<int>(occ.size()), n = static_cast<int>(r.v.size());
@@ -2541,7 +2564,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       hole_index.query(bgi::contains(BPoint(v.x(), v.y())), std::back_inserter(hits));
       bool tied = false;
       for (const BoxValue& hv : hits)
-        if (geom::strictlyInside(v, *holes_all[static_cast<size_t>(hv.second)])) tied = true;
+        if (insideRing(v, *holes_all[static_cast<size_t>(hv.second)])) tied = true;
       if (!tied) ++out.stats.merged_into_border;
     }
   }
@@ -2664,6 +2687,10 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       if (edgeOf(pi, k).link >= 0) link_owner[static_cast<size_t>(edgeOf(pi, k).link)].push_back({pi, k});
   };
   for (size_t pi = 0; pi < pieces.list.size(); ++pi) index_piece(pi);
+  // The pieces a link joined when their union was refused: pieces never change (a union is a
+  // new piece), so the same two are refused again in a later pass and need no second test.
+  constexpr size_t kNone = std::numeric_limits<size_t>::max();
+  std::vector<std::pair<size_t, size_t>> refused(link_owner.size(), {kNone, kNone});
   bool changed = true;
   while (changed) {
     changed = false;
@@ -2672,7 +2699,11 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       const auto [pa, ea] = link_owner[link][0];
       const auto [pb, eb] = link_owner[link][1];
       if (pa == pb || !alive[pa] || !alive[pb]) continue;
-      if (!mergeIfConvex(pieces, pa, ea, pb, eb, 1e-9)) continue;
+      if (refused[link] == std::make_pair(pa, pb)) continue;
+      if (!mergeIfConvex(pieces, pa, ea, pb, eb, 1e-9)) {
+        refused[link] = {pa, pb};
+        continue;
+      }
       // Drop every link entry of both pieces, then index the union (now the last piece).
       for (size_t pi : {pa, pb})
         for (size_t k = 0; k < pieces.list[pi].n; ++k) {
