@@ -247,13 +247,20 @@ struct Grower {
     for (const Vec2& q : out) origins->add(q, orig);
   }
   mutable std::vector<Vec2> chain_;
+  mutable Polygon poly_;
+  mutable std::vector<int> ids_;
 
   // The pieces whose union is an obstacle grown by d (ids: original vertex per vertex): for a
   // convex obstacle one convex ring; otherwise the polygon, a strip along every edge and a
   // corner piece at every convex corner. Strips are symmetric about their edge (their inner
   // half lies within d of the edge, inside the grown shape whatever the corner rule) and
   // overlap their neighbours, so the union never rests on pieces that merely abut.
-  void growObstacle(Polygon poly, std::vector<int> ids, std::vector<Polygon>* pieces) const {
+  void growObstacle(const Polygon& poly_in, const std::vector<int>& ids_in, std::vector<Polygon>* pieces) const {
+    // (Counter-clockwise copies in buffers kept from obstacle to obstacle.)
+    Polygon& poly = poly_;
+    std::vector<int>& ids = ids_;
+    poly.assign(poly_in.begin(), poly_in.end());
+    ids.assign(ids_in.begin(), ids_in.end());
     if (geom::signedArea(poly) < 0) {
       std::reverse(poly.begin(), poly.end());
       std::reverse(ids.begin(), ids.end());
@@ -522,20 +529,20 @@ class EdgeIndex {
   void freeze() {
     if (frozen_) return;
     frozen_ = true;
-    start_.assign(g_.cells() + 1, 0);
-    for (const Seg& s : segs_)
-      forCells(s.p, s.q, [&](size_t c) {
-        ++start_[c + 1];
-        return true;
-      });
-    for (size_t c = 0; c < g_.cells(); ++c) start_[c + 1] += start_[c];
-    block_.resize(static_cast<size_t>(start_.back()));
-    std::vector<int> fill(start_.begin(), start_.end() - 1);
+    // (One walk per edge: its cells are noted, then counted and placed in edge order.)
+    std::vector<std::pair<unsigned, int>> filed;  // (cell, edge)
+    filed.reserve(3 * segs_.size());
     for (size_t id = 0; id < segs_.size(); ++id)
       forCells(segs_[id].p, segs_[id].q, [&](size_t c) {
-        block_[static_cast<size_t>(fill[c]++)] = static_cast<int>(id);
+        filed.push_back({static_cast<unsigned>(c), static_cast<int>(id)});
         return true;
       });
+    start_.assign(g_.cells() + 1, 0);
+    for (const auto& [c, id] : filed) ++start_[c + 1];
+    for (size_t c = 0; c < g_.cells(); ++c) start_[c + 1] += start_[c];
+    block_.resize(filed.size());
+    std::vector<int> fill(start_.begin(), start_.end() - 1);
+    for (const auto& [c, id] : filed) block_[static_cast<size_t>(fill[c]++)] = id;
   }
   // Calls f(id) for cell c's edges in the order they were laid, until f says stop.
   template <class F>
@@ -631,10 +638,11 @@ class PointGrid {
   explicit PointGrid(const GridFrame& g) : g_(g), head_(g.cells(), -1), tail_(g.cells(), -1) {}
   // As in EdgeIndex: the points added before the first query are filed in one block per cell,
   // later ones chained to their cells; a cell lists its points in the order they came.
+  void reserve(size_t n) { pending_.reserve(n); }
   void add(const Vec2& p, int id) {
     const size_t c = cellOf(p);
     if (!frozen_) {
-      pending_.push_back({p, id});
+      pending_.push_back({{p, id}, c});
       return;
     }
     const int e = static_cast<int>(chain_.size());
@@ -694,12 +702,12 @@ class PointGrid {
     if (frozen_) return;
     frozen_ = true;
     start_.assign(g_.cells() + 1, 0);
-    for (const Item& it : pending_) ++start_[cellOf(it.p) + 1];
+    for (const Pending& x : pending_) ++start_[x.cell + 1];
     for (size_t c = 0; c < g_.cells(); ++c) start_[c + 1] += start_[c];
     block_.resize(pending_.size());
     std::vector<int> fill(start_.begin(), start_.end() - 1);
-    for (const Item& it : pending_) block_[static_cast<size_t>(fill[cellOf(it.p)]++)] = it;
-    std::vector<Item>().swap(pending_);
+    for (const Pending& x : pending_) block_[static_cast<size_t>(fill[x.cell]++)] = x.item;
+    std::vector<Pending>().swap(pending_);
   }
   template <class F>
   void eachIn(size_t c, F&& f) const {
@@ -710,9 +718,14 @@ class PointGrid {
     Item item;
     int next;
   };
+  struct Pending {
+    Item item;
+    size_t cell;
+  };
   GridFrame g_;
   bool frozen_ = false;
-  std::vector<Item> pending_, block_;
+  std::vector<Pending> pending_;
+  std::vector<Item> block_;
   std::vector<int> start_;
   std::vector<int> head_, tail_;
   std::vector<Link> chain_;
@@ -979,6 +992,7 @@ struct Decomposer {
       regions.push_back({base, static_cast<int>(ri), n, heapable(static_cast<int>(ri), n), {}});
     }
     points.emplace(edges.frame());
+    points->reserve(occ.size());
     for (size_t o = 0; o < occ.size(); ++o) {
       if (regions[static_cast<size_t>(occ[o].region)].size >= kLarge) points->add(occ[o].p, static_cast<int>(o));
       rank(static_cast<int>(o));
@@ -2182,7 +2196,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     for (const TerrainRegion& t : map.regions) n += 2 * t.polygon.size();
     origins.reserve((params.corner == CornerMode::kArc ? 6 : 4) * n);
   }
-  Grower grower{d + guard, params, params.chop_distance + guard, chop_max, &origins, 1e-7 * scale, {}};
+  Grower grower{d + guard, params, params.chop_distance + guard, chop_max, &origins, 1e-7 * scale, {}, {}, {}};
 
   // --- Configuration space --------------------------------------------------------------
   // Pieces are built in floating point (with their back-pointers); the one Boolean operation,
@@ -2191,10 +2205,11 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
   auto t0 = Clock::now();
   std::vector<std::vector<Polygon>> grown(map.obstacles.size());
   std::vector<geom::Box> grown_box(map.obstacles.size());
+  std::vector<int> ids;
   for (size_t i = 0; i < map.obstacles.size(); ++i) {
-    std::vector<int> ids(map.obstacles[i].polygon.size());
+    ids.resize(map.obstacles[i].polygon.size());
     std::iota(ids.begin(), ids.end(), obstacle_base[i]);
-    grower.growObstacle(map.obstacles[i].polygon, std::move(ids), &grown[i]);
+    grower.growObstacle(map.obstacles[i].polygon, ids, &grown[i]);
     grown_box[i] = geom::boundingBox(map.obstacles[i].polygon);
     grown_box[i].min -= Vec2(3 * d, 3 * d);
     grown_box[i].max += Vec2(3 * d, 3 * d);
@@ -2308,7 +2323,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
       for (size_t h = 1; h < poly.size(); ++h) {
         std::vector<int> hids;
         for (const Vec2& v : poly[h]) hids.push_back(nearestOriginal(v));
-        grower.growObstacle(poly[h], std::move(hids), &pieces);
+        grower.growObstacle(poly[h], hids, &pieces);
       }
       for (const Polygon& pc : pieces) {
         clip.push_back(toClip(pc));
@@ -2754,15 +2769,16 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     md.traversability = traversability;
     md.stats = terrain_stats;
   }
-  const std::string kind_names[] = {kindName(EdgeKind::kWall), kindName(EdgeKind::kObstacle), kindName(EdgeKind::kSplit),
-                                    kindName(EdgeKind::kBridge)};
+  // An edge of each kind, copied (its kind's name with it) and then filled in.
+  BuiltEdge kind_edge[4];
+  for (EdgeKind k : {EdgeKind::kWall, EdgeKind::kObstacle, EdgeKind::kSplit, EdgeKind::kBridge})
+    kind_edge[static_cast<size_t>(k)].kind = kindName(k);
   for (size_t pi = 0; pi < pieces.list.size(); ++pi) {
     if (!alive[pi]) continue;
     BuiltMeadow& md = out.meadows[static_cast<size_t>(meadow_of[pi])];
     for (size_t k = 0; k < pieces.list[pi].n; ++k) {
       const REdge& e = edgeOf(pi, k);
-      BuiltEdge& be = md.edges.emplace_back();  // (in place: one copy of its kind's name)
-      be.kind = kind_names[static_cast<size_t>(e.kind)];
+      BuiltEdge& be = md.edges.emplace_back(kind_edge[static_cast<size_t>(e.kind)]);
       be.link_id = e.link;
       be.passable = e.link >= 0;
       if (e.link >= 0) {
