@@ -990,6 +990,7 @@ struct Decomposer {
       }
       roots.push_back({n, n > 1 && r.v[0].seq != r.v[1].seq});
       regions.push_back({base, static_cast<int>(ri), n, heapable(static_cast<int>(ri), n), {}});
+      if (regions.back().heaped) regions.back().heap.reserve(static_cast<size_t>(n));
     }
     points.emplace(edges.frame());
     points->reserve(occ.size());
@@ -1336,6 +1337,7 @@ struct Decomposer {
     // Its reflex occurrences go to the new region's heap; the parent's copies go stale.
     std::vector<Ranked>& h = regions.back().heap;
     const bool heaped = regions.back().heaped;
+    if (heaped) h.reserve(static_cast<size_t>(steps));  // (its reflex occurrences, at most)
     int o = small;
     do {
       Occ& z = occ[static_cast<size_t>(o)];
@@ -1700,7 +1702,7 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
     const size_t u = static_cast<size_t>(o);
     return inWedgeAt(node_v[static_cast<size_t>(prv[u])].p, node_v[u].p, node_v[static_cast<size_t>(nxt[u])].p, dir, 1e-9);
   };
-  std::vector<bool> attached(H + 1, false);
+  std::vector<char> attached(H + 1, 0);  // (char, not bool: plain loads)
   attached[0] = true;
 
   struct Link {
@@ -1843,7 +1845,7 @@ Region bridgeComponent(const Ring& outer, const std::vector<Ring>& holes, EdgeIn
   // The link to the border is measured only when its lower bound (the hole's distance to the
   // nearest border vertex, seen or not: links join vertices) comes up in the queue; most
   // holes attach to nearer holes first.
-  std::vector<bool> measured(H + 1, false);
+  std::vector<char> measured(H + 1, 0);
   for (size_t h = 1; h <= H; ++h) {
     // (From the hole's box: one query per hole, and still a lower bound.)
     double lb = std::numeric_limits<double>::infinity();
@@ -2693,7 +2695,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
 
   // --- Clean-up merge (L1508, A9) -----------------------------------------------------------
   t0 = Clock::now();
-  std::vector<bool> alive(pieces.list.size(), true);
+  std::vector<char> alive(pieces.list.size(), 1);
   // link -> (piece, edge) for both copies
   std::vector<LinkOwners> link_owner(static_cast<size_t>(next_link));
   auto edgeOf = [&](size_t pi, size_t k) -> const REdge& { return pieces.e[pieces.list[pi].first + k]; };
@@ -2727,8 +2729,8 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
           link_owner[static_cast<size_t>(l)].dropPiece(pi);
         }
       link_owner[link].clear();
-      alive[pa] = alive[pb] = false;
-      alive.push_back(true);
+      alive[pa] = alive[pb] = 0;
+      alive.push_back(1);
       index_piece(pieces.list.size() - 1);
       ++out.stats.merges;
       changed = true;
@@ -2739,7 +2741,7 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
 
   // --- Meadows with their attributes (§1.2) ----------------------------------------------------
   std::vector<int> meadow_of(pieces.list.size(), -1);
-  out.meadows.reserve(static_cast<size_t>(std::count(alive.begin(), alive.end(), true)));
+  out.meadows.reserve(static_cast<size_t>(std::count(alive.begin(), alive.end(), 1)));
   // A terrain's traversability and statistics, looked up when the terrain changes.
   const std::string* looked_up = nullptr;
   double traversability = 1.0;
