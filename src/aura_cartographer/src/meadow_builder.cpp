@@ -600,6 +600,13 @@ class EdgeIndex {
   };
   bool blocks(const Vec2& a, const Vec2& b, const Vec2& d, double len, const Seg& s) const {
     const Vec2 &p = s.p, &q = s.q;
+    // An edge that ends exactly where the segment does (the usual case: the edges at the
+    // segment's own ends) blocks only if its other end lies on the segment: the tests below
+    // come to that (its distance from the line is exactly 0, and it shares an end).
+    if ((p.x() == a.x() && p.y() == a.y()) || (p.x() == b.x() && p.y() == b.y()))
+      return !same(q, a) && !same(q, b) && onOpen(a, d, len, q);
+    if ((q.x() == a.x() && q.y() == a.y()) || (q.x() == b.x() && q.y() == b.y()))
+      return !same(p, a) && !same(p, b) && onOpen(a, d, len, p);
     // Both ends farther than eps from the line on the same side: neither lies on the segment
     // (onOpen measures the same distances) and the two cannot cross.
     const double e1 = cross(d, p - a) / len, e2 = cross(d, q - a) / len;
