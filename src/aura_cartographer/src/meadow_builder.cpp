@@ -1168,10 +1168,13 @@ struct Decomposer {
   int victim(int c) {
     const Vec2& cp = pos(c);
     const Vec2 out = pos(nxt(c)) - cp, in = pos(prv(c)) - cp;
-    const double theta_c = ccwAngle(out, in);
-    // Bisector of the reflex interior angle, into the region.
-    const double a_out = std::atan2(out.y(), out.x());
-    const Vec2 u(std::cos(a_out + theta_c / 2), std::sin(a_out + theta_c / 2));
+    // Bisector of the reflex interior angle, into the region, without trigonometry: with unit
+    // vectors o along out and i along in (the interior angle T from o to i), rot90(o - i) and
+    // -(o + i) both point along it, 2 sin(T/2) and -2 cos(T/2) long; their sum is at least 2
+    // long for every reflex T, so it never comes from a cancellation.
+    const Vec2 uo = out.normalized(), ui = in.normalized();
+    const Vec2 w = Vec2(ui.y() - uo.y(), uo.x() - ui.x()) - (uo + ui);
+    const Vec2 u = w / w.norm();
     int v = -1;
     if (p.victim == VictimMode::kOpposite && regions[static_cast<size_t>(occ[static_cast<size_t>(c)].region)].size >= kLarge &&
         nearVictim(c, u, out, in, &v))
