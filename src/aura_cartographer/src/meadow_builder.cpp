@@ -1020,14 +1020,7 @@ struct Decomposer {
         const Region& root = initial[static_cast<size_t>(regions[static_cast<size_t>(r)].root)];
         Pieces::Piece piece{out.v.size(), 0, root.component, &root.terrain};
         out.reserveMore(static_cast<size_t>(regions[static_cast<size_t>(r)].size));
-        const int start = regions[static_cast<size_t>(r)].start;
-        int o = start;
-        do {
-          const Occ& x = occ[static_cast<size_t>(o)];
-          out.v.push_back({x.p, x.orig, x.label});
-          out.e.push_back(x.e);
-          o = x.next;
-        } while (o != start);
+        appendRing(r, &out.v, &out.e);
         piece.n = out.v.size() - piece.first;
         out.list.push_back(piece);
         continue;
@@ -1056,19 +1049,20 @@ struct Decomposer {
     return out;
   }
 
-  // The region's ring from its start.
-  Region flatten(int r) const {
+  // The region's ring from its start, appended to *v and *e.
+  void appendRing(int r, std::vector<RVertex>* v, std::vector<REdge>* e) const {
     const int start = regions[static_cast<size_t>(r)].start;
-    Region reg;
-    reg.v.reserve(static_cast<size_t>(regions[static_cast<size_t>(r)].size));
-    reg.e.reserve(static_cast<size_t>(regions[static_cast<size_t>(r)].size));
     int o = start;
     do {
       const Occ& x = occ[static_cast<size_t>(o)];
-      reg.v.push_back({x.p, x.orig, x.label});
-      reg.e.push_back(x.e);
+      v->push_back({x.p, x.orig, x.label});
+      e->push_back(x.e);
       o = x.next;
     } while (o != start);
+  }
+  Region flatten(int r) const {
+    Region reg;
+    appendRing(r, &reg.v, &reg.e);
     return reg;
   }
 
