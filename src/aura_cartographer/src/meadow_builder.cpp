@@ -820,8 +820,8 @@ class NearTies {
 };
 
 // q strictly inside the simple ring p (either orientation), by the parity of the edges a ray
-// from q towards +x crosses, exact orientation signs deciding; false on an edge. (What
-// geom::strictlyInside answers, without a copy of the ring for Boost.)
+// from q towards +x crosses, orientation signs deciding; false on an edge. (For a point well off
+// the ring, what geom::strictlyInside answers, without a copy of the ring for Boost.)
 bool insideRing(const Vec2& q, const Polygon& p) {
   bool in = false;
   for (size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
