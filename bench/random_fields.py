@@ -54,7 +54,8 @@ def one(seed, a):
     t0 = time.time()
     # The runner needs the workspace's environment (its Python modules, its packages).
     p = subprocess.run(['bash', '-c', 'source "$0/devel/setup.bash" && exec /usr/bin/python3 "$0/tools/scenario.py" "$@"', ROOT,
-                        world, '--out', d, '--quiet', '--timeout', str(a.timeout), '--seed', str(seed)] +
+                        world, '--out', d, '--quiet', '--timeout', str(a.timeout), '--seed', str(seed),
+                        '--localization', 'ground_truth'] +
                        (['--free-running', str(a.free_running)] if a.free_running is not None else []),
                        capture_output=True, text=True)
     wall = time.time() - t0

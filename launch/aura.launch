@@ -1,7 +1,7 @@
 <!-- The AuRA nodes (everything but the simulator), for any robot (interfaces.md section 4).
-     Today: the cartographer (long-term memory), the navigator, the mission planner, the pilot,
-     the motor schema manager, the sonar processor and the panic monitor. Vision joins as its
-     issue lands. -->
+     The cartographer (long-term memory), the navigator, the mission planner, the pilot, the motor
+     schema manager, the sonar processor, the panic monitor and, with localization:=aura, the
+     landmark finder and the uncertainty manager (Ch. VII). -->
 <launch>
   <arg name="map" default="$(dirname)/../maps/umass_grc_outdoor.yaml"/>
   <arg name="ns" default=""/>
@@ -15,6 +15,10 @@
   <arg name="lockstep_panic_delay" default="0.25"/>  <!-- s: the panic monitor's hold past each scan (sim.launch's, the same) -->
   <arg name="pilot" default="true"/>        <!-- false: no pilot (a test drives the legs itself) -->
   <arg name="pilot_rules" default="$(find aura_pilot)/config/pilot_rules.yaml"/>
+  <!-- aura: the robot finds where it is (Ch. VII): the landmark finder and the uncertainty manager
+       publish map -> odom; anything else (external, odometry, ground_truth): map -> odom comes
+       from elsewhere (the simulator, or a test). -->
+  <arg name="localization" default="aura"/>
 
   <group ns="$(eval arg('ns') if arg('ns') else '/')">
     <node pkg="aura_cartographer" type="cartographer" name="cartographer" output="screen" required="true">
@@ -54,6 +58,21 @@
       <param name="lockstep" value="$(arg lockstep)"/>
       <param name="lockstep_delay" value="$(arg lockstep_panic_delay)"/>
     </node>
+    <group if="$(eval arg('localization') == 'aura')">
+      <node pkg="aura_perception" type="uncertainty_manager" name="uncertainty_manager" output="screen" respawn="true">
+        <rosparam file="$(find aura_perception)/config/uncertainty_manager.yaml" command="load"/>
+        <param name="map_frame" value="map"/>
+        <param name="odom_frame" value="$(arg tf_prefix)odom"/>
+        <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>
+        <param name="lockstep" value="$(arg lockstep)"/>
+      </node>
+      <node pkg="aura_perception" type="landmark_finder" name="landmark_finder" output="screen" respawn="true">
+        <rosparam file="$(find aura_perception)/config/landmark_finder.yaml" command="load"/>
+        <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>
+        <param name="camera_link" value="$(arg tf_prefix)camera_link"/>
+        <param name="lockstep" value="$(arg lockstep)"/>
+      </node>
+    </group>
     <node if="$(arg edit)" pkg="aura_cartographer" type="map_editor.py" name="map_editor" output="screen">
       <param name="map" value="$(arg map)"/>
     </node>

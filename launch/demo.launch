@@ -17,11 +17,14 @@
   <arg name="seed" default="0"/>
   <arg name="search" default="a1"/>
   <arg name="pilot" default="true"/>
-  <arg name="record" default=""/>
+  <arg name="record" default=""/>             <!-- a bag file path: rosbag records the run there -->
   <!-- s: in lockstep a panic stamped s acts at the vehicle interface's first control step at or
        after s + this; the panic monitor holds the simulation that long past each scan -->
   <arg name="lockstep_panic_delay" default="0.25"/>
-  <arg name="localization" default="odometry"/>  <!-- odometry | ground_truth (see sim.launch) -->             <!-- a bag file path: rosbag records the run there -->
+  <!-- aura: the robot localizes itself with its camera, encoders and map (Ch. VII); odometry:
+       the encoders alone; ground_truth: the simulator corrects map -> odom from the true pose. -->
+  <arg name="localization" default="aura"/>
+  <arg name="camera" default="true"/>          <!-- the simulated camera (needed by localization:=aura) -->
 
   <include file="$(dirname)/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -33,10 +36,11 @@
     <arg name="control_rate" value="$(eval 10 if arg('lockstep') else 50)"/>
     <!-- In lockstep the AuRA nodes that join it (the pilot, STM, the sonar processor, the panic
          monitor) hold t = 0 too, until each is connected and has said so. -->
-    <arg name="lockstep_clients" value="$(eval ','.join([c for c in [arg('lockstep_clients')] + (['pilot', 'cartographer_stm', 'sonar_processor', 'panic_monitor'] if arg('lockstep') and arg('pilot') else []) if c]))"/>
+    <arg name="lockstep_clients" value="$(eval ','.join([c for c in [arg('lockstep_clients')] + (['pilot', 'cartographer_stm', 'sonar_processor', 'panic_monitor'] if arg('lockstep') and arg('pilot') else []) + (['uncertainty_manager', 'landmark_finder'] if arg('lockstep') and arg('localization') == 'aura' else []) if c]))"/>
     <arg name="lockstep_panic_delay" value="$(eval arg('lockstep_panic_delay') if arg('lockstep') and arg('pilot') else 0)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="localization" value="$(arg localization)"/>
+    <arg name="camera" value="$(arg camera)"/>
   </include>
   <include file="$(dirname)/aura.launch">
     <arg name="map" value="$(arg map)"/>
@@ -45,10 +49,11 @@
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="pilot" value="$(arg pilot)"/>
     <arg name="lockstep_panic_delay" value="$(arg lockstep_panic_delay)"/>
+    <arg name="localization" value="$(arg localization)"/>
   </include>
   <node if="$(eval bool(arg('record')))" pkg="rosbag" type="record" name="record"
         args="-O $(arg record) /clock /tf /tf_static /drv_sim/ground_truth /drv_sim/collisions /odom /sonar/scan
               /aura/route /aura/leg_status /aura/schema_command /aura/schema_status /aura/pilot/decisions
               /aura/motor_command /aura/panic /aura/perceived_obstacles /aura/stm/obstacles /aura/stm/occupancy /aura/stm/meadows
-              /aura/schema_vectors /aura/navigate/result"/>
+              /aura/schema_vectors /aura/navigate/result /aura/sum /aura/landmarks/identified /aura/landmarks/find /camera/camera_info"/>
 </launch>

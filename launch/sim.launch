@@ -23,9 +23,12 @@
        acts at the vehicle interface's first step at or after s + this (s); 0: as it comes. -->
   <arg name="lockstep_panic_delay" default="0"/>
   <!-- odometry: the robot knows its start pose and its encoders only (map -> odom fixed; Table 3
-       drift accumulates); ground_truth: map -> odom follows the true pose (a stand-in for the
-       landmark-based spatial uncertainty management of Ch. VII, like fake_localization). -->
+       drift accumulates); ground_truth: map -> odom follows the true pose (a testing aid, like
+       fake_localization); aura: the robot's uncertainty manager publishes map -> odom (Ch. VII)
+       and the simulator only gives it the start pose on initialpose, as the operator would. -->
   <arg name="localization" default="odometry"/>
+  <arg name="camera" default="true"/>          <!-- the camera plugins (camera/image_raw, camera_info, depth) -->
+  <arg name="camera_rate" default="0"/>        <!-- Hz; 0: the URDF's (2 Hz) -->
 
   <param name="/use_sim_time" value="true"/>
 
@@ -44,6 +47,8 @@
       <param name="trajectory_log" value="$(arg trajectory_log)"/>
       <param name="lockstep_clients" value="$(arg lockstep_clients)"/>
       <param name="localization" value="$(arg localization)"/>
+      <param name="camera" value="$(arg camera)"/>
+      <param name="camera_rate" value="$(arg camera_rate)"/>
       <param name="odom_rate" value="$(arg control_rate)"/>
       <param name="tf_prefix" value="$(eval (arg('ns') + '/') if arg('ns') else '')"/>
     </node>

@@ -28,11 +28,34 @@ terrain:
     - {name: parking_lot, type: parking, polygon: [[215, 10], [310, 10], [310, 70], [215, 70]]}
 traversability: {concrete: 1.0, parking: 1.0, gravel: 1.2, grass: 1.5}   # L1890
 landmarks:
-  - {name: LAMPPOST_107, class: lamppost, position: [101, 113], height: 12.0}
-  - {name: LAMPPOST_108, class: lamppost, position: [170, 113], height: 12.0}
-  - {name: LAMPPOST_109, class: lamppost, position: [225, 90], height: 12.0}
+  # Placed by hand, as AuRA's were (L3278). Class I (L3226): vertical lines cut off by the top of
+  # the image, giving a bearing: the concrete lampposts (1 ft posts) and the EE door's frame.
+  - {name: LAMPPOST_107, class: lamppost, position: [101, 113], height: 12.0, radius: 0.5}
+  - {name: LAMPPOST_108, class: lamppost, position: [170, 113], height: 12.0, radius: 0.5}
+  - {name: LAMPPOST_109, class: lamppost, position: [225, 90], height: 12.0, radius: 0.5}
   - {name: FIRE_HYDRANT_1, class: fire_hydrant, position: [210, 113], height: 2.5}
   - {name: EE_DOOR_FRAME, class: vertical_line, position: [270, 105], height: 8.0}
+  - {name: TELEPHONE_POLE_1, class: pole, position: [245, 85], height: 30.0, radius: 0.5}
+  # Class II (L3240): building corners, points of known 3-D position (the vertex at the roof).
+  - {name: GRC_TOWER_SW, class: building_corner, position: [20, 125]}
+  - {name: GRC_TOWER_SE, class: building_corner, position: [65, 125]}
+  - {name: GRC_LOWRISE_SW, class: building_corner, position: [75, 125]}
+  - {name: GRC_LOWRISE_SE, class: building_corner, position: [190, 125]}
+  - {name: EE_SW, class: building_corner, position: [235, 105]}
+  - {name: EE_SE, class: building_corner, position: [305, 105]}
+  # Class III (L3246): long lines on the ground - the sidewalks' and the gravel path's edges
+  # against the grass, the parking lot's edges, and the buildings' base lines.
+  - {name: GRASS_WEST_N_EDGE, class: path_edge, segment: [[15, 100], [110, 100]]}
+  - {name: GRASS_EAST_N_EDGE, class: path_edge, segment: [[124, 100], [200, 100]]}
+  - {name: GRASS_EAST_E_EDGE, class: path_edge, segment: [[200, 20], [200, 100]]}
+  - {name: GRAVEL_W_EDGE, class: path_edge, segment: [[110, 20], [110, 100]]}
+  - {name: GRAVEL_E_EDGE, class: path_edge, segment: [[124, 20], [124, 100]]}
+  - {name: PARKING_N_EDGE, class: path_edge, segment: [[215, 70], [310, 70]]}
+  - {name: PARKING_W_EDGE, class: path_edge, segment: [[215, 10], [215, 70]]}
+  - {name: GRC_TOWER_S_BASE, class: path_edge, segment: [[20, 125], [65, 125]]}
+  - {name: GRC_LOWRISE_S_BASE, class: path_edge, segment: [[75, 125], [190, 125]]}
+  - {name: EE_S_BASE, class: path_edge, segment: [[235, 105], [305, 105]]}
+  - {name: EE_W_BASE, class: path_edge, segment: [[235, 105], [235, 165]]}
 places:
   - {name: grc_lowrise_door, position: [130, 118]}
   - {name: grc_tower_door, position: [42, 119]}

@@ -2,18 +2,21 @@
 """The scenario runner (interfaces.md section 3): the whole system on one world, headless, in
 simulated time as fast as the machine allows (the simulator in lockstep with the schema manager
 and with this script, so the run does not depend on the machine's load), until the goal is
-reached, the mission fails, or the timeout (simulated seconds) passes. Writes OUT/result.json and
-OUT/trajectory.png and exits 0 only on success.
+reached, the mission fails, or the timeout (simulated seconds) passes. Writes OUT/result.json,
+OUT/trajectory.png and OUT/localization.csv (the belief against the truth at every whole second)
+and exits 0 only on success.
 
   tools/scenario.py WORLD [--goal X Y] [--timeout S] [--out DIR] [--rviz] [--seed N]
                     [--impassable TYPE ...] [--search a1|a3] [--record BAG] [--quiet]
-                    [--localization ground_truth|odometry]
+                    [--localization aura|odometry|ground_truth]
 
-Localization: the robot's belief of where it is. `odometry` is HARV without landmarks: the start
-pose and the encoders, with Table 3's drift (0.30 deg/ft on concrete) accumulating, metres off
-after a few tens of metres. `ground_truth` (the default until the landmark-based spatial
-uncertainty management of Ch. VII lands) corrects map -> odom from the simulator's true pose,
-like ROS's fake_localization; the encoders, the sonar and everything else are unchanged.
+Localization: the robot's belief of where it is. `aura` (the default) is Ch. VII: the robot's
+camera, encoders and map, through the landmark finder and the uncertainty manager. `odometry` is
+HARV without landmarks: the start pose and the encoders, with Table 3's drift (0.30 deg/ft on
+concrete) accumulating, metres off after a few tens of metres. `ground_truth`, a testing aid,
+corrects map -> odom from the simulator's true pose, like ROS's fake_localization. result.json
+says how far the belief was from the truth (sampled at 1 Hz simulated) and, with `aura`, how
+often the uncertainty map held the true pose.
 
 Coordinates are in the world file's units. Run through `./aura scenario`, which builds first."""
 import argparse
@@ -44,7 +47,33 @@ def dump_world(world):
     if out.returncode != 0:
         sys.stderr.write(out.stdout + out.stderr)
         raise SystemExit('scenario: %s is refused (see above)' % world)
-    return json.loads(out.stdout)
+    w = json.loads(out.stdout)
+    if w.get('kind') != 'world':
+        raise SystemExit('scenario: %s is a %s file, not a world file: a world file names its map (map:) and '
+                         'the robot\'s start (robot_start:); see interfaces.md section 2' % (world, w.get('kind', 'map')))
+    return w
+
+
+def finite(text):
+    """An argparse type: a float that is a number (not nan, not inf)."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError("must be a number, not '%s'" % text)
+    if not math.isfinite(v):
+        raise argparse.ArgumentTypeError("must be a finite number, not '%s'" % text)
+    return v
+
+
+def json_safe(value):
+    """`value` with every float that is not finite replaced by None: JSON has no NaN."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_safe(v) for v in value]
+    return value
 
 
 # ---- geometry for the clearance figure (static world: map obstacles, walls, unmodeled obstacles)
@@ -155,23 +184,23 @@ def draw(path, w, meadows, truth, routes, failures, collisions, goal, result):
 def main():
     ap = argparse.ArgumentParser(prog='aura scenario', description=__doc__.split('\n\n')[0])
     ap.add_argument('world')
-    ap.add_argument('--goal', nargs=2, type=float, metavar=('X', 'Y'), help="in the world file's units (default: its goal)")
-    ap.add_argument('--timeout', type=float, default=3000.0, help='simulated seconds (default 3000)')
+    ap.add_argument('--goal', nargs=2, type=finite, metavar=('X', 'Y'), help="in the world file's units (default: its goal)")
+    ap.add_argument('--timeout', type=finite, default=3000.0, help='simulated seconds (default 3000)')
     ap.add_argument('--out', default='scenario_out')
     ap.add_argument('--rviz', action='store_true', help='watch it in rviz (real time)')
     ap.add_argument('--seed', type=int, default=0, help="the simulator's noise seed")
     ap.add_argument('--impassable', nargs='+', default=[], metavar='TYPE', help='terrain types made impassable')
     ap.add_argument('--search', default='', choices=['', 'a1', 'a3'])
     ap.add_argument('--record', default='', metavar='BAG', help='record the run with rosbag')
-    ap.add_argument('--free-running', type=float, default=None, metavar='RTF',
+    ap.add_argument('--free-running', type=finite, default=None, metavar='RTF',
                     help='no lockstep: the simulator runs at RTF times real time and every node takes '
                          'its inputs as they come, as on the robot (the run then depends on the load)')
     ap.add_argument('--quiet', action='store_true', help='no progress lines')
-    ap.add_argument('--localization', default='ground_truth', choices=['ground_truth', 'odometry'])
-    ap.add_argument('--wall-limit', type=float, default=3600.0, help='wall-clock guard, s (default 3600)')
-    ap.add_argument('--goal-tolerance', type=float, default=1.0, metavar='M',
+    ap.add_argument('--localization', default='aura', choices=['aura', 'odometry', 'ground_truth'])
+    ap.add_argument('--wall-limit', type=finite, default=3600.0, help='wall-clock guard, s (default 3600)')
+    ap.add_argument('--goal-tolerance', type=finite, default=1.0, metavar='M',
                     help='a success reported farther than this from the goal (true pose) is a failure (default 1 m)')
-    ap.add_argument('--kill-pilot-at', type=float, default=None, metavar='S',
+    ap.add_argument('--kill-pilot-at', type=finite, default=None, metavar='S',
                     help='kill the pilot S simulated seconds after the goal is sent (roslaunch respawns it)')
     a = ap.parse_args()
 
@@ -238,11 +267,73 @@ def main():
         log.close()
     result['wall_time_s'] = round(time.monotonic() - wall0, 1)
     with open(os.path.join(out, 'result.json'), 'w') as f:
-        json.dump(result, f, indent=1)
+        json.dump(json_safe(result), f, indent=1, allow_nan=False)
         f.write('\n')
     say('%s: %s (%.0f s simulated, %.1f s wall); wrote %s/result.json and trajectory.png' % (
         'SUCCESS' if result['success'] else 'FAILURE', result['reason'], result['sim_time_s'], result['wall_time_s'], out))
     return 0 if result['success'] else 1
+
+
+def stats3(values):
+    """{median, p95, max} of a list (None when empty)."""
+    if not values:
+        return None
+    v = sorted(values)
+
+    def q(f):
+        return v[min(len(v) - 1, int(math.ceil(f * len(v))) - 1)]
+    return {'median': round(q(0.5), 4), 'p95': round(q(0.95), 4), 'max': round(v[-1], 4)}
+
+
+def in_polygon(p, poly):
+    """Inside or on the boundary of a convex counter-clockwise polygon (1 mm of slack)."""
+    n = len(poly)
+    for i in range(n):
+        a, b = poly[i], poly[(i + 1) % n]
+        if (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]) < -1e-3 * math.hypot(b[0] - a[0], b[1] - a[1]):
+            return False
+    return n >= 3
+
+
+LOCALIZATION_CSV = 't_s,true_x_m,true_y_m,true_yaw_rad,belief_x_m,belief_y_m,belief_yaw_rad,error_m,heading_error_deg,held,area_m2'
+
+
+def localization_figures(beliefs, truth, sums, last, t0, t_end, rows=None):
+    """Belief against truth at the whole seconds of the mission (interfaces.md section 3): the
+    position and heading errors, and with the uncertainty manager the share of samples whose
+    true pose the polygon and wedge held, the polygon's area and the landmark counters (`last`:
+    fixes, rejections and lost events as of the end). Each sample goes to `rows` as a line of
+    LOCALIZATION_CSV when it is given."""
+    pos, head, held, area, held_pos, held_head = [], [], [], [], [], []
+    for sec in sorted(beliefs):
+        if not (t0 < sec <= t_end) or beliefs[sec] is None or sec not in truth:
+            continue
+        (bx, by, byaw), (tx, ty, tyaw) = beliefs[sec], truth[sec]
+        pos.append(math.hypot(bx - tx, by - ty))
+        head.append(abs(math.degrees(math.remainder(byaw - tyaw, 2 * math.pi))))
+        m = sums.get(sec)
+        if m is not None:
+            poly = [(p.x, p.y) for p in m.polygon]
+            off = math.remainder(tyaw - m.heading, 2 * math.pi)
+            held_pos.append(in_polygon((tx, ty), poly))
+            held_head.append(-m.cw_limit - 1e-6 <= off <= m.ccw_limit + 1e-6)
+            held.append(held_pos[-1] and held_head[-1])
+            area.append(m.area)
+        if rows is not None:
+            rows.append('%.1f,%.4f,%.4f,%.5f,%.4f,%.4f,%.5f,%.4f,%.3f,%s,%s' % (
+                sec - t0, tx, ty, tyaw, bx, by, byaw, pos[-1], head[-1],
+                '' if m is None else int(held[-1]), '' if m is None else '%.4f' % m.area))
+    out = {'localization_error_m': stats3(pos), 'heading_error_deg': stats3(head), 'localization_samples': len(pos)}
+    if held:
+        a = stats3(area)
+        out.update({'sum_containment': round(sum(held) / float(len(held)), 4),
+                    'sum_position_containment': round(sum(held_pos) / float(len(held)), 4),
+                    'sum_heading_containment': round(sum(held_head) / float(len(held)), 4),
+                    'sum_area_m2': {'median': a['median'], 'max': a['max']},
+                    'landmark_fixes': int(last[0]) if last else 0,
+                    'landmark_rejections': int(last[1]) if last else 0,
+                    'lost_events': int(last[2]) if last else 0})
+    return out
 
 
 class FreeRunning:
@@ -262,7 +353,8 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     import rospy
     from actionlib_msgs.msg import GoalStatus
     from aura_drv_sim.lockstep import LockstepClient
-    from aura_msgs.msg import Collision, LegStatus, NavigateAction, NavigateGoal, Route
+    import tf2_ros
+    from aura_msgs.msg import Collision, LegStatus, NavigateAction, NavigateGoal, Route, SpatialUncertaintyMap
     from nav_msgs.msg import Odometry
     from std_msgs.msg import Header, String
 
@@ -290,11 +382,15 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     rospy.init_node('scenario_runner', disable_signals=True)
     truth, collisions, routes, failures, legs, decisions = [], [], [], [], [], []
 
-    truth_t = []
+    truth_t, truth_yaw = [], {}
 
     def on_truth(m):
         truth.append((m.pose.pose.position.x, m.pose.pose.position.y))
-        truth_t.append(m.header.stamp.to_sec())
+        t = m.header.stamp.to_sec()
+        truth_t.append(t)
+        if abs(t - round(t)) < 1e-6:  # the whole seconds, where the belief is sampled
+            q = m.pose.pose.orientation
+            truth_yaw[int(round(t))] = (m.pose.pose.position.x, m.pose.pose.position.y, 2 * math.atan2(q.z, q.w))
 
     def on_leg(m):
         legs.append(m)
@@ -317,7 +413,49 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
         elif 'reorientation' in m.data:
             say('pilot: ' + m.data)
 
-    rospy.Subscriber('drv_sim/ground_truth', Odometry, on_truth)
+    truth_sub = rospy.Subscriber('drv_sim/ground_truth', Odometry, on_truth, queue_size=2000)
+    odom_at = {}  # whole second -> the encoders' pose (odometry frame, which starts at the start pose)
+
+    def on_odom(m):
+        t = m.header.stamp.to_sec()
+        if abs(t - round(t)) < 1e-6:
+            q = m.pose.pose.orientation
+            odom_at[int(round(t))] = (m.pose.pose.position.x, m.pose.pose.position.y, 2 * math.atan2(q.z, q.w))
+    rospy.Subscriber('odom', Odometry, on_odom, queue_size=2000)
+    sums, sum_counters = {}, []  # sum_counters: (stamp, fixes, rejections, lost events) per message
+
+    def on_sum(m):
+        t = m.header.stamp.to_sec()
+        if abs(t - round(t)) < 1e-6:
+            sums[int(round(t))] = m
+        sum_counters.append((t, m.fixes, m.rejections, m.lost_events))
+    rospy.Subscriber('aura/sum', SpatialUncertaintyMap, on_sum, queue_size=2000)
+    beliefs = {}  # whole second -> (x, y, yaw) the robot believed (map -> base_footprint)
+    # The uncertainty manager's belief is its map's most likely pose (what it sends as map ->
+    # odom); the others' is read from tf (a Python tf listener costs this process dearly, so it
+    # listens only when it must).
+    tf = None
+    if a.localization != 'aura':
+        tf = tf2_ros.Buffer(rospy.Duration(120.0))
+        tf2_ros.TransformListener(tf)
+
+    def sample_beliefs(upto):
+        """The belief at every whole second not sampled yet, up to `upto` (s)."""
+        s0 = max(beliefs) + 1 if beliefs else 1
+        for sec in range(s0, int(math.floor(upto)) + 1):
+            if tf is None:
+                m = sums.get(sec)
+                if m is None and sec > upto - 5.0:
+                    break  # not in yet: the next look
+                beliefs[sec] = (m.center.x, m.center.y, m.heading) if m is not None else None
+                continue
+            try:
+                tr = tf.lookup_transform('map', 'base_footprint', rospy.Time(sec))
+            except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
+                beliefs[sec] = None
+                continue
+            q = tr.transform.rotation
+            beliefs[sec] = (tr.transform.translation.x, tr.transform.translation.y, 2 * math.atan2(q.z, q.w))
     rospy.Subscriber('drv_sim/collisions', Collision, collisions.append)
     rospy.Subscriber('aura/leg_status', LegStatus, on_leg)
     stm_acks = []
@@ -394,19 +532,29 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
             kp = subprocess.run(['rosnode', 'kill', '/pilot'], capture_output=True, text=True)
             say('pilot killed at %.1f s simulated: %s' % (killed, (kp.stdout + kp.stderr).strip().splitlines()[-1:]))
         lock.sleep(0.5)
+        sample_beliefs(rospy.Time.now().to_sec() - 1.0)
     sim_time = (rospy.Time.now() - t0).to_sec()
     # The truth up to now in (this runner holds the simulation; drv_sim sends it every 0.1 s).
     end = time.monotonic() + 5.0
     while (not truth_t or truth_t[-1] < rospy.Time.now().to_sec() - 0.2) and time.monotonic() < end:
         time.sleep(0.005)
-    # Freeze what the callbacks collect (they keep running while the picture is drawn).
-    truth, collisions, routes, failures, legs, decisions = (list(truth), list(collisions), list(routes), list(failures),
-                                                             list(legs), list(decisions))
+    # Freeze what the callbacks collect (they keep running while the picture is drawn; the
+    # truth's stops first, and its two lists are cut to the same length).
+    truth_sub.unregister()
+    n = min(len(truth), len(truth_t))
+    truth, truth_t = list(truth[:n]), list(truth_t[:n])
+    collisions, routes, failures, legs, decisions = (list(collisions), list(routes), list(failures), list(legs),
+                                                     list(decisions))
     if reason is None:
         # The terminal state can arrive before the result message: give it a moment.
         end = time.monotonic() + 10.0
         while client.get_result() is None and time.monotonic() < end:
             lock.sleep(0.1)
+    end_s = rospy.Time.now().to_sec() - 0.2
+    wait_until = time.monotonic() + 5.0
+    while tf is None and (not sums or max(sums) < math.floor(end_s)) and time.monotonic() < wait_until:
+        time.sleep(0.01)
+    sample_beliefs(end_s)
     lock.leave()
     res = client.get_result() if reason is None else None
     success = bool(res and res.success)
@@ -438,6 +586,25 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
               'world': w['source_file'], 'map': map_path, 'goal_m': [round(goal[0], 4), round(goal[1], 4)],
               'seed': a.seed, 'localization': a.localization, 'lockstep': a.free_running is None, 'leg_failures': [why for _, why in failures],
               'local_reorientations': sum(1 for s in legs if s.status == LegStatus.REPLANNING_LOCALLY)}
+    # The counters as of the mission's end: the simulation may run on a little while this is
+    # written, by how much depends on the machine.
+    last = next((c[1:] for c in reversed(sum_counters) if c[0] <= t_end), None)
+    samples = []
+    result.update(localization_figures(beliefs, truth_yaw, sums, last, t0.to_sec(), t_end, samples))
+    with open(os.path.join(out, 'localization.csv'), 'w') as f:
+        f.write(LOCALIZATION_CSV + '\n' + ''.join(r + '\n' for r in samples))
+    # Where the encoders alone would have put the robot at the end (dead reckoning from the start
+    # along the very path driven): what localization by odometry would have made of this run.
+    # The callbacks still add to these while the simulation runs on: a copy (one step under the
+    # GIL) is iterated.
+    odom_now, truth_now = dict(odom_at), dict(truth_yaw)
+    sec = max((k for k in odom_now if k <= t_end and k in truth_now), default=None)
+    if sec is not None:
+        st = w['robot_start']
+        ox, oy, _ = odom_now[sec]
+        c, s_ = math.cos(st['yaw']), math.sin(st['yaw'])
+        dx, dy = st['x'] + c * ox - s_ * oy, st['y'] + s_ * ox + c * oy
+        result['odometry_final_error_m'] = round(math.hypot(dx - truth_now[sec][0], dy - truth_now[sec][1]), 3)
     if killed is not None:
         result['pilot_killed_at_s'] = killed
     # The run's fingerprint: the true pose at the last whole 10 s of simulated time before the
@@ -456,7 +623,7 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     except (subprocess.CalledProcessError, OSError, ValueError):
         pass
     with open(os.path.join(out, 'result.json'), 'w') as f:  # again at the end, with the wall time
-        json.dump(result, f, indent=1)
+        json.dump(json_safe(result), f, indent=1, allow_nan=False)
     try:
         draw(os.path.join(out, 'trajectory.png'), w, meadows, truth, [r for r in routes if r.legs], failures, collisions,
              goal, result)

@@ -4,7 +4,8 @@
   <version>0.1.0</version>
   <description>
     The simulated Denning DRV ("HARV") of Arkin 1987 and its vehicle interface (App. B): ODE
-    physics over a URDF, one pluginlib sensor plugin per sonar of the 24-transducer ring, shaft
+    physics over a URDF, one pluginlib sensor plugin per sonar of the 24-transducer ring and one for the camera (a
+    software renderer of the world), shaft
     encoders with the Table 3 error model, and the world files the simulator reads.
   </description>
   <maintainer email="aura@example.org">AuRA developers</maintainer>
@@ -13,6 +14,10 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>aura_msgs</depend>
   <depend>aura_cartographer</depend>
+  <depend>aura_perception</depend>
+  <depend>cv_bridge</depend>
+  <depend>image_transport</depend>
+  <depend>libopencv-dev</depend>
   <depend>roscpp</depend>
   <depend>pluginlib</depend>
   <depend>geometry_msgs</depend>
@@ -34,5 +39,6 @@
 
   <export>
     <aura_drv_sim plugin="${prefix}/sonar_plugins.xml"/>
+    <aura_drv_sim plugin="${prefix}/camera_plugins.xml"/>
   </export>
 </package>

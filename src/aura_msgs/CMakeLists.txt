@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(aura_msgs)
 
-find_package(catkin REQUIRED COMPONENTS message_generation actionlib_msgs geometry_msgs nav_msgs std_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation actionlib_msgs geometry_msgs nav_msgs sensor_msgs std_msgs)
 
 add_message_files(FILES
   Blockage.msg
@@ -11,9 +11,13 @@ add_message_files(FILES
   DrvCommand.msg
   DrvSetpoint.msg
   DrvStatus.msg
+  FindLandmark.msg
+  FindLandmarks.msg
   InstantiatedMeadow.msg
   InstantiatedMeadows.msg
   Landmark.msg
+  LandmarkIdentification.msg
+  LandmarkIdentifications.msg
   Leg.msg
   LegStatus.msg
   Meadow.msg
@@ -51,9 +55,9 @@ add_service_files(FILES
 add_action_files(FILES
   Navigate.action
 )
-generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs nav_msgs std_msgs)
+generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs nav_msgs sensor_msgs std_msgs)
 
-catkin_package(CATKIN_DEPENDS message_runtime actionlib_msgs geometry_msgs nav_msgs std_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime actionlib_msgs geometry_msgs nav_msgs sensor_msgs std_msgs)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_messages.py DEPENDENCIES ${PROJECT_NAME}_generate_messages_py)

@@ -14,4 +14,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_rules.py)
   # The whole system through tools/scenario.py (its own ROS master per mission, lockstep).
   catkin_add_nosetests(test/test_scenario.py)
+  # Localization (Ch. VII) in whole missions, beside the other scenarios.
+  catkin_add_nosetests(test/test_localization.py)
+  # launch/aura.rviz against its generator, tools/make_rviz.py.
+  catkin_add_nosetests(test/test_rviz_config.py)
 endif()

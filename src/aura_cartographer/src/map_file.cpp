@@ -23,6 +23,8 @@ namespace {
 constexpr double kTolerance = 1e-6;
 // No map of this project is larger than this; a coordinate beyond it means wrong units or a typo.
 constexpr double kMaxCoordinateM = 1.0e5;
+// How far a building_corner may stand from the obstacle vertex it names (m).
+constexpr double kCornerToleranceM = 0.05;
 // Any coordinate beyond this, whatever the units, is refused before geometry sees it.
 constexpr double kMaxCoordinateFileUnits = 1.0e7;
 constexpr double kPi = 3.14159265358979323846;
@@ -262,6 +264,97 @@ struct RawMap {
   int border_line = -1, default_terrain_line = -1;
 };
 
+// One landmark entry (interfaces.md section 1), in the file's units. A path_edge is placed by its
+// `segment`, every other class by its `position`; the activation criteria (L3284) are optional.
+std::optional<Landmark> readLandmark(const YAML::Node& l, const std::string& e, Reader& r) {
+  if (!r.mapping(l, e, {"name", "class"},
+                 {"position", "height", "radius", "segment", "min_range", "max_range", "view_heading_deg"}))
+    return std::nullopt;
+  auto name = r.text(l["name"], e + ".name");
+  auto cls = r.text(l["class"], e + ".class");
+  if (!name || !cls) return std::nullopt;
+  Landmark lm;
+  lm.name = *name;
+  lm.cls = *cls;
+  lm.height = 0.0;
+  bool ok = true;
+  auto optionalNumber = [&](const char* key, bool positive_only, double* out) {
+    if (!l[key]) return;
+    auto v = positive_only ? r.positive(l[key], e + "." + key) : r.nonNegative(l[key], e + "." + key);
+    if (v)
+      *out = *v;
+    else
+      ok = false;
+  };
+  const bool edge = lm.cls == "path_edge";
+  if (edge) {
+    if (l["position"]) {
+      r.problem(l["position"], e + ".position", "a path_edge is placed by its segment, not by a position");
+      ok = false;
+    }
+    if (!l["segment"]) {
+      r.problem(l, e + ".segment", "missing required key 'segment' (a path_edge is a ground line [[x1, y1], [x2, y2]])");
+      return std::nullopt;
+    }
+    const YAML::Node sg = l["segment"];
+    if (!sg.IsSequence() || sg.size() != 2) {
+      r.problem(sg, e + ".segment", "a segment must be a list of two points [[x1, y1], [x2, y2]]");
+      return std::nullopt;
+    }
+    auto a = r.point(sg[0], e + ".segment[0]");
+    auto b = r.point(sg[1], e + ".segment[1]");
+    if (!a || !b) return std::nullopt;
+    if ((*a - *b).norm() <= kTolerance) {
+      r.problem(sg, e + ".segment", "the two ends of the segment are the same point");
+      return std::nullopt;
+    }
+    lm.segment = {*a, *b};
+    lm.position = 0.5 * (*a + *b);
+  } else {
+    if (l["segment"]) {
+      r.problem(l["segment"], e + ".segment", "only a path_edge has a segment (class '" + lm.cls + "')");
+      ok = false;
+    }
+    if (!l["position"]) {
+      r.problem(l, e + ".position", "missing required key 'position'");
+      return std::nullopt;
+    }
+    auto pos = r.point(l["position"], e + ".position");
+    if (!pos) return std::nullopt;
+    lm.position = *pos;
+  }
+  optionalNumber("height", true, &lm.height);
+  optionalNumber("radius", true, &lm.radius);
+  optionalNumber("min_range", false, &lm.min_range);
+  optionalNumber("max_range", true, &lm.max_range);
+  if (l["min_range"] && l["max_range"] && lm.max_range > 0 && lm.min_range >= lm.max_range) {
+    r.problem(l["min_range"], e + ".min_range",
+              "min_range " + fmt(lm.min_range) + " must be less than max_range " + fmt(lm.max_range));
+    ok = false;
+  }
+  if (const YAML::Node vh = l["view_heading_deg"]) {
+    if (!vh.IsSequence() || vh.size() != 2) {
+      r.problem(vh, e + ".view_heading_deg", "must be [lo, hi] in degrees (the robot headings it can be seen from)");
+      ok = false;
+    } else {
+      auto lo = r.number(vh[0], e + ".view_heading_deg[0]");
+      auto hi = r.number(vh[1], e + ".view_heading_deg[1]");
+      if (!lo || !hi) {
+        ok = false;
+      } else if (std::fabs(*lo - *hi) < 1e-9 || std::fabs(*lo) > 720.0 || std::fabs(*hi) > 720.0) {
+        r.problem(vh, e + ".view_heading_deg", "lo and hi must differ and lie within +-720 degrees");
+        ok = false;
+      } else {
+        lm.has_view_heading = true;
+        lm.view_heading_lo = *lo * kPi / 180.0;
+        lm.view_heading_hi = *hi * kPi / 180.0;
+      }
+    }
+  }
+  if (!ok) return std::nullopt;
+  return lm;
+}
+
 void readMapEntries(const YAML::Node& root, Reader& r, RawMap& raw) {
   MapFile& m = raw.m;
   r.mapping(root, "",
@@ -361,14 +454,8 @@ void readMapEntries(const YAML::Node& root, Reader& r, RawMap& raw) {
       for (size_t i = 0; i < ls.size(); ++i) {
         const YAML::Node l = ls[i];
         const std::string e = entryName("landmarks", i, l);
-        if (!r.mapping(l, e, {"name", "class", "position"}, {"height"})) continue;
-        auto name = r.text(l["name"], e + ".name");
-        auto cls = r.text(l["class"], e + ".class");
-        auto pos = r.point(l["position"], e + ".position");
-        std::optional<double> h = 0.0;
-        if (l["height"]) h = r.positive(l["height"], e + ".height");
-        if (name && cls && pos && h) {
-          m.landmarks.push_back({*name, *cls, *pos, *h});
+        if (auto lm = readLandmark(l, e, r)) {
+          m.landmarks.push_back(*lm);
           raw.landmark_lines.push_back(lineOf(l));
         }
       }
@@ -457,10 +544,37 @@ void checkMapGeometry(Reader& r, RawMap& raw) {
   }
 
   for (size_t i = 0; i < m.landmarks.size(); ++i) {
-    const Landmark& l = m.landmarks[i];
-    if (have_border && !geom::coveredBy(l.position, m.border))
-      r.problemAtLine(raw.landmark_lines[i], "landmarks " + inQuotes(l.name),
-                      "landmark position " + fmt(l.position) + " is outside the border");
+    Landmark& l = m.landmarks[i];
+    const std::string e = "landmarks " + inQuotes(l.name);
+    if (!l.segment.empty()) {
+      for (const Vec2& end : l.segment)
+        if (have_border && !geom::coveredBy(end, m.border))
+          r.problemAtLine(raw.landmark_lines[i], e, "segment end " + fmt(end) + " is outside the border");
+    } else if (have_border && !geom::coveredBy(l.position, m.border)) {
+      r.problemAtLine(raw.landmark_lines[i], e, "landmark position " + fmt(l.position) + " is outside the border");
+    }
+    if (l.cls == "building_corner") {
+      // A vertex of an obstacle (Class II, L3226): its 3-D point is the vertex at the height.
+      const Obstacle* owner = nullptr;
+      for (const Obstacle& o : m.obstacles)
+        for (const Vec2& v : o.polygon)
+          if ((v - l.position).norm() * s <= kCornerToleranceM) owner = &o;
+      bool on_border = false;
+      for (const Vec2& v : m.border) on_border = on_border || (v - l.position).norm() * s <= kCornerToleranceM;
+      if (!owner && on_border) {
+        // A corner of the border's walls (indoors): it has no obstacle to take a height from.
+        l.obstacle = "border";
+        if (l.height <= 0.0)
+          r.problemAtLine(raw.landmark_lines[i], e, "a building_corner on the border needs its height");
+      } else if (!owner) {
+        r.problemAtLine(raw.landmark_lines[i], e,
+                        "a building_corner must stand on a vertex of an obstacle or of the border (within " +
+                            fmt(kCornerToleranceM) + " m); none is at " + fmt(l.position));
+      } else {
+        l.obstacle = owner->name;
+        if (l.height <= 0.0) l.height = owner->height;
+      }
+    }
   }
   for (size_t i = 0; i < m.places.size(); ++i) {
     const Place& p = m.places[i];
@@ -497,6 +611,10 @@ void toMetres(RawMap& raw) {
   for (Landmark& l : m.landmarks) {
     l.position *= s;
     l.height *= s;
+    l.radius *= s;
+    l.min_range *= s;
+    l.max_range *= s;
+    for (Vec2& end : l.segment) end *= s;
   }
   for (Place& p : m.places) p.position *= s;
   if (m.robot_given) {
@@ -581,6 +699,15 @@ MapError::MapError(const std::string& file, std::vector<std::string> problems)
       file_(file),
       problems_(std::move(problems)) {}
 
+int landmarkUncertaintyClass(const std::string& cls) {
+  if (cls == "lamppost" || cls == "pole" || cls == "vertical_line") return 1;
+  if (cls == "building_corner") return 2;
+  if (cls == "path_edge") return 3;
+  return 0;
+}
+
+int Landmark::uncertaintyClass() const { return landmarkUncertaintyClass(cls); }
+
 const std::string& MapFile::terrainAt(const Vec2& p) const {
   for (const TerrainRegion& g : regions)
     if (geom::coveredBy(p, g.polygon)) return g.type;
@@ -625,6 +752,32 @@ bool looksLikeWorld(const std::string& yaml_text) {
 }
 
 namespace {
+// The world's landmarks where they really stand: each offset moves its landmark and the obstacles
+// that hold the landmark's mapped position (its post). A building corner moves only with its
+// building and a path edge with its terrain: neither can be offset on its own.
+void applyLandmarkOffsets(WorldFile& w, int line, Reader& r) {
+  MapFile& m = w.map;
+  for (const auto& kv : w.landmark_offsets) {
+    const std::string e = "landmark_offsets." + kv.first;
+    auto it = std::find_if(m.landmarks.begin(), m.landmarks.end(), [&](const Landmark& l) { return l.name == kv.first; });
+    if (it == m.landmarks.end()) {
+      r.problemAtLine(line, e, "the map has no landmark named " + inQuotes(kv.first));
+      continue;
+    }
+    if (it->cls == "building_corner" || it->cls == "path_edge") {
+      r.problemAtLine(line, e, "a " + it->cls + " cannot be offset on its own (it is part of an obstacle or a terrain)");
+      continue;
+    }
+    const Vec2 d = kv.second;
+    for (Obstacle& o : m.obstacles)
+      if (geom::coveredBy(it->position, o.polygon))
+        for (Vec2& v : o.polygon) v += d;
+    it->position += d;
+    if (!m.border.empty() && !geom::strictlyInside(it->position, m.border))
+      r.problemAtLine(line, e, "moves landmark " + inQuotes(it->name) + " outside the border");
+  }
+}
+
 WorldFile parseWorldUnguarded(const std::string& yaml_text, const std::string& file_name) {
   Reader r(file_name);
   YAML::Node root = parseYaml(yaml_text, r);
@@ -632,7 +785,8 @@ WorldFile parseWorldUnguarded(const std::string& yaml_text, const std::string& f
   w.source_file = file_name;
   if (!r.ok()) throw MapError(file_name, r.problems());
   r.mapping(root, "", {"map", "robot_start"},
-            {"name", "units", "goal", "unmodeled_obstacles", "moving_obstacles", "border"});
+            {"name", "units", "goal", "unmodeled_obstacles", "moving_obstacles", "border", "landmark_offsets",
+             "camera_covered"});
   if (root["border"]) {
     if (auto b = r.text(root["border"], "border")) {
       if (*b == "open")
@@ -829,6 +983,40 @@ WorldFile parseWorldUnguarded(const std::string& yaml_text, const std::string& f
     }
   }
 
+  int offsets_line = -1;
+  if (const YAML::Node lo = root["landmark_offsets"]; lo && !lo.IsNull()) {
+    offsets_line = lineOf(lo);
+    if (!lo.IsMap()) {
+      r.problem(lo, "landmark_offsets", "must map landmark names to offsets [dx, dy]");
+    } else {
+      for (const auto& kv : lo) {
+        const std::string e = "landmark_offsets." + kv.first.Scalar();
+        if (auto d = r.point(kv.second, e)) w.landmark_offsets[kv.first.Scalar()] = *d * s;
+      }
+    }
+  }
+  if (const YAML::Node cc = root["camera_covered"]; cc && !cc.IsNull()) {
+    if (!cc.IsSequence()) {
+      r.problem(cc, "camera_covered", "must be a list of [t0, t1] intervals (simulated seconds)");
+    } else {
+      for (size_t i = 0; i < cc.size(); ++i) {
+        const std::string e = "camera_covered[" + std::to_string(i) + "]";
+        if (!cc[i].IsSequence() || cc[i].size() != 2) {
+          r.problem(cc[i], e, "an interval is [t0, t1] in simulated seconds");
+          continue;
+        }
+        auto t0 = r.nonNegative(cc[i][0], e + "[0]");
+        auto t1 = r.nonNegative(cc[i][1], e + "[1]");
+        if (t0 && t1 && *t1 <= *t0)
+          r.problem(cc[i], e, "t1 " + fmt(*t1) + " must be later than t0 " + fmt(*t0));
+        else if (t0 && t1)
+          w.camera_covered.emplace_back(*t0, *t1);
+      }
+    }
+  }
+
+  if (map_ok) applyLandmarkOffsets(w, offsets_line, r);
+
   // Geometry against the map, in metres; messages give the file's own coordinates.
   if (map_ok) {
     const MapFile& m = w.map;
@@ -971,9 +1159,18 @@ void writeMap(const MapFile& m, std::ostream& out) {
   if (m.landmarks.empty()) out << " []";
   out << "\n";
   for (const Landmark& l : m.landmarks) {
-    out << "  - {name: " << yamlText(l.name) << ", class: " << yamlText(l.cls) << ", position: ["
-        << l.position.x() << ", " << l.position.y() << "]";
+    out << "  - {name: " << yamlText(l.name) << ", class: " << yamlText(l.cls);
+    if (l.segment.size() == 2)
+      out << ", segment: [[" << l.segment[0].x() << ", " << l.segment[0].y() << "], [" << l.segment[1].x() << ", "
+          << l.segment[1].y() << "]]";
+    else
+      out << ", position: [" << l.position.x() << ", " << l.position.y() << "]";
     if (l.height > 0.0) out << ", height: " << l.height;
+    if (l.radius > 0.0) out << ", radius: " << l.radius;
+    if (l.min_range > 0.0) out << ", min_range: " << l.min_range;
+    if (l.max_range > 0.0) out << ", max_range: " << l.max_range;
+    if (l.has_view_heading)
+      out << ", view_heading_deg: [" << l.view_heading_lo * 180.0 / kPi << ", " << l.view_heading_hi * 180.0 / kPi << "]";
     out << "}\n";
   }
   out << "places:";
@@ -1033,9 +1230,24 @@ void jsonMapBody(const MapFile& m, std::ostream& out) {
     jsonString(out, m.landmarks[i].name);
     out << ", \"class\": ";
     jsonString(out, m.landmarks[i].cls);
-    out << ", \"position\": ";
-    jsonPoint(out, m.landmarks[i].position);
-    out << ", \"height\": " << m.landmarks[i].height << "}";
+    const Landmark& l = m.landmarks[i];
+    out << ", \"uncertainty_class\": " << l.uncertaintyClass() << ", \"position\": ";
+    jsonPoint(out, l.position);
+    out << ", \"height\": " << l.height << ", \"radius\": " << l.radius;
+    if (l.segment.size() == 2) {
+      out << ", \"segment\": [";
+      jsonPoint(out, l.segment[0]);
+      out << ", ";
+      jsonPoint(out, l.segment[1]);
+      out << "]";
+    }
+    if (!l.obstacle.empty()) {
+      out << ", \"obstacle\": ";
+      jsonString(out, l.obstacle);
+    }
+    out << ", \"min_range\": " << l.min_range << ", \"max_range\": " << l.max_range;
+    if (l.has_view_heading) out << ", \"view_heading\": [" << l.view_heading_lo << ", " << l.view_heading_hi << "]";
+    out << "}";
   }
   out << "],\n \"places\": [";
   for (size_t i = 0; i < m.places.size(); ++i) {
@@ -1074,6 +1286,19 @@ void writeWorldJson(const WorldFile& w, std::ostream& out) {
     jsonPoint(out, w.goal);
   else
     out << "null";
+  out << ",\n \"landmark_offsets\": {";
+  bool first_offset = true;
+  for (const auto& kv : w.landmark_offsets) {
+    out << (first_offset ? "" : ", ");
+    jsonString(out, kv.first);
+    out << ": ";
+    jsonPoint(out, kv.second);
+    first_offset = false;
+  }
+  out << "},\n \"camera_covered\": [";
+  for (size_t i = 0; i < w.camera_covered.size(); ++i)
+    out << (i ? ", " : "") << "[" << w.camera_covered[i].first << ", " << w.camera_covered[i].second << "]";
+  out << "]";
   out << ",\n \"unmodeled_obstacles\": [";
   for (size_t i = 0; i < w.unmodeled_obstacles.size(); ++i) {
     const UnmodeledObstacle& o = w.unmodeled_obstacles[i];

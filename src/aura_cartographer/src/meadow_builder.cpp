@@ -3027,23 +3027,42 @@ MeadowMapData buildMeadowMap(const MapFile& map, const BuildParams& params_in) {
     out.stats.ms_merge += msSince(t0);
   }
 
-  // Landmarks visible from a meadow: within 30 m of its centroid or a vertex, with a line of
-  // sight that crosses no obstacle (the thesis's lists were hand-made, L3278).
+  // Landmarks visible from a meadow: within its max_range (30 m when none is given) of its centroid
+  // or a vertex, with a line of sight that crosses no obstacle (the thesis's lists were hand-made,
+  // L3278). A path edge is sighted at its point nearest the eye; a building corner may be seen past
+  // its own building's outline, never through it; a post (a landmark inside its obstacle) from
+  // every side.
   for (BuiltMeadow& md : out.meadows) {
     Vec2 c = Vec2::Zero();
     for (const Vec2& v : md.polygon) c += v;
     c /= static_cast<double>(md.polygon.size());
     for (size_t li = 0; li < map.landmarks.size(); ++li) {
-      const Vec2& L = map.landmarks[li].position;
+      const ltm::Landmark& lm = map.landmarks[li];
+      const double reach = lm.max_range > 0.0 ? lm.max_range : 30.0;
       std::vector<Vec2> eyes = md.polygon;
       eyes.push_back(c);
       bool seen = false;
       for (const Vec2& eye : eyes) {
-        if ((eye - L).norm() > 30.0) continue;
+        Vec2 L = lm.position;
+        if (lm.segment.size() == 2) {
+          const Vec2 a = lm.segment[0], d = lm.segment[1] - lm.segment[0];
+          L = a + std::clamp((eye - a).dot(d) / d.squaredNorm(), 0.0, 1.0) * d;
+        }
+        if ((eye - L).norm() > reach) continue;
         bg::model::linestring<BPoint> sight{BPoint(eye.x(), eye.y()), BPoint(L.x(), L.y())};
         bool blocked = false;
         for (const Obstacle& o : map.obstacles) {
-          if (geom::coveredBy(L, o.polygon)) continue;  // the landmark's own building
+          // A post is its own obstacle, seen from every side.
+          if (geom::strictlyInside(L, o.polygon)) continue;
+          if (geom::coveredBy(L, o.polygon)) {
+            // The landmark's own building: blocked only if the sight runs into its interior.
+            const Vec2 step = L + 1e-3 * (eye - L).normalized();
+            if ((eye - L).norm() > 1e-3 && geom::strictlyInside(step, o.polygon)) {
+              blocked = true;
+              break;
+            }
+            continue;
+          }
           if (bg::intersects(sight, toBoost(o.polygon))) {
             blocked = true;
             break;

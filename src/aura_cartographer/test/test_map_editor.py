@@ -40,7 +40,7 @@ class MapEditorTest(unittest.TestCase):
         cls.feedback = rospy.Publisher('/edit/aura_map_editor/feedback', InteractiveMarkerFeedback, queue_size=10)
         # The editor ready (its latched "editing ..." status: its markers are in) and connected
         # before the first drag: a drag it received before its markers were in moved nothing and
-        # was never answered (a CI run, session 9).
+        # was never answered.
         deadline = time.time() + 60
         while (not cls.maps or cls.feedback.get_num_connections() == 0 or status_sub.get_num_connections() == 0 or
                not any(s.startswith('editing ') for s in cls.status)) and time.time() < deadline:

@@ -47,6 +47,16 @@ void expectSameMap(const MapFile& a, const MapFile& b) {
     EXPECT_EQ(a.landmarks[i].cls, b.landmarks[i].cls);
     EXPECT_LT((a.landmarks[i].position - b.landmarks[i].position).norm(), 1e-12);
     EXPECT_DOUBLE_EQ(a.landmarks[i].height, b.landmarks[i].height);
+    EXPECT_NEAR(a.landmarks[i].radius, b.landmarks[i].radius, 1e-12);
+    EXPECT_NEAR(a.landmarks[i].min_range, b.landmarks[i].min_range, 1e-12);
+    EXPECT_NEAR(a.landmarks[i].max_range, b.landmarks[i].max_range, 1e-12);
+    EXPECT_EQ(a.landmarks[i].has_view_heading, b.landmarks[i].has_view_heading);
+    EXPECT_NEAR(a.landmarks[i].view_heading_lo, b.landmarks[i].view_heading_lo, 1e-12);
+    EXPECT_NEAR(a.landmarks[i].view_heading_hi, b.landmarks[i].view_heading_hi, 1e-12);
+    EXPECT_EQ(a.landmarks[i].obstacle, b.landmarks[i].obstacle);
+    ASSERT_EQ(a.landmarks[i].segment.size(), b.landmarks[i].segment.size());
+    for (size_t k = 0; k < a.landmarks[i].segment.size(); ++k)
+      EXPECT_LT((a.landmarks[i].segment[k] - b.landmarks[i].segment[k]).norm(), 1e-12);
   }
   ASSERT_EQ(a.places.size(), b.places.size());
   for (size_t i = 0; i < a.places.size(); ++i) {

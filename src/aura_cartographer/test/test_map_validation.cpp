@@ -171,6 +171,54 @@ TEST(MapRules, LandmarkOutsideBorder) {
   expectRefused(base("landmarks:\n  - {name: L1, class: lamppost, position: [200, 10]}\n"),
                 {"landmarks 'L1'", "outside the border"});
 }
+TEST(MapRules, LandmarkClassesAndTheirKeys) {
+  const MapFile m = expectAccepted(base(
+      "landmarks:\n"
+      "  - {name: L1, class: lamppost, position: [30, 40], height: 12, radius: 0.5, min_range: 5, max_range: 80,"
+      " view_heading_deg: [-45, 45]}\n"
+      "  - {name: C1, class: building_corner, position: [20, 10]}\n"
+      "  - {name: E1, class: path_edge, segment: [[50, 30], [70, 30]]}\n"
+      "  - {name: H1, class: fire_hydrant, position: [40, 5], height: 2.5}\n"));
+  ASSERT_EQ(m.landmarks.size(), 4u);
+  const Landmark& l = m.landmarks[0];
+  EXPECT_EQ(l.uncertaintyClass(), 1);
+  EXPECT_NEAR(l.radius, 0.5 * 0.3048, 1e-12);
+  EXPECT_NEAR(l.min_range, 5 * 0.3048, 1e-12);
+  EXPECT_NEAR(l.max_range, 80 * 0.3048, 1e-12);
+  EXPECT_TRUE(l.has_view_heading);
+  EXPECT_NEAR(l.view_heading_lo, -M_PI / 4, 1e-12);
+  EXPECT_NEAR(l.view_heading_hi, M_PI / 4, 1e-12);
+  // A corner takes its obstacle and, without a height of its own, the obstacle's height.
+  EXPECT_EQ(m.landmarks[1].uncertaintyClass(), 2);
+  EXPECT_EQ(m.landmarks[1].obstacle, "box");
+  EXPECT_NEAR(m.landmarks[1].height, 3 * 0.3048, 1e-12);
+  // A path edge is its segment; its position is the midpoint.
+  EXPECT_EQ(m.landmarks[2].uncertaintyClass(), 3);
+  ASSERT_EQ(m.landmarks[2].segment.size(), 2u);
+  EXPECT_NEAR(m.landmarks[2].segment[1].x(), 70 * 0.3048, 1e-12);
+  EXPECT_NEAR(m.landmarks[2].position.x(), 60 * 0.3048, 1e-12);
+  EXPECT_EQ(m.landmarks[3].uncertaintyClass(), 0) << "other classes stay valid, unrecognized";
+}
+TEST(MapRules, LandmarkRules) {
+  auto lm = [](const std::string& entry) { return base("landmarks:\n  - " + entry + "\n"); };
+  expectRefused(lm("{name: C1, class: building_corner, position: [15, 10]}"),
+                {"landmarks 'C1'", "must stand on a vertex of an obstacle"});
+  expectRefused(lm("{name: E1, class: path_edge, position: [15, 10]}"), {"landmarks[0] 'E1'", "segment"});
+  expectRefused(lm("{name: E1, class: path_edge, segment: [[50, 30]]}"), {"'E1'.segment", "two points"});
+  expectRefused(lm("{name: E1, class: path_edge, segment: [[50, 30], [50, 30]]}"), {"'E1'.segment", "same point"});
+  expectRefused(lm("{name: E1, class: path_edge, segment: [[50, 30], [150, 30]]}"), {"landmarks 'E1'", "outside the border"});
+  expectRefused(lm("{name: L1, class: lamppost, segment: [[50, 30], [60, 30]], position: [30, 40]}"),
+                {"'L1'.segment", "only a path_edge"});
+  expectRefused(lm("{name: L1, class: lamppost}"), {"'L1'.position", "missing required key"});
+  expectRefused(lm("{name: L1, class: lamppost, position: [30, 40], radius: -1}"), {"'L1'.radius", "greater than 0"});
+  expectRefused(lm("{name: L1, class: lamppost, position: [30, 40], min_range: 50, max_range: 20}"),
+                {"'L1'.min_range", "less than max_range"});
+  expectRefused(lm("{name: L1, class: lamppost, position: [30, 40], view_heading_deg: [10]}"),
+                {"'L1'.view_heading_deg", "[lo, hi]"});
+  expectRefused(lm("{name: L1, class: lamppost, position: [30, 40], view_heading_deg: [10, .nan]}"),
+                {"'L1'.view_heading_deg[1]", "finite"});
+  expectRefused(lm("{name: L1, class: lamppost, position: [30, 40], colour: grey}"), {"'L1'.colour", "unknown key"});
+}
 TEST(MapRules, PlaceInsideObstacleOrOutsideBorder) {
   expectRefused(base("places:\n  - {name: in_box, position: [15, 15]}\n"), {"places 'in_box'", "inside obstacle 'box'"});
   expectRefused(base("places:\n  - {name: away, position: [-5, 15]}\n"), {"places 'away'", "not inside the border"});
@@ -362,4 +410,29 @@ TEST_F(WorldRules, MovingObstacleRules) {
                 {"moving_obstacles[0].stop_at_end", "true or false"});
   expectRefused("map: map.yaml\nrobot_start: {x: 5, y: 5}\nmoving_obstacles:\n  - {radius: 1, waypoints: [[40, 40]], speed: 1, yield_distance: -1}\n",
                 {"moving_obstacles[0].yield_distance"});
+}
+TEST_F(WorldRules, LandmarkOffsetsMoveTheLandmarkAndItsPost) {
+  write("map.yaml", base("robot: {radius: 1.5, margin: 0.5}\n"
+                         "landmarks:\n  - {name: L1, class: lamppost, position: [30, 40], height: 12}\n"
+                         "  - {name: C1, class: building_corner, position: [20, 10]}\n",
+                         "  - {name: box, height: 3, polygon: [[10, 10], [20, 10], [20, 20], [10, 20]]}\n"
+                         "  - {name: post, height: 12, polygon: [[29.5, 39.5], [30.5, 39.5], [30.5, 40.5], [29.5, 40.5]]}\n"));
+  const WorldFile w = loadWorld(world("map: map.yaml\nrobot_start: {x: 5, y: 5}\nlandmark_offsets: {L1: [4, -2]}\n"
+                                      "camera_covered: [[10, 70]]\n"));
+  EXPECT_NEAR(w.map.landmarks[0].position.x(), 34 * 0.3048, 1e-12);
+  EXPECT_NEAR(w.map.landmarks[0].position.y(), 38 * 0.3048, 1e-12);
+  EXPECT_NEAR(w.map.obstacles[1].polygon[0].x(), 33.5 * 0.3048, 1e-12) << "the lamppost's post moves with it";
+  EXPECT_NEAR(w.map.obstacles[0].polygon[0].x(), 10 * 0.3048, 1e-12) << "other obstacles stay";
+  ASSERT_EQ(w.camera_covered.size(), 1u);
+  EXPECT_DOUBLE_EQ(w.camera_covered[0].second, 70.0);
+  expectRefused("map: map.yaml\nrobot_start: {x: 5, y: 5}\nlandmark_offsets: {L9: [1, 1]}\n",
+                {"landmark_offsets.L9", "no landmark named 'L9'"});
+  expectRefused("map: map.yaml\nrobot_start: {x: 5, y: 5}\nlandmark_offsets: {C1: [1, 1]}\n",
+                {"landmark_offsets.C1", "cannot be offset on its own"});
+  expectRefused("map: map.yaml\nrobot_start: {x: 5, y: 5}\nlandmark_offsets: {L1: [1]}\n",
+                {"landmark_offsets.L1", "two numbers"});
+  expectRefused("map: map.yaml\nrobot_start: {x: 5, y: 5}\nlandmark_offsets: {L1: [100, 0]}\n",
+                {"landmark_offsets.L1", "outside the border"});
+  expectRefused("map: map.yaml\nrobot_start: {x: 5, y: 5}\ncamera_covered: [[10, 5]]\n",
+                {"camera_covered[0]", "later than t0"});
 }

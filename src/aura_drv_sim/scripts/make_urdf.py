@@ -25,6 +25,11 @@ SONAR_HEIGHT = 2.5 * FT         # just above a traffic cone (L3579), digest ch3 
 SONAR_COUNT = 24                # L2826
 CAMERA_HEIGHT = 3.9 * FT        # digest ch3 sec. 4.10 (derived from the calibration)
 CAMERA_PITCH_DEG = 10.0         # pitched slightly down, no pan or tilt during legs
+# The Sony CCD digitized at 512 x 480 and averaged to 256 x 256 for processing (L2888); a 48 deg
+# horizontal field of view (the "1 deg = 5 px at 256 x 256" of the depth-from-motion runs, digest
+# ch6 A28; the text gives no lens). Frames at 2 Hz: the 1987 vision took seconds per frame.
+CAMERA = {'digitized_width': 512, 'digitized_height': 480, 'width': 256, 'height': 256,
+          'hfov_deg': 48.0, 'rate': 2.0, 'noise_sigma': 2.0, 'exposure_sigma': 0.03}
 
 
 def cylinder(radius, length):
@@ -85,13 +90,21 @@ def main(out):
           '  </link>',
           '  <joint name="camera_joint" type="fixed"><parent link="base_link"/><child link="camera_link"/>'
           '<origin xyz="%.6f 0 %.6f" rpy="0 %.6f 0"/></joint>'
-          % (BODY_RADIUS * 0.8, CAMERA_HEIGHT, math.radians(CAMERA_PITCH_DEG))]
+          % (BODY_RADIUS * 0.8, CAMERA_HEIGHT, math.radians(CAMERA_PITCH_DEG)),
+          # REP 103's optical frame (z along the optical axis, x right, y down): images are in it.
+          '  <link name="camera_optical_frame"/>',
+          '  <joint name="camera_optical_joint" type="fixed"><parent link="camera_link"/><child link="camera_optical_frame"/>'
+          '<origin xyz="0 0 0" rpy="%.6f 0 %.6f"/></joint>' % (-math.pi / 2, -math.pi / 2)]
     # One sensor plugin per sonar link: the simulator loads each through pluginlib, so another
     # sensor model is another plugin named here, not a code change. Parameters are the plugin's.
     for i in range(SONAR_COUNT):
         L += ['  <aura_sensor name="sonar_%02d" link="sonar_%02d" plugin="aura_drv_sim/PolaroidSonar">' % (i, i),
               '    <param name="bank" value="%d"/>' % (i % 3),   # 3 interleaved banks of 8 (L2892)
               '  </aura_sensor>']
+    # The camera: one plugin on camera_link, loaded the same way (its frames go out in the optical frame).
+    L += ['  <aura_camera name="camera" link="camera_link" optical_frame="camera_optical_frame" plugin="aura_drv_sim/MonochromeCamera">']
+    L += ['    <param name="%s" value="%s"/>' % (k, v) for k, v in CAMERA.items()]
+    L += ['  </aura_camera>']
     L += ['</robot>', '']
     with open(out, 'w') as f:
         f.write('\n'.join(L))

@@ -4,6 +4,8 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace aura {
@@ -12,7 +14,8 @@ namespace drv {
 namespace {
 
 // Pose of `link` in base_link, composing the joint origins up the tree.
-void poseInBase(const urdf::ModelInterface& model, const std::string& link, Eigen::Vector3d* pos, double* yaw) {
+void poseInBase(const urdf::ModelInterface& model, const std::string& link, Eigen::Vector3d* pos, double* yaw,
+                double* pitch = nullptr, double* roll = nullptr) {
   urdf::Pose total;  // identity
   std::string current = link;
   while (current != "base_link") {
@@ -31,9 +34,34 @@ void poseInBase(const urdf::ModelInterface& model, const std::string& link, Eige
   if (current != "base_link")
     throw std::runtime_error("URDF: link '" + link + "' is not under base_link (root is '" + current + "')");
   *pos = Eigen::Vector3d(total.position.x, total.position.y, total.position.z);
-  double roll, pitch, y;
-  total.rotation.getRPY(roll, pitch, y);
+  double r, p, y;
+  total.rotation.getRPY(r, p, y);
   *yaw = y;
+  if (pitch) *pitch = p;
+  if (roll) *roll = r;
+}
+
+// <aura_sensor|aura_camera name link plugin [optical_frame]><param name value/>...</...>.
+SensorMount readMount(const urdf::ModelInterface& model, const tinyxml2::XMLElement* s, const std::string& tag) {
+  SensorMount m;
+  const char* name = s->Attribute("name");
+  const char* link = s->Attribute("link");
+  const char* plugin = s->Attribute("plugin");
+  if (!name || !link || !plugin)
+    throw std::runtime_error("URDF: every <" + tag + "> needs name, link and plugin attributes");
+  m.name = name;
+  m.link = link;
+  m.plugin = plugin;
+  const char* frame = s->Attribute("optical_frame");
+  m.frame = frame ? frame : link;
+  poseInBase(model, m.link, &m.position, &m.yaw, &m.pitch, &m.roll);
+  for (const tinyxml2::XMLElement* p = s->FirstChildElement("param"); p; p = p->NextSiblingElement("param")) {
+    const char* k = p->Attribute("name");
+    const char* v = p->Attribute("value");
+    if (!k || !v) throw std::runtime_error("URDF: " + tag + " " + m.name + ": <param> needs name and value");
+    m.params[k] = v;
+  }
+  return m;
 }
 
 }  // namespace
@@ -75,26 +103,20 @@ RobotModel parseRobotModel(const std::string& urdf_xml) {
     throw std::runtime_error(std::string("URDF: XML error: ") + doc.ErrorStr());
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
   for (const tinyxml2::XMLElement* s = robot ? robot->FirstChildElement("aura_sensor") : nullptr; s;
-       s = s->NextSiblingElement("aura_sensor")) {
-    SensorMount m;
-    const char* name = s->Attribute("name");
-    const char* link = s->Attribute("link");
-    const char* plugin = s->Attribute("plugin");
-    if (!name || !link || !plugin)
-      throw std::runtime_error("URDF: every <aura_sensor> needs name, link and plugin attributes");
-    m.name = name;
-    m.link = link;
-    m.plugin = plugin;
-    poseInBase(*model, m.link, &m.position, &m.yaw);
-    for (const tinyxml2::XMLElement* p = s->FirstChildElement("param"); p; p = p->NextSiblingElement("param")) {
-      const char* k = p->Attribute("name");
-      const char* v = p->Attribute("value");
-      if (!k || !v) throw std::runtime_error("URDF: sensor " + m.name + ": <param> needs name and value");
-      m.params[k] = v;
-    }
-    r.sensors.push_back(m);
-  }
+       s = s->NextSiblingElement("aura_sensor"))
+    r.sensors.push_back(readMount(*model, s, "aura_sensor"));
+  for (const tinyxml2::XMLElement* s = robot ? robot->FirstChildElement("aura_camera") : nullptr; s;
+       s = s->NextSiblingElement("aura_camera"))
+    r.cameras.push_back(readMount(*model, s, "aura_camera"));
   return r;
+}
+
+RobotModel loadRobotModel(const std::string& urdf_path) {
+  std::ifstream in(urdf_path);
+  if (!in) throw std::runtime_error("cannot read " + urdf_path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseRobotModel(ss.str());
 }
 
 }  // namespace drv

@@ -4,7 +4,8 @@
 Runs determinism.launch (drv_sim, vehicle interface and a waypoint-following motor source, all
 lockstepped, in the `harv` namespace) on a private ROS master three times: seed 7, seed 7 again
 with both cores kept busy by other processes, and seed 8. drv_sim logs every true pose, encoder
-pose and sonar reading; the two seed-7 logs must be identical and the seed-8 one must differ.
+pose, sonar reading and camera frame (a hash of its bytes); the two seed-7 logs must be identical
+and the seed-8 one must differ.
 """
 import os
 import subprocess
@@ -61,6 +62,9 @@ class DeterminismTest(unittest.TestCase):
         self.assertGreater(len(sonar), 24 * 400, 'the ring fired all along')
         self.assertGreater(path, 15.0, 'the robot really drove the waypoints (%.1f m)' % path)
         self.assertNotIn('going on without them', out1 + out2, 'no lockstep consumer timed out')
+        frames = [l for l in a if l.startswith('frame,')]
+        self.assertGreaterEqual(len(frames), 119, 'a camera frame every 0.5 s for 60 s (%d)' % len(frames))
+        self.assertEqual(len({l.split(',')[3] for l in frames}), len(frames), 'the robot moved: every frame differs')
 
         self.assertEqual(len(a), len(b))
         first = next((i for i, (x, y) in enumerate(zip(a, b)) if x != y), None)

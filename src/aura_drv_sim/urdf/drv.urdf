@@ -128,6 +128,8 @@
     <visual><geometry><box size="0.08 0.06 0.06"/></geometry><material name="drv_body"/></visual>
   </link>
   <joint name="camera_joint" type="fixed"><parent link="base_link"/><child link="camera_link"/><origin xyz="0.365760 0 1.188720" rpy="0 0.174533 0"/></joint>
+  <link name="camera_optical_frame"/>
+  <joint name="camera_optical_joint" type="fixed"><parent link="camera_link"/><child link="camera_optical_frame"/><origin xyz="0 0 0" rpy="-1.570796 0 -1.570796"/></joint>
   <aura_sensor name="sonar_00" link="sonar_00" plugin="aura_drv_sim/PolaroidSonar">
     <param name="bank" value="0"/>
   </aura_sensor>
@@ -200,4 +202,14 @@
   <aura_sensor name="sonar_23" link="sonar_23" plugin="aura_drv_sim/PolaroidSonar">
     <param name="bank" value="2"/>
   </aura_sensor>
+  <aura_camera name="camera" link="camera_link" optical_frame="camera_optical_frame" plugin="aura_drv_sim/MonochromeCamera">
+    <param name="digitized_width" value="512"/>
+    <param name="digitized_height" value="480"/>
+    <param name="width" value="256"/>
+    <param name="height" value="256"/>
+    <param name="hfov_deg" value="48.0"/>
+    <param name="rate" value="2.0"/>
+    <param name="noise_sigma" value="2.0"/>
+    <param name="exposure_sigma" value="0.03"/>
+  </aura_camera>
 </robot>

@@ -9,3 +9,9 @@ geometry_msgs/Point position          # m, map frame (z = base of the landmark a
 float64 height                        # m above its base; 0 when not stated
 float64 min_recognition_distance      # m; 0 when not stated
 float64 max_recognition_distance      # m; 0 when not stated (no limit)
+float64 radius                        # m: a lamppost's or pole's radius; 0 when not stated
+geometry_msgs/Point[] segment         # m, map frame: a Class III path edge's two ends (empty otherwise)
+string obstacle                       # a building corner's obstacle (the vertex it stands on); '' otherwise
+bool has_view_heading                 # true when acceptable viewpoints are given (L3284)
+float64 view_heading_min              # rad, map frame: robot headings counter-clockwise from min ...
+float64 view_heading_max              # ... to max see the landmark

@@ -13,6 +13,14 @@ terrain_kinds:
   parking: open
   grass: open
 rules:
+  # find_landmark is a perceptual schema: the pilot makes one SI of it per landmark in the landmark
+  # lists of the leg's meadows (L3299), hibernating until the robot is within the landmark's
+  # activation criteria (L3284), for the landmark finder; params: min_range, max_range (m) override
+  # the landmark's own.
+  - name: "watch for the landmarks the leg's meadows can see, to keep track of where the robot is (L3299-3307)"
+    if: {}
+    add:
+      - {id: landmark, schema: find_landmark, certainty_threshold: 0.7}
   - name: "avoid obstacles, always (digest §1.2: avoid-static-obstacle is always generated; sonar, L2842)"
     if: {}
     add:
@@ -50,7 +58,7 @@ rules:
       - {id: path, schema: stay_on_path, params: {width: $leg_width, gain: 1.0, off_path_gain: 2.0, yield: 0}}
       - {id: avoid, schema: avoid_static_obstacle, params: {sphere_of_influence: 0.762, gain: 1.0}}
   - name: "narrow way or doorway - the door-entry avoid (sphere 2.5 ft, gain 0.7, L3611)"
-    if: {leg_width_below: 1.524}   # 5 ft: a door for the 3 ft DRV (the text's 4.8 ft effective width)
+    if: {leg_width_below: 1.6}     # a 5 ft door for the 3 ft DRV, and narrower (the text's 4.8 ft effective width)
     add:
       - {id: avoid, schema: avoid_static_obstacle, params: {sphere_of_influence: 0.762, gain: 0.7}}
   - name: "transition-zone crossing - straight across, no stay-on-path (A20, Fig. 34)"

@@ -40,8 +40,9 @@ import time
 
 import rospy
 import tf2_ros
-from aura_msgs.msg import (LegStatus, MeadowMap, MissionParams, NavigatorStatus, PerceivedObstacle, PerceivedObstacles, Route,
-                           SchemaCommand, SchemaInstantiation, SchemaParameter, SchemaStatus)
+from aura_msgs.msg import (FindLandmark, FindLandmarks, LegStatus, MeadowMap, MissionParams, NavigatorStatus, PerceivedObstacle,
+                           PerceivedObstacles, Route, SchemaCommand, SchemaInstantiation, SchemaParameter, SchemaStatus,
+                           SpatialUncertaintyMap)
 from aura_msgs.srv import PlanPath, PlanPathRequest
 from geometry_msgs.msg import Point
 from std_msgs.msg import String
@@ -124,6 +125,13 @@ class Pilot:
         self.stm_lag = rospy.get_param('~stm_lag', 0.5)
         self.input_timeout = rospy.get_param('~lockstep_input_timeout', 2.0)  # s (wall) a step waits for its inputs
         self.route_wait = rospy.get_param('~route_wait', 30.0)  # s (wall) a failed leg holds the simulation for the new route
+        # Lost (L3257, digest ch3 G12): the uncertainty manager says the robot no longer knows
+        # where it is; the leg stops and the robot turns on the spot in look_turn steps, look_step
+        # s each, so that the camera sweeps the scene for landmarks, until it is found again.
+        self.look_turn = math.radians(rospy.get_param('~look_turn_deg', 30.0))
+        self.look_step = rospy.get_param('~look_step', 4.0)
+        self.look_gain = rospy.get_param('~look_gain', 0.05)  # move-ahead's gain: it turns the robot, hardly moves it
+        self.looking, self.sum_lost, self.sum_in, self.last_sum_stamp = None, False, [], None
         self.map_frame = rospy.get_param('~map_frame', 'map')
         self.robot_frame = rospy.get_param('~robot_frame', 'base_footprint')
         self.velocity = 0.12192  # m/s until the blackboard says otherwise (L3589)
@@ -162,7 +170,17 @@ class Pilot:
         else:
             rospy.Subscriber('aura/stm/obstacles', PerceivedObstacles, self.on_obstacles)
             rospy.Subscriber('aura/schema_status', SchemaStatus, self.on_status)
+        # The find-landmark SIs of each leg, for the landmark finder (acknowledged in lockstep).
+        if self.lockstep:
+            self.find_pub = AckedPublisher('aura/landmarks/find', FindLandmarks, 'aura/landmarks/find_ack', latch=True, queue_size=5)
+        else:
+            self.find_pub = rospy.Publisher('aura/landmarks/find', FindLandmarks, queue_size=5, latch=True)
+        self.visible = {}  # meadow id -> names of the landmarks visible from it (L3280)
+        self.map_seen = False
+        self.recognizable = set()  # landmarks of Class I, II or III
         rospy.Subscriber('aura/meadow_map', MeadowMap, self.on_map)
+        rospy.Subscriber('aura/sum', SpatialUncertaintyMap, self.sum_in_append if self.lockstep else self.on_sum,
+                         queue_size=200, tcp_nodelay=True)
         rospy.Subscriber('aura/route', Route, self.on_route, tcp_nodelay=True)
         if not self.lockstep:
             rospy.Timer(rospy.Duration(0.5), self.on_timer)
@@ -196,6 +214,38 @@ class Pilot:
         with self.lock:
             self.landmarks = [(l.name, l.position.x, l.position.y) for l in m.landmarks]
             self.places = [(p.name, p.position.x, p.position.y) for p in m.places]
+            self.recognizable = {l.name for l in m.landmarks if l.uncertainty_class > 0}
+            self.map_seen = True
+            self.visible = {md.id: [m.landmarks[i].name for i in md.visible_landmarks if 0 <= i < len(m.landmarks)]
+                            for md in m.meadows}
+
+    def leg_landmarks(self, leg):
+        """The recognizable landmarks of the leg's meadows' landmark lists (L3280: visible from the
+        meadow, not only in it), or, for a detour leg that has no meadows, those within sight of it."""
+        names = []
+        for mid in leg.meadows:
+            for n in self.visible.get(mid, []):
+                if n not in names:
+                    names.append(n)
+        if not leg.meadows:
+            names = self.landmarks_near(leg)
+        return [n for n in names if n in self.recognizable]
+
+    def find_landmarks(self, templates, leg):
+        """One find-landmark SI per landmark of the leg, from each find_landmark template."""
+        msg = FindLandmarks(route_id=self.route.id if self.route else -1, leg_index=self.cur)
+        msg.header.stamp = rospy.Time.now()
+        for t in templates:
+            for n in self.leg_landmarks(leg):
+                si = FindLandmark(id='%s:%s' % (t['id'], n), landmark=n, certainty_threshold=t['certainty_threshold'])
+                si.min_range = t['params'].get('min_range', 0.0)
+                si.max_range = t['params'].get('max_range', 0.0)
+                msg.sis.append(si)
+        if self.lockstep and self.find_pub.get_num_connections() == 0:
+            self.find_pub.pub.publish(msg)  # no landmark finder (the robot does not localize by vision): nobody to wait for
+        else:
+            self.find_pub.publish(msg)
+        return [si.landmark for si in msg.sis]
 
     def landmarks_near(self, leg):
         return [n for n, x, y in self.landmarks if near_segment(Point(x=x, y=y), leg.start, leg.end, self.landmark_radius)]
@@ -216,6 +266,16 @@ class Pilot:
         with self.lock:
             self.stm_in.append(m)
             self.last_stm_stamp = m.header.stamp.to_sec()
+
+    def sum_in_append(self, m):
+        with self.lock:
+            self.sum_in.append(m)
+            self.last_sum_stamp = m.header.stamp.to_sec()
+            self.wait_for.setdefault('sum', True)
+
+    def on_sum(self, m):
+        with self.lock:
+            self.sum_lost = m.lost
 
     def status_in_append(self, m):
         with self.lock:
@@ -247,6 +307,9 @@ class Pilot:
                     stm = self.first_scan_out - 2e-6 if self.first_scan_out >= 0 else float('inf')
                 if self.wait_for['stm'] and stm <= t - self.stm_lag + 1e-6:
                     missing.append('stm')
+                # The uncertainty manager publishes its map every odometry tick, once it runs.
+                if self.wait_for.get('sum') and self.last_sum_stamp < t - self.seen_lag - 1e-6:
+                    missing.append('sum')
             if not missing:
                 return
             if time.monotonic() > end:
@@ -260,6 +323,14 @@ class Pilot:
     def on_nav_status(self, m):
         with self.lock:
             self.nav_state = m
+
+    def yaw(self):
+        try:
+            t = self.tf.lookup_transform(self.map_frame, self.robot_frame, rospy.Time(0) if self.pose_at is None else self.pose_at)
+            q = t.transform.rotation
+            return 2.0 * math.atan2(q.z, q.w)
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
+            return None
 
     def pose(self):
         try:
@@ -307,6 +378,10 @@ class Pilot:
                 self.status_in = [m for m in self.status_in if m.header.stamp.to_sec() > cut]
                 for m in due:
                     self.on_status(m)
+                due = [m for m in self.sum_in if m.header.stamp.to_sec() <= cut]
+                if due:
+                    self.sum_lost = due[-1].lost
+                    self.sum_in = [m for m in self.sum_in if m.header.stamp.to_sec() > cut]
                 if abs(t / 0.5 - round(t / 0.5)) < 1e-4:
                     self.on_timer(None)
 
@@ -333,6 +408,11 @@ class Pilot:
             self.awaiting = None
 
     def on_route(self, r):
+        # A leg's facts and landmarks come from long-term memory: the meadow map is latched and
+        # out before any route, but this node's copy may still be on its way (wall time).
+        end = time.monotonic() + 10.0
+        while not self.map_seen and time.monotonic() < end and not rospy.is_shutdown():
+            time.sleep(0.002)
         with self.lock:
             if self.route is not None and r.id == self.route.id:
                 return
@@ -383,6 +463,8 @@ class Pilot:
         leg = it.leg
         facts = self.leg_facts(k)
         sis, fired = self.rules.choose(facts)
+        finders = [t for t in sis if t['schema'] in rules.PERCEPTUAL]
+        sis = [t for t in sis if t['schema'] not in rules.PERCEPTUAL]
         self.sis, self.leg_sis = {t['id'] for t in sis}, sis
         self.stall_sis, self.moving_since = set(), None
         self.cur, self.leg_start = k, rospy.Time.now()
@@ -391,16 +473,18 @@ class Pilot:
         self.stalled_since, self.best, self.best_time = None, None, self.leg_start
         self.running_seen = False  # a goal-reached from the leg before may still be on its way
         self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL, instantiations=[to_si(t, leg) for t in sis]))
+        sought = self.find_landmarks(finders, leg) if finders else []
         what = 'detour leg %d for leg %d' % (k, it.route_leg) if it.local else 'leg %d' % it.route_leg
         if not it.local:
             self.send(it.route_leg, LegStatus.STARTED, 'schemas: ' + ', '.join('%s (%s)' % (t['id'], t['schema']) for t in sis))
         lms = self.landmarks_near(leg)
-        self.say('%s of route %d: %s, %s, %.1f m long, %.1f m wide%s%s%s; rules: %s; schemas: %s; deadline %.0f s' % (
+        self.say('%s of route %d: %s, %s, %.1f m long, %.1f m wide%s%s%s; rules: %s; schemas: %s; deadline %.0f s%s' % (
             what, self.route.id, facts['terrain'] or '?', facts['kind'], facts['leg_length'], facts['leg_width'],
             ', crosses a transition zone' if facts['crosses_transition_zone'] else '',
             ', landmarks in sight: ' + ' '.join(lms) if lms else '',
             ', the route ends at a %s' % facts['goal_kind'] if facts['last_leg'] and facts['goal_kind'] != 'point' else '',
-            '; '.join(fired), ', '.join(t['id'] for t in sis), (self.deadline - self.leg_start).to_sec()))
+            '; '.join(fired), ', '.join(t['id'] for t in sis), (self.deadline - self.leg_start).to_sec(),
+            '; find-landmark: %s' % ' '.join(sought) if sought else ''))
 
     def send(self, route_leg, status, reason, blocking=()):
         m = LegStatus(route_id=self.route.id, leg_index=route_leg, status=status, reason=reason)
@@ -513,7 +597,7 @@ class Pilot:
 
     def on_status(self, s):
         with self.lock:
-            if self.cur < 0 or self.leg_start is None or s.header.stamp <= self.leg_start:
+            if self.cur < 0 or self.leg_start is None or s.header.stamp <= self.leg_start or self.looking is not None:
                 return
             if s.status == SchemaStatus.RUNNING:
                 self.running_seen = True
@@ -548,7 +632,7 @@ class Pilot:
         leg = self.items[self.cur].leg
         if stalled:
             sis, fired = self.rules.choose(self.leg_facts(self.cur, stalled=True))
-            new = [t for t in sis if t['id'] not in self.sis]
+            new = [t for t in sis if t['id'] not in self.sis and t['schema'] not in rules.PERCEPTUAL]
             if new:
                 self.stall_sis = {t['id'] for t in new}
                 self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL,
@@ -560,11 +644,39 @@ class Pilot:
             self.say('moving again on leg %d: %s removed' % (self.items[self.cur].route_leg, ', '.join(sorted(self.stall_sis))))
             self.stall_sis = set()
 
+    def look_around(self, now):
+        """Lost: the leg waits while the robot turns on the spot, a step at a time (L3257); found
+        again, the leg starts afresh (its rules, deadline and monitors)."""
+        if self.looking is None:
+            if not self.sum_lost:
+                return False
+            yaw = self.yaw()
+            self.looking = {'since': now, 'step': 0, 'yaw': 0.0 if yaw is None else yaw, 'next': now}
+            self.say('lost on leg %d (the uncertainty manager): the leg waits, the robot turns on the spot to look for '
+                     'landmarks (L3257)' % self.items[self.cur].route_leg)
+        if not self.sum_lost:
+            self.say('found again after %.0f s of looking: leg %d starts afresh' % (
+                (now - self.looking['since']).to_sec(), self.items[self.cur].route_leg))
+            self.looking = None
+            self.start_item(self.cur)
+            return True
+        if now >= self.looking['next']:
+            k = self.looking['step'] = self.looking['step'] + 1
+            heading = self.looking['yaw'] + k * self.look_turn
+            keep = [to_si(t, self.items[self.cur].leg) for t in self.leg_sis if t['schema'] == 'avoid_static_obstacle']
+            look = SchemaInstantiation(id='look', schema='move_ahead', heading=heading)
+            look.parameters.append(SchemaParameter(name='gain', value=self.look_gain))
+            self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL, instantiations=keep + [look]))
+            self.looking['next'] = now + rospy.Duration(self.look_step)
+        return True
+
     def on_timer(self, _):
         with self.lock:
             if self.cur < 0:
                 return
             now = rospy.Time.now()
+            if self.look_around(now):
+                return
             leg = self.items[self.cur].leg
             p = self.pose()
             if p is not None:

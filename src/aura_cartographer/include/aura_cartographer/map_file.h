@@ -39,12 +39,35 @@ struct TerrainRegion {
   Polygon polygon;  // m, counter-clockwise
 };
 
+// A landmark of long-term memory (L3280-3293), placed by hand (L3278). The recognized classes and
+// the uncertainty class their identification gives (L3226-3248):
+//   lamppost, pole, vertical_line: Class I, a vertical line cut off by the top of the image (a
+//     bearing); lamppost and pole are cylinders of `radius`, vertical_line a line on a surface
+//     (a door frame);
+//   building_corner: Class II, a vertex of an obstacle (`obstacle`), with its height (a bearing,
+//     and a range from the known 3-D point);
+//   path_edge: Class III, a line on the ground (`segment`; a sidewalk's edge against grass).
+// Any other class (fire_hydrant, ...) stays valid: drawn by the simulator, never recognized.
 struct Landmark {
   std::string name;
   std::string cls;  // the file's `class`
-  Vec2 position;    // m
+  Vec2 position;    // m; for a path_edge the midpoint of its segment
   double height;    // m, 0 when not given
+  double radius = 0.0;       // m, 0 when not given
+  std::vector<Vec2> segment;  // m, path_edge only: its two ends
+  std::string obstacle;       // building_corner only: the obstacle it is a vertex of
+  // Activation criteria (L3284): recognition distance and acceptable headings of the robot.
+  double min_range = 0.0;     // m, 0 when not given
+  double max_range = 0.0;     // m, 0 when not given (no limit)
+  bool has_view_heading = false;
+  double view_heading_lo = 0.0, view_heading_hi = 0.0;  // rad, counter-clockwise from lo to hi
+
+  // 1, 2 or 3 for the recognized classes, 0 for any other.
+  int uncertaintyClass() const;
 };
+
+// The landmark classes the system recognizes, and the uncertainty class of each.
+int landmarkUncertaintyClass(const std::string& cls);
 
 struct Place {
   std::string name;
@@ -115,6 +138,14 @@ struct WorldFile {
   // `border: open`: the border is only the limit of the mapped area, as outdoors, where it is
   // "the limiting paths, or an imaginary polygon around the traversable area" (L1410).
   bool border_walls = true;
+  // `landmark_offsets: {NAME: [dx, dy]}`: where the world differs from long-term memory (a
+  // landmark that stands elsewhere than mapped, L3457). Applied at load to this world's copy of
+  // the map: the landmark moves, and so does any obstacle that holds its mapped position (a
+  // lamppost's post). m.
+  std::map<std::string, Vec2> landmark_offsets;
+  // `camera_covered: [[t0, t1], ...]`: simulated seconds during which the camera sees nothing
+  // (a lens covered), for tests of what the robot does without vision.
+  std::vector<std::pair<double, double>> camera_covered;
 };
 
 class MapError : public std::runtime_error {

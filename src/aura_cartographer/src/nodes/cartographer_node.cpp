@@ -171,8 +171,17 @@ class Cartographer {
       aura_msgs::Landmark lm;
       lm.name = l.name;
       lm.landmark_class = l.cls;
+      lm.uncertainty_class = static_cast<uint8_t>(l.uncertaintyClass());
       lm.position = pt(l.position);
       lm.height = l.height;
+      lm.radius = l.radius;
+      for (const Vec2& end : l.segment) lm.segment.push_back(pt(end));
+      lm.obstacle = l.obstacle;
+      lm.min_recognition_distance = l.min_range;
+      lm.max_recognition_distance = l.max_range;
+      lm.has_view_heading = l.has_view_heading;
+      lm.view_heading_min = l.view_heading_lo;
+      lm.view_heading_max = l.view_heading_hi;
       msg_.landmarks.push_back(lm);
     }
     for (const auto& p : map_.places) {

@@ -81,6 +81,10 @@ MapFile inUnits(MapFile m, double unit) {
   for (auto& l : m.landmarks) {
     l.position /= unit;
     l.height /= unit;
+    l.radius /= unit;
+    l.min_range /= unit;
+    l.max_range /= unit;
+    for (Vec2& end : l.segment) end /= unit;
   }
   for (auto& p : m.places) p.position /= unit;
   m.robot_radius /= unit;
@@ -144,20 +148,33 @@ int main(int argc, char** argv) {
       need(3);
       const Vec2 dxy(number(a[1], "dx") * unit, number(a[2], "dy") * unit);
       for (Vec2& v : find(map.obstacles, a[0], "obstacle")->polygon) v += dxy;
+      // Its corners (building_corner landmarks on its vertices) go with it.
+      for (auto& l : map.landmarks)
+        if (l.obstacle == a[0]) l.position += dxy;
       done = "moved obstacle '" + a[0] + "'";
     } else if (cmd == "delete-obstacle") {
       need(1);
       erase(map.obstacles, a[0], "obstacle");
-      done = "deleted obstacle '" + a[0] + "'";
+      map.landmarks.erase(std::remove_if(map.landmarks.begin(), map.landmarks.end(),
+                                         [&](const ltm::Landmark& l) { return l.obstacle == a[0]; }),
+                          map.landmarks.end());
+      done = "deleted obstacle '" + a[0] + "' (and the corners on it)";
     } else if (cmd == "add-landmark") {
       need(4);
       unique(map.landmarks, a[0], "landmark");
-      map.landmarks.push_back({a[0], a[1], Vec2(number(a[2], "x") * unit, number(a[3], "y") * unit),
-                               a.size() > 4 ? number(a[4], "height") * unit : 0.0});
+      ltm::Landmark l;
+      l.name = a[0];
+      l.cls = a[1];
+      l.position = Vec2(number(a[2], "x") * unit, number(a[3], "y") * unit);
+      l.height = a.size() > 4 ? number(a[4], "height") * unit : 0.0;
+      map.landmarks.push_back(l);
       done = "added landmark '" + a[0] + "'";
     } else if (cmd == "move-landmark") {
       need(3);
-      find(map.landmarks, a[0], "landmark")->position += Vec2(number(a[1], "dx") * unit, number(a[2], "dy") * unit);
+      ltm::Landmark* l = find(map.landmarks, a[0], "landmark");
+      const Vec2 d(number(a[1], "dx") * unit, number(a[2], "dy") * unit);
+      l->position += d;
+      for (Vec2& end : l->segment) end += d;  // a path_edge moves whole
       done = "moved landmark '" + a[0] + "'";
     } else if (cmd == "delete-landmark") {
       need(1);

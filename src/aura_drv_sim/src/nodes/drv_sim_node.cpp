@@ -1,7 +1,10 @@
 // drv_sim: the simulated Denning DRV. Steps the ODE world at a fixed physics step, publishes
 // simulated time on /clock (as fast as possible or at a real-time factor), fires the sonar ring
 // bank by bank through its plugins, integrates the shaft encoders, and reports ground truth and
-// collisions for tests. It takes motor setpoints from the vehicle interface on drv/cmd.
+// collisions for tests. It takes motor setpoints from the vehicle interface on drv/cmd. Its camera
+// plugins render what the camera sees at each frame's instant (camera/image_raw, camera_info and
+// camera/depth), from the true pose, inside the same lockstep.
+#include "aura_drv_sim/camera_plugin.h"
 #include "aura_drv_sim/drive_model.h"
 #include "aura_drv_sim/drv_world.h"
 #include "aura_drv_sim/robot_model.h"
@@ -19,6 +22,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_loader.hpp>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
@@ -27,6 +31,12 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <topic_tools/shape_shifter.h>
+
+#include <cv_bridge/cv_bridge.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <image_transport/image_transport.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/image_encodings.h>
 
 #include <boost/bind/bind.hpp>
 
@@ -66,7 +76,9 @@ bool stampOf(const topic_tools::ShapeShifter& m, ros::Time* stamp) {
 
 class DrvSim {
  public:
-  DrvSim(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh), loader_("aura_drv_sim", "aura::drv::SonarPlugin") {
+  DrvSim(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : nh_(nh), loader_("aura_drv_sim", "aura::drv::SonarPlugin"), camera_loader_("aura_drv_sim", "aura::drv::CameraPlugin"),
+        it_(nh) {
     std::string world_path, urdf;
     if (!pnh.getParam("world", world_path)) throw std::runtime_error("drv_sim: parameter ~world (a world file) is required");
     if (!nh.getParam("robot_description", urdf)) throw std::runtime_error("drv_sim: parameter robot_description (the URDF) is required");
@@ -105,7 +117,7 @@ class DrvSim {
       log_.open(log_path);
       if (!log_) throw std::runtime_error("drv_sim: cannot write ~trajectory_log " + log_path);
       log_.precision(17);
-      log_ << "# kind,t,... pose: x,y,yaw (map, truth), x,y,heading (odom, encoders); sonar: index,range\n";
+      log_ << "# kind,t,... pose: x,y,yaw (map, truth), x,y,heading (odom, encoders); sonar: index,range; frame: camera,hash\n";
     }
     if (dt_ <= 0 || clock_period_ < dt_ || rtf_ < 0 || odom_period_ < dt_)
       throw std::runtime_error("drv_sim: need physics_step > 0, clock_period >= physics_step, odom period >= physics_step, real_time_factor >= 0");
@@ -120,6 +132,7 @@ class DrvSim {
       banks_[s.plugin->bank()].push_back(sensors_.size());
       sensors_.push_back(std::move(s));
     }
+    loadCameras(pnh, static_cast<uint32_t>(seed));
     // When the first scan goes out (its last bank fires; the ring starts at t = 0), for lockstep
     // consumers that must know whether a scan is owed before any has come: ~first_scan_out.
     if (!banks_.empty()) {
@@ -190,11 +203,30 @@ class DrvSim {
     // "ground_truth" (map -> odom follows the true pose every cycle, so that map -> base_footprint
     // is where the robot really is: a stand-in for the spatial uncertainty management of Ch. VII
     // until it lands, like ROS's fake_localization; beyond the text).
+    // "aura": the robot localizes itself (the uncertainty manager of Ch. VII publishes map ->
+    // odom); the simulator only tells it where it starts, as the operator would (initialpose,
+    // latched, the start known to ~initial_pose_sigma_ft, L3886).
     pnh.param<std::string>("localization", localization_, "odometry");
-    if (localization_ != "odometry" && localization_ != "ground_truth")
-      throw std::runtime_error("drv_sim: ~localization is odometry or ground_truth, not '" + localization_ + "'");
+    if (localization_ != "odometry" && localization_ != "ground_truth" && localization_ != "aura")
+      throw std::runtime_error("drv_sim: ~localization is aura, odometry or ground_truth, not '" + localization_ + "'");
     if (publish_map_odom && localization_ == "odometry") static_tf_.sendTransform(map_odom);
     localize_ = publish_map_odom && localization_ == "ground_truth";
+    if (localization_ == "aura") {
+      double sigma_ft = 1.0 / 3.0, sigma_deg = 2.0 / 3.0;
+      pnh.param("initial_pose_sigma_ft", sigma_ft, sigma_ft);
+      pnh.param("initial_heading_sigma_deg", sigma_deg, sigma_deg);
+      geometry_msgs::PoseWithCovarianceStamped start;
+      start.header.stamp = ros::Time(0);
+      start.header.frame_id = "map";
+      start.pose.pose.position.x = world_file_.robot_start.x;
+      start.pose.pose.position.y = world_file_.robot_start.y;
+      start.pose.pose.orientation = yawQuaternion(world_file_.robot_start.yaw);
+      const double s = sigma_ft * ltm::kMetresPerFoot, a = sigma_deg * M_PI / 180.0;
+      start.pose.covariance[0] = start.pose.covariance[7] = s * s;
+      start.pose.covariance[35] = a * a;
+      initial_pose_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 1, true);
+      initial_pose_pub_.publish(start);
+    }
   }
 
   void run() {
@@ -237,6 +269,11 @@ class DrvSim {
         publishState();
         next_odom += odom_period_;
       }
+      for (Camera& c : cameras_)
+        if (now + 1e-6 >= c.next) {
+          capture(c, now);
+          c.next = (++c.index) * c.period;
+        }
       if (now + 1e-6 >= next_viz) {
         publishViz();
         next_viz += 0.2;
@@ -256,6 +293,87 @@ class DrvSim {
     ros::Publisher range_pub;
     SonarReading last;
   };
+
+  struct Camera {
+    SensorMount mount;
+    std::shared_ptr<CameraPlugin> plugin;
+    image_transport::CameraPublisher pub;
+    image_transport::Publisher depth_pub;
+    double period = 0.5, next = 0.0;  // frames at index * period, from the first period on
+    uint64_t index = 1;
+  };
+
+  // The <aura_camera>s of the URDF; ~camera false leaves them out, ~camera_rate (Hz, > 0)
+  // overrides their rate. ~camera_period tells the robot's nodes how often a frame comes (0: no
+  // camera).
+  void loadCameras(ros::NodeHandle& pnh, uint32_t seed) {
+    bool on = true;
+    double rate = 0.0;
+    pnh.param("camera", on, true);
+    pnh.param("camera_rate", rate, 0.0);
+    double period = 0.0;
+    for (const SensorMount& m : on ? robot_.cameras : std::vector<SensorMount>()) {
+      Camera c;
+      c.mount = m;
+      c.plugin = camera_loader_.createSharedInstance(m.plugin);
+      c.plugin->initialize(m.name, m.params, world_file_, seed);
+      c.period = 1.0 / (rate > 0 ? rate : c.plugin->rate());
+      // On the physics step grid, so that a frame is taken at the same instant in every run.
+      c.period = std::max(dt_, std::round(c.period / dt_) * dt_);
+      c.pub = it_.advertiseCamera(m.name + "/image_raw", 2);
+      c.depth_pub = it_.advertise(m.name + "/depth", 2);
+      c.next = c.period;
+      period = period > 0 ? std::min(period, c.period) : c.period;
+      ROS_INFO("drv_sim: camera %s (%s) %dx%d, %.1f deg wide, a frame every %.3f s", m.name.c_str(), m.plugin.c_str(),
+               c.plugin->intrinsics().width, c.plugin->intrinsics().height,
+               c.plugin->intrinsics().horizontalFov() * 180.0 / M_PI, c.period);
+      cameras_.push_back(std::move(c));
+    }
+    pnh.setParam("camera_period", period);
+  }
+
+  bool covered(double t) const {
+    for (const auto& iv : world_file_.camera_covered)
+      if (t >= iv.first && t < iv.second) return true;
+    return false;
+  }
+
+  // One frame at t from the true pose: rendered only when someone listens (the noise of a frame
+  // depends on its index alone, so skipped frames change nothing).
+  void capture(Camera& c, double t) {
+    if (c.pub.getNumSubscribers() == 0 && c.depth_pub.getNumSubscribers() == 0 && !log_.is_open()) return;
+    const Pose2D p = world_->robotPose();
+    const vision::CameraMount mount = drv::cameraMount(c.mount);
+    CameraFrame f = c.plugin->capture(vision::CameraPose::fromRobot(p.x, p.y, p.yaw, mount),
+                                      world_->movingObstaclePositions(), c.index);
+    if (covered(t)) {
+      f.image.setTo(0);  // the lens covered: nothing but black
+      f.depth.setTo(0);
+    }
+    if (log_.is_open()) {
+      // The frame's bytes hashed (FNV-1a), so that two runs compare frame for frame.
+      uint64_t h = 1469598103934665603ull;
+      for (int r = 0; r < f.image.rows; ++r)
+        for (int k = 0; k < f.image.cols; ++k) h = (h ^ f.image.at<uint8_t>(r, k)) * 1099511628211ull;
+      log_ << "frame," << t << ',' << c.mount.name << ',' << h << '\n';
+    }
+    std_msgs::Header h;
+    h.stamp = ros::Time(t);
+    h.frame_id = prefix_ + c.mount.frame;
+    sensor_msgs::CameraInfo info;
+    const vision::Intrinsics& k = c.plugin->intrinsics();
+    info.header = h;
+    info.width = static_cast<uint32_t>(k.width);
+    info.height = static_cast<uint32_t>(k.height);
+    info.distortion_model = "plumb_bob";
+    info.D.assign(5, 0.0);
+    info.K = {k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1};
+    info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    info.P = {k.fx, 0, k.cx, 0, 0, k.fy, k.cy, 0, 0, 0, 1, 0};
+    c.pub.publish(*cv_bridge::CvImage(h, sensor_msgs::image_encodings::MONO8, f.image).toImageMsg(), info);
+    if (c.depth_pub.getNumSubscribers() > 0)
+      c.depth_pub.publish(cv_bridge::CvImage(h, sensor_msgs::image_encodings::TYPE_32FC1, f.depth).toImageMsg());
+  }
 
   void onSetpoint(const aura_msgs::DrvSetpoint::ConstPtr& m) {
     if (m->emergency_stop) {
@@ -314,7 +432,9 @@ class DrvSim {
     const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(timeout);
     ros::WallTime republish = ros::WallTime::now() + ros::WallDuration(0.2);
     while (ros::ok()) {
-      ros::spinOnce();
+      // Waits for the next callback (up to 0.5 ms) rather than polling: the consumers it waits
+      // for share the machine's cores, and a spinning wait takes their time.
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.0005));
       bool all = true;
       if (consumers)
         for (const auto& kv : lockstep_stamps_) all = all && lockstep_heard_.count(kv.first) && kv.second >= t;
@@ -347,7 +467,6 @@ class DrvSim {
         }
         return;
       }
-      ros::WallDuration(0.00002).sleep();
     }
   }
 
@@ -563,6 +682,10 @@ class DrvSim {
 
   ros::NodeHandle nh_;
   pluginlib::ClassLoader<SonarPlugin> loader_;  // outlives the plugin instances below
+  pluginlib::ClassLoader<CameraPlugin> camera_loader_;
+  image_transport::ImageTransport it_;
+  std::vector<Camera> cameras_;
+  ros::Publisher initial_pose_pub_;
   ltm::WorldFile world_file_;
   RobotModel robot_;
   std::unique_ptr<DrvWorld> world_;

@@ -11,7 +11,7 @@
 // (tf map -> ~robot_frame) with the obstacles that blocked the leg added ("Upon pilot failure,
 // the navigator may initiate replanning without reinvoking the mission planner", L1028; L2043).
 #include "aura_navigator/navigator.h"
-#include "meadow_map_msg.h"
+#include <aura_cartographer/meadow_map_msg.h>
 
 #include "aura_cartographer/markers.h"
 
@@ -79,7 +79,7 @@ class NavigatorNode {
   void onMap(const aura_msgs::MeadowMap::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mu_);
     try {
-      auto [data, map] = nav::fromMsg(*msg);
+      auto [data, map] = ltm::fromMsg(*msg);
       auto n = std::make_unique<nav::Navigator>(data, map);
       // The cartographer's map is in metres; reasons say so.
       nav_ = std::move(n);

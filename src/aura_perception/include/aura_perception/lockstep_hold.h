@@ -8,6 +8,7 @@
 #include <std_msgs/Header.h>
 
 #include <algorithm>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -19,12 +20,17 @@ class LockstepHold {
   // input: the subscription whose messages are taken in; name: the client's name in drv_sim's
   // lockstep_clients. The subscription must outlive this object.
   void start(ros::NodeHandle& nh, const ros::Subscriber* input, const std::string& name, double ahead) {
-    input_ = input;
+    start(nh, [input] { return input->getNumPublishers() > 0; }, name, ahead);
+  }
+  // connected: whether the inputs are connected (their publishers known), so that the hold
+  // released past t = 0 never lets through an input this node would miss.
+  void start(ros::NodeHandle& nh, std::function<bool()> connected, const std::string& name, double ahead) {
+    connected_ = std::move(connected);
     name_ = name;
     ahead_ = ahead;
     pub_ = nh.advertise<std_msgs::Header>("drv_sim/lockstep_hold", 10);
     timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
-      if (input_->getNumPublishers() > 0) publish();
+      if (connected_()) publish();
     });
   }
 
@@ -48,7 +54,7 @@ class LockstepHold {
     pub_.publish(h);
   }
 
-  const ros::Subscriber* input_ = nullptr;
+  std::function<bool()> connected_;
   std::string name_;
   double ahead_ = 0.3, last_ = 0.0;
   std::mutex mu_;

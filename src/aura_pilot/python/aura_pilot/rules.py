@@ -27,7 +27,10 @@ import yaml
 
 KINDS = ('hall', 'sidewalk', 'path', 'road', 'open', 'doorway')
 SCHEMAS = ('move_ahead', 'move_to_goal', 'avoid_static_obstacle', 'avoid_moving_obstacle', 'stay_on_path', 'noise',
-           'follow_the_leader', 'temporal_delay')
+           'follow_the_leader', 'temporal_delay', 'find_landmark')
+# Perceptual schemas the pilot instantiates itself, one SI per landmark the leg's meadows can see
+# (L3299-3307), for the vision process rather than the motor schema manager.
+PERCEPTUAL = ('find_landmark',)
 PERCEPTS = ('', 'sonar', 'encoder', 'odometry', 'find_obstacle')
 FACTS = ('terrain', 'kind', 'leg_width', 'leg_length', 'leg_heading', 'crosses_transition_zone', 'first_leg',
          'last_leg', 'obstacles_seen', 'leg_index', 'local_detour', 'stalled', 'landmarks_near', 'goal_kind')

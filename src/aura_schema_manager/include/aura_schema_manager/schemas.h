@@ -97,7 +97,7 @@ class Noise {
   int left_ = 0;
 };
 
-// --- impatient waiting (issue 6; Ch. VIII §2.6 only says the robot "roves impatiently") -------
+// --- impatient waiting (Ch. VIII §2.6 only says the robot "roves impatiently") -------
 // Beyond the text: a gain that grows while the robot is held up, G0 (1 + rate t) up to G_max,
 // back to G0 once it moves; so a goal-directed SI presses harder against a temporary blockage.
 double impatientGain(double G0, double waited_s, double rate_per_s, double G_max);

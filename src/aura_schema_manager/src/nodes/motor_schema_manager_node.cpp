@@ -12,7 +12,7 @@
 //                                   at most ~display_rate Hz, 10 by default, and only while someone listens)
 // The display and status topics are made only when they go out (vectors: while subscribed;
 // status: on a change, else once a second); the pose is looked up again only when tf has changed.
-// Issue 6's figures: bench/schema_cycle.sh, bench/schema_paired.sh (beside the floors under them);
+// Its cost: bench/schema_cycle.sh, bench/schema_paired.sh (beside the floors under them);
 // the same outputs as before: bench/schema_equal.sh (simulated time), bench/schema_wall_equal.sh
 // (the wall clock, where the loop runs on roscpp's poll thread: run()).
 // Every control cycle (~control_rate, simulated time) each SI computes its vector at the robot's

@@ -1,5 +1,5 @@
-// aura_loop_floor: the floors under the motor schema manager's CPU figure (issue 6: "a 100 Hz
-// control loop that spends under 1% of a core"), one step of a 100 Hz loop's cost at a time.
+// aura_loop_floor: the floors under the motor schema manager's CPU figure (a 100 Hz control
+// loop that should spend under 1% of a core), one step of a 100 Hz loop's cost at a time.
 // Every mode wakes once a period on an absolute deadline (clock_nanosleep TIMER_ABSTIME on
 // CLOCK_MONOTONIC, so a late cycle does not push the next one back) and does, in that one wake-up:
 //   bare       nothing: the cost of a timer wake-up on this machine, the floor of any loop

@@ -1,5 +1,6 @@
-// The cartographer's aura_msgs/MeadowMap back into the navigator library's plain types (the
-// long-term memory is read-only to the navigator, F6, L1013-1020).
+// The cartographer's aura_msgs/MeadowMap back into long-term memory's plain types, for the nodes
+// that read LTM from the cartographer (the navigator, the uncertainty manager, the landmark
+// finder): long-term memory is read-only to them (F6, L1013-1020). The one conversion.
 #pragma once
 
 #include "aura_cartographer/map_file.h"
@@ -13,7 +14,24 @@
 #include <vector>
 
 namespace aura {
-namespace nav {
+namespace ltm {
+
+inline ltm::Landmark landmarkFromMsg(const aura_msgs::Landmark& m) {
+  ltm::Landmark l;
+  l.name = m.name;
+  l.cls = m.landmark_class;
+  l.position = geom::Vec2(m.position.x, m.position.y);
+  l.height = m.height;
+  l.radius = m.radius;
+  for (const auto& p : m.segment) l.segment.emplace_back(p.x, p.y);
+  l.obstacle = m.obstacle;
+  l.min_range = m.min_recognition_distance;
+  l.max_range = m.max_recognition_distance;
+  l.has_view_heading = m.has_view_heading;
+  l.view_heading_lo = m.view_heading_min;
+  l.view_heading_hi = m.view_heading_max;
+  return l;
+}
 
 inline std::pair<std::shared_ptr<ltm::MeadowMapData>, std::shared_ptr<ltm::MapFile>> fromMsg(const aura_msgs::MeadowMap& msg) {
   auto data = std::make_shared<ltm::MeadowMapData>();
@@ -92,6 +110,7 @@ inline std::pair<std::shared_ptr<ltm::MeadowMapData>, std::shared_ptr<ltm::MapFi
   for (size_t i = 0; i < msg.terrain_types.size() && i < msg.terrain_traversability.size(); ++i)
     map->traversability[msg.terrain_types[i]] = msg.terrain_traversability[i];
   for (const auto& p : msg.places) map->places.push_back({p.name, geom::Vec2(p.position.x, p.position.y)});
+  for (const auto& l : msg.landmarks) map->landmarks.push_back(landmarkFromMsg(l));
   // What a re-decomposition needs to build the meadows as the cartographer did: the terrain
   // (without it a local path reorientation planned over one concrete plane), the robot and how
   // they were built. A publisher that leaves them empty gets the defaults.
@@ -116,5 +135,5 @@ inline std::pair<std::shared_ptr<ltm::MeadowMapData>, std::shared_ptr<ltm::MapFi
   return {data, map};
 }
 
-}  // namespace nav
+}  // namespace ltm
 }  // namespace aura

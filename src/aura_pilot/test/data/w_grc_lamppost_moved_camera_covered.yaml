@@ -1,0 +1,11 @@
+# Long-term memory is wrong and the camera goes blind on the GRC sidewalk: LAMPPOST_108 stands
+# 3 ft south of where the map has it (a landmark whose position is off, L3457), and the lens is
+# covered for a minute of the drive. The robot must refuse what the moved lamppost says, stop and
+# look about when it no longer sees what it expects (L3257), and still arrive.
+map: ../../../../maps/umass_grc_outdoor.yaml
+border: open
+units: feet
+robot_start: {x: 130.0, y: 118.0, yaw_deg: 0.0}
+goal: {x: 215.0, y: 117.0}
+landmark_offsets: {LAMPPOST_108: [0.0, -3.0]}
+camera_covered: [[60.0, 120.0]]
