@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The exact optimum of the GRC demo mission, for the figures of issue 7: the shortest path for
+"""The exact optimum of the GRC demo mission, for the figures of docs/pilot.md: the shortest path for
 the grown robot (r + m) from the world's start to its goal that keeps off grass (impassable after
 rain, L1066), off the buildings, lampposts and hydrant of the map, and off the cones and the bench
 only the world holds. Built as a single-terrain map (the grass regions become obstacles, the

@@ -5,7 +5,7 @@
 # run several per cent faster or slower than the next on this machine, so one run proves little.
 #   bench/meadow_ab.sh BASE_LIB NEW_LIB [SEED OBSTACLES SIZE CORNER REPEAT [convex]]
 # (each LIB a libaura_ltm.so: copy devel/lib/libaura_ltm.so somewhere before a change; the
-# default arguments are the issue's 200-obstacle map: 7 200 304.8 extend 300 convex)
+# default arguments are the 200-obstacle map: 7 200 304.8 extend 300 convex)
 set -eo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export PATH="/usr/bin:/bin:${PATH}"

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 7's batch of seeded random fields (tools/random_field.py): for each seed, the whole
+"""A batch of seeded random fields (tools/random_field.py): for each seed, the whole
 system crosses a walled lot strewn with cones it has no map of (`./aura scenario`, lockstep,
 ground-truth localization), and the run is set beside the global plan and the exact optimum
 (the navigator's exact interval search over the lot with the cones mapped, `aura_plan --funnel`).

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reflex latency through the panic monitor (issue 6's figure): the simulator in real time, the
+"""Reflex latency through the panic monitor: the simulator in real time, the
 panic_monitor node, and a motor command stream driving the DRV at the wall of a yard; for each
 trial, from the sonar scan whose leading reading first falls under 2 ft (L2902) to the vehicle
 interface's emergency setpoint on drv/cmd, in wall time (scan received -> setpoint received,

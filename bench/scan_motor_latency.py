@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Latency from a sonar scan to the motor command it causes (issue 6's figure): the motor schema
+"""Latency from a sonar scan to the motor command it causes: the motor schema
 manager alone with one avoid-static-obstacle SI (sonar, S 3 ft), fed synthetic ring scans, the
 robot pose a static tf. Each trial publishes an empty ring (nothing within 25.5 ft, so the
 command is zero), then a ring with one reading 1.5 ft dead ahead; the latency is from publishing

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Motor schema manager cost (issue 6's figures): (1) one control cycle of the schema library
+# Motor schema manager cost: (1) one control cycle of the schema library
 # against the number of SIs (1 to 200), one core; (2) the motor_schema_manager node itself at a
 # 100 Hz control loop with 50 SIs, driving the simulated DRV in real time; (3) the same node
 # without a simulator (wall clock, a static pose and a 7 Hz sonar ring: the node's own cost, the
-# issue's figure), free to run on any CPU and then pinned to one (taskset -c 0); (4) the floor
+# node's own figure), free to run on any CPU and then pinned to one (taskset -c 0); (4) the floor
 # under (3): aura_publish_floor, a roscpp node that only wakes at 100 Hz and publishes one
 # MotorCommand, in the same two ways. A node's share of a core is the scheduler's run time of all
 # its threads over SECONDS of wall time (with /proc/PID/stat's tick-sampled figure beside it).

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Issue 6's figure, builds and floors compared fairly on a shared machine: each program runs at
+# The schema manager's cost, builds and floors compared fairly on a shared machine: each program runs at
 # the same time as the others, each with its own master and its own load (bench/schema_load.py
 # --wall: 50 SIs, 100 Hz, a static pose and a 7 Hz ring), so that all see the same load from the
-# other sessions; each one's share of a core (scheduler run time of all its threads) and its
+# rest of the machine; each one's share of a core (scheduler run time of all its threads) and its
 # wake-ups per control cycle (THREADS=1: a line per thread).
 #   bench/schema_paired.sh OLD_BINARY [SECONDS=30] [PIN]     e.g. PIN="taskset -c 0"
 #   ROUNDS=N: N rounds back to back, then each program's median share and wake-ups a cycle

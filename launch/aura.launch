@@ -3,7 +3,13 @@
      schema manager, the sonar processor, the panic monitor and, with localization:=aura, the
      landmark finder and the uncertainty manager (Ch. VII). -->
 <launch>
+  <!-- ROS 1 has no authentication: unless ROS_IP or ROS_HOSTNAME names an interface, every node
+       listens on loopback only (README, "Network"). -->
+  <env name="ROS_IP" value="127.0.0.1" if="$(eval optenv('ROS_IP', '') == '' and optenv('ROS_HOSTNAME', '') == '')"/>
   <arg name="map" default="$(dirname)/../maps/umass_grc_outdoor.yaml"/>
+  <!-- optional, with a simulated world: the cartographer serves its own map when map is empty,
+       and refuses a map the world is not built on -->
+  <arg name="world" default=""/>
   <arg name="ns" default=""/>
   <arg name="corner" default="arc"/>        <!-- arc | extend | chop (Fig. 17) -->
   <arg name="split" default="most"/>        <!-- most | least | first (Fig. 20) -->
@@ -21,9 +27,10 @@
   <arg name="localization" default="aura"/>
 
   <group ns="$(eval arg('ns') if arg('ns') else '/')">
-    <node pkg="aura_cartographer" type="cartographer" name="cartographer" output="screen" required="true">
+    <node pkg="aura_cartographer" type="cartographer" name="cartographer" output="screen" respawn="true" respawn_delay="2">
       <rosparam file="$(find aura_cartographer)/config/cartographer.yaml" command="load"/>
       <param name="map" value="$(arg map)"/>
+      <param name="world" value="$(arg world)"/>
       <param name="corner" value="$(arg corner)"/>
       <param name="split" value="$(arg split)"/>
       <param name="victim" value="$(arg victim)"/>
@@ -36,6 +43,7 @@
     </node>
     <node pkg="aura_navigator" type="mission_planner" name="mission_planner" output="screen" respawn="true">
       <rosparam file="$(find aura_navigator)/config/mission_planner.yaml" command="load"/>
+      <param name="launch_id" value="$(anon launch)"/>  <!-- a respawn takes up this launch's goal, never another's -->
       <param name="search" value="$(arg search)"/>
       <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>
     </node>

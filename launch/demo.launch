@@ -6,9 +6,13 @@
        roslaunch launch/demo.launch rviz:=false real_time_factor:=0 lockstep:=true
        roslaunch launch/demo.launch record:=/tmp/run.bag  also records the run with rosbag -->
 <launch>
+  <!-- ROS 1 has no authentication: unless ROS_IP or ROS_HOSTNAME names an interface, every node
+       listens on loopback only (README, "Network"). -->
+  <env name="ROS_IP" value="127.0.0.1" if="$(eval optenv('ROS_IP', '') == '' and optenv('ROS_HOSTNAME', '') == '')"/>
   <arg name="world" default="$(find aura_drv_sim)/worlds/grc_mission.yaml"/>
-  <!-- The map the robot knows: give the world's own `map:` with another world. -->
-  <arg name="map" default="$(dirname)/../maps/umass_grc_outdoor.yaml"/>
+  <!-- The map the robot knows: empty, the world's own `map:`; a map the world is not built on is
+       refused by the cartographer. -->
+  <arg name="map" default=""/>
   <arg name="rviz" default="true"/>
   <arg name="ns" default=""/>
   <arg name="real_time_factor" default="1"/>  <!-- 0 = as fast as possible -->
@@ -44,6 +48,7 @@
   </include>
   <include file="$(dirname)/aura.launch">
     <arg name="map" value="$(arg map)"/>
+    <arg name="world" value="$(arg world)"/>
     <arg name="ns" value="$(arg ns)"/>
     <arg name="search" value="$(arg search)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
@@ -54,6 +59,6 @@
   <node if="$(eval bool(arg('record')))" pkg="rosbag" type="record" name="record"
         args="-O $(arg record) /clock /tf /tf_static /drv_sim/ground_truth /drv_sim/collisions /odom /sonar/scan
               /aura/route /aura/leg_status /aura/schema_command /aura/schema_status /aura/pilot/decisions
-              /aura/motor_command /aura/panic /aura/perceived_obstacles /aura/stm/obstacles /aura/stm/occupancy /aura/stm/meadows
+              /motor_command /drv/cmd /drv/status /drv/encoders /aura/panic /aura/blockage /aura/doors /aura/perceived_obstacles /aura/stm/obstacles /aura/stm/occupancy /aura/stm/meadows
               /aura/schema_vectors /aura/navigate/result /aura/sum /aura/landmarks/identified /aura/landmarks/find /camera/camera_info"/>
 </launch>

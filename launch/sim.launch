@@ -1,6 +1,9 @@
 <!-- The simulated Denning DRV: drv_sim (ODE physics, sonar plugins, encoders), the vehicle
      interface, and robot_state_publisher for rviz (interfaces.md section 4). -->
 <launch>
+  <!-- ROS 1 has no authentication: unless ROS_IP or ROS_HOSTNAME names an interface, every node
+       listens on loopback only (README, "Network"). -->
+  <env name="ROS_IP" value="127.0.0.1" if="$(eval optenv('ROS_IP', '') == '' and optenv('ROS_HOSTNAME', '') == '')"/>
   <arg name="world" default="$(find aura_drv_sim)/worlds/grc_mission.yaml"/>
   <arg name="real_time_factor" default="1"/>   <!-- 0 = as fast as possible -->
   <arg name="gui" default="false"/>
@@ -53,7 +56,7 @@
       <param name="tf_prefix" value="$(eval (arg('ns') + '/') if arg('ns') else '')"/>
     </node>
 
-    <node pkg="aura_drv_sim" type="vehicle_interface" name="vehicle_interface" output="screen">
+    <node pkg="aura_drv_sim" type="vehicle_interface" name="vehicle_interface" output="screen" respawn="true">
       <rosparam file="$(find aura_drv_sim)/config/vehicle_interface.yaml" command="load"/>
       <param name="control_rate" value="$(arg control_rate)"/>
       <param name="lockstep" value="$(arg lockstep)"/>

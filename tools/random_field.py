@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A seeded field of unmodeled obstacles for the whole system (issue 7's random-field test and
+"""A seeded field of unmodeled obstacles for the whole system (the random-field test and
 bench/random_fields.py): a walled concrete lot 60 x 30 ft that long-term memory knows empty, a
 start on its west side and a goal on its east side, and N traffic cones (0.6 ft radius, 3 ft
 tall, so that the sonar ring at 2.5 ft sees them) that only the simulator holds, scattered

@@ -8,7 +8,7 @@ and exits 0 only on success.
 
   tools/scenario.py WORLD [--goal X Y] [--timeout S] [--out DIR] [--rviz] [--seed N]
                     [--impassable TYPE ...] [--search a1|a3] [--record BAG] [--quiet]
-                    [--localization aura|odometry|ground_truth]
+                    [--localization aura|odometry|ground_truth] [--kill NODE@S ...]
 
 Localization: the robot's belief of where it is. `aura` (the default) is Ch. VII: the robot's
 camera, encoders and map, through the landmark finder and the uncertainty manager. `odometry` is
@@ -17,6 +17,10 @@ concrete) accumulating, metres off after a few tens of metres. `ground_truth`, a
 corrects map -> odom from the simulator's true pose, like ROS's fake_localization. result.json
 says how far the belief was from the truth (sampled at 1 Hz simulated) and, with `aura`, how
 often the uncertainty map held the true pose.
+
+Faults: `--kill NODE@S` kills a node as a crash would, S simulated seconds into the mission,
+and holds the simulation until roslaunch has it back (tools/faults.py); result.json lists each
+kill under `kills`.
 
 Coordinates are in the world file's units. Run through `./aura scenario`, which builds first."""
 import argparse
@@ -28,6 +32,10 @@ import socket
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import exposure  # noqa: E402
+import faults  # noqa: E402
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
 FT = 0.3048
@@ -63,6 +71,14 @@ def finite(text):
     if not math.isfinite(v):
         raise argparse.ArgumentTypeError("must be a finite number, not '%s'" % text)
     return v
+
+
+def kill_arg(text):
+    """An argparse type: NODE@S, a node name and a finite instant of simulated time."""
+    try:
+        return faults.parse_kill(text)
+    except ValueError as e:
+        raise argparse.ArgumentTypeError(str(e))
 
 
 def json_safe(value):
@@ -200,9 +216,14 @@ def main():
     ap.add_argument('--wall-limit', type=finite, default=3600.0, help='wall-clock guard, s (default 3600)')
     ap.add_argument('--goal-tolerance', type=finite, default=1.0, metavar='M',
                     help='a success reported farther than this from the goal (true pose) is a failure (default 1 m)')
-    ap.add_argument('--kill-pilot-at', type=finite, default=None, metavar='S',
-                    help='kill the pilot S simulated seconds after the goal is sent (roslaunch respawns it)')
+    ap.add_argument('--kill', action='append', default=[], type=kill_arg, metavar='NODE@S',
+                    help='kill NODE (SIGKILL) S simulated seconds after the goal is sent, holding the '
+                         'simulation until roslaunch has it back; may be given more than once')
+    ap.add_argument('--kill-pilot-at', type=finite, default=None, metavar='S', help='the same as --kill pilot@S')
     a = ap.parse_args()
+    if a.kill_pilot_at is not None:
+        a.kill.append(('/pilot', a.kill_pilot_at))
+    a.kill.sort(key=lambda k: k[1])
 
     world = os.path.abspath(a.world)
     w = dump_world(world)
@@ -219,11 +240,11 @@ def main():
     say = (lambda *_: None) if a.quiet else (lambda s: print('[scenario] ' + s, flush=True))
 
     port = free_port()
-    env = dict(os.environ)
+    env = exposure.network_env(os.environ)
     env['ROS_MASTER_URI'] = 'http://localhost:%d' % port
     env.setdefault('ROS_HOME', os.path.join(out, 'ros_home'))
     env['ROS_LOG_DIR'] = os.path.join(out, 'ros_log')
-    os.environ.update({k2: env[k2] for k2 in ('ROS_MASTER_URI', 'ROS_HOME', 'ROS_LOG_DIR')})
+    os.environ.update({k2: env[k2] for k2 in ('ROS_MASTER_URI', 'ROS_HOME', 'ROS_LOG_DIR', 'ROS_IP', 'ROS_HOSTNAME') if k2 in env})
     log = open(os.path.join(out, 'ros.log'), 'w')
     procs = []
 
@@ -485,6 +506,8 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
         if time.monotonic() > end or not alive():
             raise SystemExit('scenario: no aura/navigate server (see %s/ros.log)' % out)
         time.sleep(0.01)
+    # Every node is up: what listens on the network now is what the system exposes.
+    listening = exposure.listening_sockets(exposure.descendants([p.pid for p in procs] + [os.getpid()]))
     g = NavigateGoal()
     g.target.header.frame_id = 'map'
     g.target.pose.position.x, g.target.pose.position.y = goal
@@ -509,7 +532,7 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     shapes = static_shapes(w)
     radius = w['map']['robot']['radius']
     reason = None
-    killed = None
+    kills, pending_kills = [], list(a.kill)
     while True:
         state = client.get_state()
         if state not in (GoalStatus.PENDING, GoalStatus.ACTIVE):
@@ -525,12 +548,16 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
         if not alive():
             reason = 'the launch ended early (see %s/ros.log)' % out
             break
-        if a.kill_pilot_at is not None and killed is None and (rospy.Time.now() - t0).to_sec() >= a.kill_pilot_at:
-            # The pilot dies mid-mission (rosnode kill: it exits as a killed node does); roslaunch
-            # respawns it and it must pick the mission up from the latched route.
-            killed = round((rospy.Time.now() - t0).to_sec(), 2)
-            kp = subprocess.run(['rosnode', 'kill', '/pilot'], capture_output=True, text=True)
-            say('pilot killed at %.1f s simulated: %s' % (killed, (kp.stdout + kp.stderr).strip().splitlines()[-1:]))
+        while pending_kills and (rospy.Time.now() - t0).to_sec() >= pending_kills[0][1] - 1e-6:
+            # A node crashes mid-mission; this runner holds the simulation until roslaunch has
+            # it back, so that the run goes on from the same instant in every run.
+            node, _ = pending_kills.pop(0)
+            at = round((rospy.Time.now() - t0).to_sec(), 2)
+            k = faults.kill_and_wait_back(master, node)
+            k['at_s'] = at
+            kills.append(k)
+            say('%s killed at %.1f s simulated: %s' % (node, at, k.get('not_back') or 'back after %.2f s (wall), pid %d'
+                                                       % (k['back_after_wall_s'], k['pid_after'])))
         lock.sleep(0.5)
         sample_beliefs(rospy.Time.now().to_sec() - 1.0)
     sim_time = (rospy.Time.now() - t0).to_sec()
@@ -585,7 +612,8 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
               'planned_length_m': round(routes[0].length, 3) if routes and routes[0].legs else None,
               'world': w['source_file'], 'map': map_path, 'goal_m': [round(goal[0], 4), round(goal[1], 4)],
               'seed': a.seed, 'localization': a.localization, 'lockstep': a.free_running is None, 'leg_failures': [why for _, why in failures],
-              'local_reorientations': sum(1 for s in legs if s.status == LegStatus.REPLANNING_LOCALLY)}
+              'local_reorientations': sum(1 for s in legs if s.status == LegStatus.REPLANNING_LOCALLY),
+              'listening': listening}
     # The counters as of the mission's end: the simulation may run on a little while this is
     # written, by how much depends on the machine.
     last = next((c[1:] for c in reversed(sum_counters) if c[0] <= t_end), None)
@@ -605,8 +633,11 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
         c, s_ = math.cos(st['yaw']), math.sin(st['yaw'])
         dx, dy = st['x'] + c * ox - s_ * oy, st['y'] + s_ * ox + c * oy
         result['odometry_final_error_m'] = round(math.hypot(dx - truth_now[sec][0], dy - truth_now[sec][1]), 3)
-    if killed is not None:
-        result['pilot_killed_at_s'] = killed
+    if kills:
+        result['kills'] = kills
+        for k in kills:
+            if k['node'] == '/pilot':
+                result['pilot_killed_at_s'] = k['at_s']
     # The run's fingerprint: the true pose at the last whole 10 s of simulated time before the
     # mission ended (in lockstep, two runs with the same seed have the same one).
     at = [(t, p) for t, p in zip(truth_t, truth) if abs(t - round(t / 10.0) * 10.0) < 1e-6 and 0 < t <= t_end]

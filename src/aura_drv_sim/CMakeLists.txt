@@ -41,6 +41,12 @@ target_link_libraries(aura_drv_core ${catkin_LIBRARIES} ${urdfdom_LIBRARIES} ${T
   opencv_core opencv_imgproc)
 target_compile_options(aura_drv_core PRIVATE ${AURA_WARNINGS})
 
+# The loopback bind() preloaded into every process of a graph that listens on loopback only
+# (./aura and the scenario runner do it while ROS_IP names loopback): roscpp's XML-RPC server
+# binds every interface whatever ROS_IP says.
+add_library(aura_loopback SHARED src/preload/loopback_bind.c)
+target_link_libraries(aura_loopback ${CMAKE_DL_LIBS})
+
 # The sensor plugins, loaded by name through pluginlib.
 add_library(aura_drv_sonar_plugins src/plugins/polaroid_sonar_plugin.cpp)
 target_link_libraries(aura_drv_sonar_plugins aura_drv_core ${catkin_LIBRARIES})
@@ -73,7 +79,7 @@ target_link_libraries(vehicle_interface ${catkin_LIBRARIES})
 add_dependencies(vehicle_interface ${catkin_EXPORTED_TARGETS})
 target_compile_options(vehicle_interface PRIVATE ${AURA_WARNINGS})
 
-install(TARGETS aura_drv_core aura_drv_sonar_plugins aura_drv_camera_plugins drv_sim vehicle_interface aura_camera
+install(TARGETS aura_drv_core aura_loopback aura_drv_sonar_plugins aura_drv_camera_plugins drv_sim vehicle_interface aura_camera
   aura_localization_experiment
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -91,6 +97,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/sim_rates.test DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins aura_drv_camera_plugins)
   add_rostest(test/vehicle.test DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins aura_drv_camera_plugins)
+  add_rostest(test/watchdog.test DEPENDENCIES drv_sim aura_drv_sonar_plugins)
   add_rostest(test/vehicle_10hz.test DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins aura_drv_camera_plugins)
   catkin_add_nosetests(test/test_determinism.py DEPENDENCIES drv_sim vehicle_interface aura_drv_sonar_plugins aura_drv_camera_plugins)
   catkin_add_nosetests(test/test_localization_experiment.py DEPENDENCIES aura_localization_experiment aura_camera)

@@ -36,7 +36,9 @@ def find_editor():
 
 class MapEditor:
     def __init__(self):
-        self.path = rospy.get_param('~map')
+        self.path = rospy.get_param('~map', '')
+        if not self.path:
+            raise RuntimeError('map_editor: ~map is empty: name the map file to edit (map:=FILE)')
         self.reload_name = rospy.get_param('~reload_service', 'aura/reload_map')
         self.editor = find_editor()
         self.server = InteractiveMarkerServer('aura_map_editor')

@@ -628,13 +628,7 @@ std::string stem(const std::string& path) {
   return base.substr(0, base.find_last_of('.'));
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw MapError(path, {path + ": cannot open the file"});
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string readFile(const std::string& path) { return readMapText(path); }
 
 std::string directoryOf(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -738,6 +732,33 @@ MapFile parseMap(const std::string& yaml_text, const std::string& file_name) {
   if (raw.m.name.empty()) raw.m.name = stem(file_name);
   toMetres(raw);
   return raw.m;
+}
+
+std::string readMapText(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw MapError(path, {path + ": cannot open the file (it does not exist)"});
+  if (fs::is_directory(st)) throw MapError(path, {path + ": is a directory, not a map or world file"});
+  if (!fs::is_regular_file(st)) throw MapError(path, {path + ": is not a regular file (a device or a pipe is not read)"});
+  const auto size = fs::file_size(path, ec);
+  auto tooLarge = [&](std::uintmax_t bytes) {
+    std::ostringstream m;
+    m << path << ": " << std::fixed << std::setprecision(1) << bytes / 1e6 << " MB; files over " << kMaxFileBytes / 1000000
+      << " MB are refused (the loader's time and memory grow faster than the file)";
+    return MapError(path, {m.str()});
+  };
+  if (!ec && size > kMaxFileBytes) throw tooLarge(size);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw MapError(path, {path + ": cannot open the file"});
+  // Bounded while it is read too: a file that grows meanwhile is still refused.
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) throw tooLarge(text.size());
+  }
+  return text;
 }
 
 MapFile loadMap(const std::string& path) { return parseMap(readFile(path), path); }
@@ -1111,6 +1132,22 @@ WorldFile parseWorld(const std::string& yaml_text, const std::string& file_name)
 }
 
 WorldFile loadWorld(const std::string& path) { return parseWorld(readFile(path), path); }
+
+std::string mapServedFor(const std::string& map, const std::string& world) {
+  if (world.empty()) {
+    if (map.empty()) throw MapError("(no file)", {"map: neither a map nor a world was given"});
+    return map;
+  }
+  const std::string own = loadWorld(world).map_path;  // throws MapError naming the world's problems
+  if (map.empty()) return own;
+  namespace fs = std::filesystem;
+  std::error_code e1, e2;
+  const fs::path a = fs::weakly_canonical(map, e1), b = fs::weakly_canonical(own, e2);
+  if (e1 || e2 || a != b)
+    throw MapError(map, {"map: the world " + world + " is built on the map " + own + ", not on " + map +
+                         "; give the world's own map or none"});
+  return map;
+}
 
 std::vector<std::string> validateFile(const std::string& path) {
   try {

@@ -355,6 +355,24 @@ TEST_F(WorldRules, WorldUnitsMayDifferFromTheMap) {
   const WorldFile w = loadWorld(world("map: map.yaml\nunits: meters\nrobot_start: {x: 2, y: 2}\n"));
   EXPECT_NEAR(w.robot_start.x, 2.0, 1e-12);
 }
+TEST_F(WorldRules, TheServedMapIsTheWorldsOwn) {
+  const std::string w = world("map: map.yaml\nrobot_start: {x: 5, y: 5}\n");
+  const std::string own = dir_ + "/map.yaml";
+  EXPECT_EQ(mapServedFor("", w), own) << "no map given: the world's own";
+  EXPECT_EQ(mapServedFor(dir_ + "/./map.yaml", w), dir_ + "/./map.yaml") << "the same file by another spelling";
+  EXPECT_EQ(mapServedFor(own, ""), own) << "no world: the map as given";
+  const std::string other = write("other.yaml", base(""));
+  try {
+    mapServedFor(other, w);
+    ADD_FAILURE() << "served a map the world is not built on";
+  } catch (const MapError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("other.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find(own), std::string::npos) << what;
+  }
+  EXPECT_THROW(mapServedFor("", ""), MapError);
+  EXPECT_THROW(mapServedFor("", dir_ + "/no_world.yaml"), MapError);
+}
 TEST_F(WorldRules, MapNotFound) { expectRefused("map: nowhere.yaml\nrobot_start: {x: 5, y: 5}\n", {"map", "map file not found", "nowhere.yaml"}); }
 TEST_F(WorldRules, BadMapIsReportedWithTheMapsName) {
   write("bad_map.yaml", "units: feet\nborder: [[0, 0], [1, 1], [1, 0], [0, 1]]\n");

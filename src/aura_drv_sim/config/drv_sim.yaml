@@ -7,6 +7,7 @@ max_speed: 0.6               # m/s (about 2 ft/s)
 max_accel: 0.5               # m/s^2
 max_steer_rate: 1.57         # rad/s (90 deg/s)
 max_steer_accel: 3.0         # rad/s^2
+setpoint_timeout: 0.25        # s (simulated) without a setpoint on drv/cmd before the drive stops itself
 lockstep_timeout: 5.0        # s of wall time before a silent consumer is given up on
 lockstep_topics: [drv/cmd]   # consumers whose answer (a header stamp >= t) lockstep waits for
 publish_map_to_odom: true    # the start pose of the world file as map -> odom

@@ -14,7 +14,7 @@ import rospy
 import rostest
 from aura_msgs.msg import Collision, DrvCommand, MotorCommand, Panic
 from aura_msgs.srv import DrvPrimitive, DrvPrimitiveRequest, GetDrvStatus
-from aura_drv_sim.lockstep import LockstepClient
+from aura_drv_sim.lockstep import LockstepClient, wait_for_tick
 from nav_msgs.msg import Odometry, Path
 from std_msgs.msg import Header
 from visualization_msgs.msg import MarkerArray
@@ -59,12 +59,9 @@ class VehicleTest(unittest.TestCase):
         cls.odom = m
 
     def settle(self):
-        """Wait (wall time; simulated time is held) for the samples published up to now."""
-        last_tick = math.floor(rospy.get_time() / 0.02 + 1e-6) * 0.02 - 1e-6
-        deadline = time.monotonic() + 10.0
-        while self.truth.header.stamp.to_sec() < last_tick or self.odom.header.stamp.to_sec() < last_tick:
-            self.assertLess(time.monotonic(), deadline, 'ground truth and odometry stopped coming')
-            time.sleep(0.0005)
+        """Wait for the samples published up to now."""
+        wait_for_tick([lambda: self.truth.header.stamp.to_sec(), lambda: self.odom.header.stamp.to_sec()],
+                      what='ground truth and odometry')
 
     def speed(self):
         self.settle()
@@ -81,10 +78,13 @@ class VehicleTest(unittest.TestCase):
         end = rospy.get_time() + seconds
         m = MotorCommand()
         m.velocity.x, m.velocity.y = vx, vy
+        sent = 0
         while rospy.get_time() < end and not rospy.is_shutdown():
             m.header.stamp = rospy.Time.now()
             self.motor.publish(m)
+            sent += 1
             self.lock.sleep(0.05)
+        return sent
 
     def test_0_rviz_sees_the_world_and_the_paths(self):
         world = rospy.wait_for_message('drv_sim/world', MarkerArray, timeout=10)  # latched
@@ -102,6 +102,33 @@ class VehicleTest(unittest.TestCase):
         self.assertGreater(self.speed(), 0.2, 'the motor command drives the robot')
         self.lock.sleep(2.0)  # deadman 0.5 s, then braking from 0.3 m/s at 0.5 m/s^2
         self.assertLess(self.speed(), 0.01, 'deadman stopped it')
+
+    def test_1b_commands_beyond_the_drv_are_refused_counted_and_never_refresh_the_deadman(self):
+        self.lock.sleep(2.0)
+        before = self.get_status().status.refused_commands
+        self.drive(0.1, 1.0)
+        self.assertGreater(self.speed(), 0.08)
+        # Only bad commands from here: the robot is stopped by the deadman as if they had ceased.
+        bad_sent = self.drive(float('nan'), 1.5)
+        self.assertLess(self.speed(), 0.01, 'NaN commands did not keep the robot going')
+        x0, y0, _ = self.pose()
+        for bad in (1e9, float('inf'), -float('inf')):
+            bad_sent += self.drive(bad, 1.0)
+            x, y, _ = self.pose()
+            self.assertLess(math.hypot(x - x0, y - y0), 0.005, 'a %g m/s command moved the robot' % bad)
+        m = MotorCommand()
+        m.velocity.x, m.max_turn_rate = 0.1, -1.0
+        m.header.stamp = rospy.Time.now()
+        self.motor.publish(m)
+        self.lock.sleep(0.2)
+        s = self.get_status().status
+        self.assertEqual(s.refused_commands - before, bad_sent + 1, s)
+        self.assertIn('max_turn_rate', s.last_refusal)
+        self.assertTrue(s.deadman_stopped)
+        # A good command after them drives again.
+        self.drive(0.1, 1.0)
+        self.assertGreater(self.speed(), 0.08)
+        self.lock.sleep(2.0)
 
     def test_2_panic_stop_overrides_motor_commands_until_released(self):
         self.drive(0.3, 1.5)

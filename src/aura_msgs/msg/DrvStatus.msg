@@ -9,3 +9,5 @@ bool steer_moving                     # steerstat: the steering axis is executin
 bool panic_active                     # a panic command holds the vehicle
 bool deadman_stopped                  # stopped because motor commands ceased
 string active_primitive               # name of the primitive being executed ('' when idle)
+uint32 refused_commands               # motor commands refused (non-finite, or beyond the DRV's limits) since start
+string last_refusal                   # why the last one was refused ('' when none was)

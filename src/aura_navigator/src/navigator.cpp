@@ -386,6 +386,18 @@ double Navigator::wayWidth(const Vec2& a, const Vec2& b, double step, double cap
   return std::max(0.0, width);
 }
 
+std::string Navigator::unknownTerrain(const PlanOptions& o) const {
+  std::vector<std::string> named(o.impassable_terrain.begin(), o.impassable_terrain.end());
+  for (const auto& kv : o.traversability) named.push_back(kv.first);
+  for (const auto& t : named) {
+    if (map_->traversability.count(t)) continue;
+    std::string known;
+    for (const auto& kv : map_->traversability) known += (known.empty() ? "" : ", ") + kv.first;
+    return "terrain '" + t + "' is not a terrain type of map '" + meadows_->name + "' (it knows " + known + ")";
+  }
+  return "";
+}
+
 std::vector<double> Navigator::traversability(const PlanOptions& o) const {
   if (o.impassable_terrain.empty() && o.traversability.empty() && !default_tau_.empty()) return default_tau_;
   const auto& ms = meadows_->meadows;
@@ -1134,6 +1146,12 @@ PathResult Navigator::plan(const Vec2& start, const Vec2& goal, const PlanOption
   if (o.slide != "ends" && o.slide != "continuous") {
     r.status = Status::kInvalidMap;
     r.reason = "slide '" + o.slide + "' is neither ends nor continuous";
+    return r;
+  }
+  const std::string unknown = unknownTerrain(o);
+  if (!unknown.empty()) {
+    r.status = Status::kInvalidMap;
+    r.reason = unknown;
     return r;
   }
   // The default traversability and its figures are the navigator's; a mission's overrides make

@@ -237,6 +237,25 @@ TEST(Navigator, Scenario11RelaxationEndsAtALocalMinimum) {
   for (size_t i = 0; i < r1.waypoints.size(); ++i) EXPECT_EQ(r1.waypoints[i], r2.waypoints[i]);
 }
 
+// A terrain name the map does not know (a typo such as "gras") is refused by name, not ignored.
+TEST(Navigator, UnknownTerrainNamesAreRefused) {
+  Fixture f = loadFile("umass_grc_outdoor.yaml");
+  PlanOptions typo;
+  typo.impassable_terrain = {"gras"};
+  const auto r = f.nav->plan(ft(117, 60), ft(8, 60), typo);
+  EXPECT_EQ(r.status, Status::kInvalidMap);
+  EXPECT_NE(r.reason.find("'gras'"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("grass"), std::string::npos) << "the known types are listed: " << r.reason;
+  EXPECT_TRUE(r.waypoints.empty());
+  PlanOptions factor;
+  factor.traversability = {{"mud", 2.0}};
+  EXPECT_EQ(f.nav->plan(ft(117, 60), ft(8, 60), factor).status, Status::kInvalidMap);
+  // A type of the defaults the map does not happen to use is a name it knows.
+  PlanOptions tile;
+  tile.impassable_terrain = {"tile"};
+  EXPECT_EQ(f.nav->plan(ft(117, 60), ft(8, 60), tile).status, Status::kOk);
+}
+
 // Scenario 12: grass impassable after rain (L1066-1070).
 TEST(Navigator, Scenario12ImpassableGrass) {
   Fixture f = loadFile("umass_grc_outdoor.yaml");

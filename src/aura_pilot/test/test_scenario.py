@@ -102,14 +102,14 @@ def windows_hold_the_landmarks(bag, world):
     return held, in_view
 
 
-def run(world, *args):
+def run(world, *args, env=None):
     """The runner on `world`. Missions here test the pilot and the reactive layer: they run on the
     true pose (--localization ground_truth) unless they say otherwise."""
     out = tempfile.mkdtemp(prefix='aura_scenario_')
     if '--localization' not in args:
         args = ('--localization', 'ground_truth') + tuple(args)
     p = subprocess.run(['/usr/bin/python3', RUNNER, world, '--out', out, '--quiet'] + list(args),
-                       capture_output=True, text=True, timeout=1800)
+                       capture_output=True, text=True, timeout=1800, env=env)
     path = os.path.join(out, 'result.json')
     if not os.path.exists(path):
         raise AssertionError('no result.json (exit %d)\n%s\n%s' % (p.returncode, p.stdout, p.stderr))
@@ -151,6 +151,20 @@ class Scenario(unittest.TestCase):
         self.assertLess(r['path_length_m'], 0.5, 'it never set off')
         self.assertNotIn('plot_error', r)
         self.assertTrue(os.path.getsize(os.path.join(out, 'trajectory.png')) > 10000)
+
+    def test_by_default_nothing_listens_beyond_loopback(self):
+        # ROS 1 has no authentication: with neither ROS_IP nor ROS_HOSTNAME set, the master,
+        # rosout and every node listen on loopback alone (the sockets of the run's processes,
+        # from /proc, once every node is up).
+        env = {k: v for k, v in os.environ.items() if k not in ('ROS_IP', 'ROS_HOSTNAME')}
+        rc, r, out = run(MOAT, '--impassable', 'grass', env=env)
+        listening = r['listening']
+        commands = {s['command'] for s in listening}
+        for node in ('rosmaster', 'drv_sim', 'vehicle_interface', 'cartographer', 'navigator', 'mission_planner',
+                     'motor_schema_manager', 'pilot', 'sonar_processor', 'panic_monitor'):
+            self.assertTrue(any(node in c for c in commands), '%s listens on nothing? %s' % (node, sorted(commands)))
+        exposed = [s for s in listening if not (s['address'].startswith('127.') or s['address'] == '::1')]
+        self.assertEqual(exposed, [], 'listening beyond loopback (%s)' % out)
 
     def test_the_lawn_is_crossed_to_the_goal(self):
         rc, r, out = run(MOAT, '--timeout', '900')
@@ -222,6 +236,11 @@ class Scenario(unittest.TestCase):
         self.assertLessEqual(r['localization_error_m']['p95'], 0.5, out)
         self.assertLessEqual(r['heading_error_deg']['p95'], 2.0, out)
         self.assertGreaterEqual(r['sum_containment'], 0.95, out)
+        # The bag holds the chain from the schemas' vector to the DRV's setpoint.
+        import rosbag
+        with rosbag.Bag(bag) as b:
+            counts = {t: b.get_message_count(t) for t in ('/motor_command', '/drv/cmd', '/drv/encoders', '/aura/sum')}
+        self.assertTrue(all(n > 100 for n in counts.values()), counts)
         # The Expecter's windows held the true landmark in the frames where it was in view.
         held, in_view = windows_hold_the_landmarks(bag, GRC)
         self.assertGreater(in_view, 1000, 'landmarks were in view (%d frames x SIs)' % in_view)
@@ -230,22 +249,39 @@ class Scenario(unittest.TestCase):
             legs = [d for d in f.read().splitlines() if '; rules: ' in d]
         self.assertTrue(all('avoid_moving' in schemas(d) for d in legs), 'avoid-moving-obstacle on every outdoor leg (Fig. 51)')
 
-    def test_the_pilot_killed_mid_mission_is_respawned_and_goes_on(self):
-        # rosnode kill at 100 s simulated, mid-leg; roslaunch respawns it (respawn="true"), it
-        # reads the latched route and picks it up at the leg nearest the robot.
-        rc, r, out = run(SIDEWALK, '--timeout', '1500', '--kill-pilot-at', '100')
-        self.assertEqual(r.get('pilot_killed_at_s'), 100.0, 'the pilot was killed')
-        self.assertEqual(r['collisions'], 0)
-        with open(os.path.join(out, 'ros.log')) as f:
-            starts = [l for l in f if 'pilot: rule base ' in l]
-        self.assertGreaterEqual(len(starts), 2, 'a second pilot came up: %s' % starts)
-        # The mission resumes to the goal, or fails cleanly with a reason; the rest never crashed.
-        if r['success']:
-            self.assertEqual(rc, 0)
-            self.assertLess(r['final_error_m'], 0.5)
-        else:
-            self.assertTrue(r['reason'])
-        self.assertNotIn('the launch ended early', r['reason'])
+    # Every AuRA node on the sidewalk mission, killed in turn (SIGKILL, as a crash): the
+    # vehicle interface, the schema manager, the sonar processor, the panic monitor, the pilot,
+    # the navigator, the mission planner (the runner's action goal must survive it) and the
+    # cartographer. The runner holds the simulation until roslaunch has each back.
+    KILLS = ('vehicle_interface@25', 'motor_schema_manager@50', 'sonar_processor@75', 'panic_monitor@100',
+             'pilot@125', 'navigator@150', 'mission_planner@175', 'cartographer@200')
+
+    def killed(self, kills):
+        args = ['--timeout', '1500']
+        for k in kills:
+            args += ['--kill', k] if not k.startswith('pilot@') else ['--kill-pilot-at', k.split('@')[1]]
+        rc, r, out = run(SIDEWALK, *args)
+        done = r.get('kills', [])
+        self.assertEqual([k['node'].lstrip('/') + '@%g' % k['at_s'] for k in done], list(kills), out)
+        for k in done:
+            self.assertNotIn('not_back', k, '%s did not come back: %s (%s)' % (k['node'], k.get('not_back'), out))
+            self.assertNotEqual(k['pid_before'], k['pid_after'])
+        self.assertEqual(r['collisions'], 0, out)
+        self.assertEqual(rc, 0, '%s (%s)' % (r['reason'], out))
+        self.assertLess(r['final_error_m'], 0.5)
+        return r, out
+
+    def test_every_node_killed_mid_mission_comes_back_and_the_mission_goes_on(self):
+        r, out = self.killed(self.KILLS)
+        self.assertEqual(r.get('pilot_killed_at_s'), 125.0)
+
+    def test_a_mission_with_a_crash_repeats_exactly(self):
+        # The kill comes at an instant of simulated time and the simulation waits for the node to
+        # be back, so a crash costs the same in every run: the same true pose at the same instant.
+        r1, out1 = self.killed(['pilot@125'])
+        r2, out2 = self.killed(['pilot@125'])
+        for k in ('success', 'sim_time_s', 'path_length_m', 'fingerprint'):
+            self.assertEqual(r1[k], r2[k], '%s: %s then %s (see %s, %s)' % (k, r1[k], r2[k], out1, out2))
 
     def repeats_under_load(self, world, *args):
         rc1, r1, out1 = run(world, '--timeout', '1500', *args)

@@ -3,7 +3,7 @@
 through dynamic_reconfigure while an SI is running. One avoid-static-obstacle SI (S 3 ft, G 1)
 and a ring with one reading 1.5 ft dead ahead: the command backs away at (S - d)/(S - R) = 0.714
 units; avoid_gain_scale 1.5 makes it 1.071; sphere_scale 0.4 (S = 1.2 ft, inside the reading)
-silences it; v_max caps it."""
+silences it; v_max caps it; NaN and infinite values are refused, huge ones clamped."""
 import math
 import threading
 import time
@@ -71,6 +71,18 @@ class Reconfigure(unittest.TestCase):
             settles_at(0.0, 'sphere_scale 0.4 (S = 1.2 ft)')
             client.update_configuration({'sphere_scale': 1.0, 'v_max': 0.05})
             settles_at(0.05 / V_UNIT, 'v_max 0.05 m/s')
+            # Not a number: refused, the value in force stays and the server says so; infinite or
+            # out of range: clamped into the .cfg's range by dynamic_reconfigure.
+            said = client.update_configuration({'avoid_gain_scale': float('nan'), 'v_max': float('nan')})
+            self.assertEqual(said['avoid_gain_scale'], 1.5, said)
+            self.assertAlmostEqual(said['v_max'], 0.05, 9, said)
+            settles_at(0.05 / V_UNIT, 'after a NaN gain and a NaN v_max')
+            said = client.update_configuration({'v_max': float('inf')})
+            self.assertEqual(said['v_max'], 1.5, said)
+            said = client.update_configuration({'v_max': 0.05})
+            said = client.update_configuration({'avoid_gain_scale': 1e9})
+            self.assertEqual(said['avoid_gain_scale'], 5.0, said)
+            settles_at(0.05 / V_UNIT, 'avoid_gain_scale 1e9 clamped to 5 (still capped by v_max)')
         finally:
             stop.set()
 

@@ -159,6 +159,14 @@ class MapError : public std::runtime_error {
   std::vector<std::string> problems_;
 };
 
+// The largest map or world file read. YAML parsing grows faster than linearly in the file's
+// size, so a bound on the bytes is a bound on the loader's time and memory (docs/meadow_map.md).
+constexpr std::size_t kMaxFileBytes = 10u * 1000u * 1000u;
+
+// The text of a map or world file. Throws MapError when the path is not a regular file (a
+// directory, a device such as /dev/zero), cannot be read, or holds more than kMaxFileBytes.
+std::string readMapText(const std::string& path);
+
 // Load a map file. Throws MapError naming every problem.
 MapFile loadMap(const std::string& path);
 // Same, from text already read; `file_name` is what messages call it.
@@ -167,6 +175,12 @@ MapFile parseMap(const std::string& yaml_text, const std::string& file_name);
 // Load a world file and the map it names. Throws MapError.
 WorldFile loadWorld(const std::string& path);
 WorldFile parseWorld(const std::string& yaml_text, const std::string& file_name);
+
+// The map file to serve beside a world: `map` when the world is empty; the world's own `map:`
+// when `map` is empty; `map` when both name the same file. Throws MapError when neither is
+// given, when the world is refused, or when the two disagree (a robot that believed another
+// map than the world it drives in would be lost without a word).
+std::string mapServedFor(const std::string& map, const std::string& world);
 
 // Either kind, told apart by content (a world has a `map` key). Returns the problems found, or
 // an empty list.

@@ -56,8 +56,11 @@ visualization_msgs::Marker marker(const std::string& ns, int id, int type) { ret
 class Cartographer {
  public:
   Cartographer(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-    std::string path;
-    if (!pnh.getParam("map", path)) throw std::runtime_error("cartographer: parameter ~map (a map file) is required");
+    // ~map, or ~world's own map, or both when they agree (ltm::mapServedFor).
+    std::string map, world;
+    pnh.param("map", map, map);
+    pnh.param("world", world, world);
+    const std::string path = ltm::mapServedFor(map, world);
     ltm::BuildParams p;
     std::string corner = "arc", split = "most", victim = "opposite";
     pnh.param("corner", corner, corner);

@@ -81,7 +81,11 @@ class StmManager {
       // lost); from the start, when the scan subscription is connected: the simulation, told
       // to wait for this client at t = 0, does not start before this node gets every scan.
       hold_timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
-        if (scan_sub_.getNumPublishers() > 0) publishHold();
+        if (scan_sub_.getNumPublishers() == 0) return;
+        // A node that has taken nothing yet (one respawned mid-run) holds from the instant it
+        // is connected: every scan from then on reaches it.
+        if (!took_scan_) last_out_ = std::max(last_out_, ros::Time::now().toSec());
+        publishHold();
       });
     } else {
       timer_ = nh.createTimer(ros::Duration(period_), &StmManager::publish, this);
@@ -226,6 +230,7 @@ class StmManager {
       // one stamped after it has come (one connection keeps their order).
       publishAt(ros::Time(out));
       last_out_ = out;
+      took_scan_ = true;
       publishHold();
     }
   }
@@ -305,6 +310,7 @@ class StmManager {
   bool lockstep_ = false;
   double hold_ahead_ = 0.3;  // s: more than a ring's period, or the simulation would wait for a scan it holds back
   double period_ = 1.0, last_out_ = 0.0;
+  bool took_scan_ = false;
   std::string hold_name_;
   ros::WallTimer hold_timer_;
   ros::Subscriber scan_sub_, route_sub_, leg_sub_;

@@ -1,10 +1,12 @@
 // aura_map_tool: the command-line face of the map loader, so that shell and Python tools use the
 // one definition of validity.
-//   aura_map_tool validate FILE...   report every problem of every file; exit 1 if any
+//   aura_map_tool validate FILE...   report every problem of every file (what the cartographer
+//                                    would refuse too); exit 1 if any
 //   aura_map_tool summary FILE...    what a map or world holds, for people
 //   aura_map_tool dump FILE          the loaded file as JSON, metres and radians
 //   aura_map_tool write MAP          the loaded map written back as a map file in metres
 #include "aura_cartographer/map_file.h"
+#include "aura_cartographer/meadow_builder.h"
 #include "aura_cartographer/terrain.h"
 
 #include <cmath>
@@ -20,13 +22,6 @@ using namespace aura::ltm;
 namespace {
 
 constexpr double kFeetPerMetre = 1.0 / kMetresPerFoot;
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string both(double metres) {
   std::ostringstream s;
@@ -115,6 +110,19 @@ void summarizeWorld(const WorldFile& w, std::ostream& out) {
   summarizeMap(w.map, out);
 }
 
+// What the cartographer would refuse in a file the loader accepts: a map whose free space
+// cannot hold the robot, or that the meadow builder cannot decompose (with the defaults the
+// cartographer uses).
+std::vector<std::string> unbuildable(const std::string& path) {
+  try {
+    const MapFile map = looksLikeWorld(readMapText(path)) ? loadWorld(path).map : loadMap(path);
+    buildMeadowMap(map, BuildParams());
+  } catch (const BuildError& e) {
+    return {e.what()};
+  }
+  return {};
+}
+
 int usage() {
   std::cerr << "usage: aura_map_tool validate FILE... | summary FILE... | dump FILE | write MAP\n";
   return 2;
@@ -129,7 +137,8 @@ int main(int argc, char** argv) {
     if (cmd == "validate") {
       int bad = 0;
       for (int i = 2; i < argc; ++i) {
-        const auto problems = validateFile(argv[i]);
+        auto problems = validateFile(argv[i]);
+        if (problems.empty()) problems = unbuildable(argv[i]);
         if (problems.empty()) {
           std::cout << argv[i] << ": ok\n";
         } else {
@@ -144,7 +153,7 @@ int main(int argc, char** argv) {
     }
     if (cmd == "summary") {
       for (int i = 2; i < argc; ++i) {
-        if (looksLikeWorld(readAll(argv[i])))
+        if (looksLikeWorld(readMapText(argv[i])))
           summarizeWorld(loadWorld(argv[i]), std::cout);
         else
           summarizeMap(loadMap(argv[i]), std::cout);
@@ -152,7 +161,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (cmd == "dump" && argc == 3) {
-      if (looksLikeWorld(readAll(argv[2])))
+      if (looksLikeWorld(readMapText(argv[2])))
         writeWorldJson(loadWorld(argv[2]), std::cout);
       else
         writeMapJson(loadMap(argv[2]), std::cout);

@@ -6,9 +6,13 @@ frame_id names the client and whose stamp is the simulated time up to which drv_
 without it. `sleep(d)` allows `d` seconds more and waits for them, so whatever the script does
 between two sleeps happens at the same simulated instant however slow the machine; `released()`
 lets the simulation run free while the script blocks on something that needs time to pass (a
-service call that waits for a motion to end).
+service call that waits for a motion to end). The hold in force goes out again every half second
+of wall time: drv_sim gives up on a client that has said nothing for its lockstep_timeout, and a
+script may hold the simulation longer than that on purpose (while a node it killed comes back).
 """
 import contextlib
+import math
+import threading
 import time
 
 import rospy
@@ -29,11 +33,25 @@ class LockstepClient:
                 raise RuntimeError('lockstep: nobody subscribes to %s (is drv_sim running with lockstep?)'
                                    % self.pub.resolved_name)
             time.sleep(0.01)
+        self._lock = threading.Lock()
+        self._until = None
         self.hold(rospy.Time.now())
+        threading.Thread(target=self._repeat, daemon=True).start()
 
     def hold(self, until):
         """Let simulated time run up to `until` (rospy.Time) and no further, until told otherwise."""
-        self.pub.publish(Header(stamp=until, frame_id=self.name))
+        with self._lock:  # a repeat never goes out after, and undoes, a newer hold
+            self._until = until
+            self.pub.publish(Header(stamp=until, frame_id=self.name))
+
+    def _repeat(self):
+        while not rospy.is_shutdown():
+            time.sleep(0.5)
+            with self._lock:
+                try:
+                    self.pub.publish(Header(stamp=self._until, frame_id=self.name))
+                except rospy.ROSException:  # the node is shutting down: its topics are closed
+                    return
 
     def sleep(self, seconds):
         """Allow `seconds` of simulated time and wait for them to pass."""
@@ -125,3 +143,16 @@ class AckedPublisher:
                     return False
                 self._cond.wait(min(left, 0.1))
         return True
+
+
+def wait_for_tick(stamps, period=0.02, what='the samples', timeout=10.0):
+    """Wait (wall time; simulated time is held) until each of `stamps` (functions returning the
+    stamp, in seconds, of the last message of a stream) has reached the last tick of `period`
+    at or before now. Raises AssertionError naming `what` when they stop coming."""
+    tick = math.floor(rospy.get_time() / period + 1e-6) * period - 1e-6
+    end = time.monotonic() + timeout
+    while any(s() < tick for s in stamps):
+        if time.monotonic() > end:
+            raise AssertionError('%s stopped coming' % what)
+        time.sleep(0.0005)
+

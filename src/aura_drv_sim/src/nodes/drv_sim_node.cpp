@@ -109,6 +109,11 @@ class DrvSim {
     std::vector<std::string> topics{"drv/cmd"};
     pnh.param("lockstep_topics", topics, topics);
     pnh.param("max_sim_time", max_sim_time_, 0.0);
+    // The drive's own watchdog: a host that has sent setpoints and then goes quiet for this
+    // long (simulated) gets a controlled stop, as a motor controller's command timeout gives.
+    pnh.param("setpoint_timeout", setpoint_timeout_, 0.25);
+    if (!(setpoint_timeout_ > 0) || !std::isfinite(setpoint_timeout_))
+      throw std::runtime_error("drv_sim: ~setpoint_timeout must be a finite number of seconds > 0");
     std::string log_path;
     pnh.param<std::string>("trajectory_log", log_path, "");
     if (!log_path.empty()) {
@@ -184,7 +189,10 @@ class DrvSim {
       for (std::string c; std::getline(ss, c, ',');) {
         c.erase(0, c.find_first_not_of(" \t"));
         c.erase(c.find_last_not_of(" \t") + 1);
-        if (!c.empty()) holds_[c] = ros::Time(0);
+        if (!c.empty()) {
+          holds_[c] = ros::Time(0);
+          hold_heard_[c] = ros::WallTime::now();
+        }
       }
     }
     pnh.param<std::string>("tf_prefix", prefix_, "");
@@ -258,6 +266,7 @@ class DrvSim {
         bank = (bank + 1) % banks_.size();
       }
 
+      watchdog(world_->time());
       stepPhysics();
 
       const double now = world_->time();
@@ -376,6 +385,15 @@ class DrvSim {
   }
 
   void onSetpoint(const aura_msgs::DrvSetpoint::ConstPtr& m) {
+    last_setpoint_ = world_->time();
+    have_setpoint_ = true;
+    if (watchdog_stopped_) ROS_INFO("drv_sim: setpoints again at t=%.3f; the drive takes them", last_setpoint_);
+    watchdog_stopped_ = false;
+    if (!std::isfinite(m->drive_velocity) || !std::isfinite(m->steer_rate)) {
+      ROS_WARN_THROTTLE(5.0, "drv_sim: a setpoint with a non-finite velocity is refused; the drive stops");
+      drive_.command(0.0, 0.0);
+      return;
+    }
     if (m->emergency_stop) {
       drive_.kill();
       emergency_ = true;
@@ -399,6 +417,7 @@ class DrvSim {
       return;
     }
     holds_[h->frame_id] = h->stamp;
+    hold_heard_[h->frame_id] = ros::WallTime::now();
   }
 
   bool onSetXY(aura_msgs::DrvPrimitive::Request& req, aura_msgs::DrvPrimitive::Response& res) {
@@ -415,6 +434,15 @@ class DrvSim {
     return true;
   }
 
+  // The drive stops itself when its host has gone quiet (it decelerates at its limits).
+  void watchdog(double t) {
+    if (!have_setpoint_ || watchdog_stopped_ || t - last_setpoint_ <= setpoint_timeout_ + 1e-9) return;
+    ROS_WARN("drv_sim: no setpoint on drv/cmd for %.2f s (t=%.3f): the drive stops until setpoints come again",
+             setpoint_timeout_, t);
+    drive_.command(0.0, 0.0);
+    watchdog_stopped_ = true;
+  }
+
   // A lockstep client allows less than the next physics step.
   bool held(double t) const {
     for (const auto& kv : holds_)
@@ -423,13 +451,15 @@ class DrvSim {
   }
 
   // Lockstep: hold simulated time until every consumer has answered for time t (at lockstep
-  // ticks) and every client allows the next step (or they have gone silent for
-  // lockstep_timeout of wall time; then go on and say so).
+  // ticks) and every client allows the next step. A consumer silent for lockstep_timeout of wall
+  // time is gone on without, and so is a client that has sent nothing for that long (a dead
+  // one); a client that keeps repeating its hold is alive and is waited for (a script holding
+  // the simulation while a node it killed comes back).
   void waitForConsumers(const ros::Time& t, bool consumers) {
     publishClock();
     // At t = 0 the consumers may still be starting: give them longer.
     const double timeout = t.isZero() ? lockstep_startup_timeout_ : lockstep_timeout_;
-    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(timeout);
+    ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(timeout);
     ros::WallTime republish = ros::WallTime::now() + ros::WallDuration(0.2);
     while (ros::ok()) {
       // Waits for the next callback (up to 0.5 ms) rather than polling: the consumers it waits
@@ -449,23 +479,29 @@ class DrvSim {
         else publishClock();
         republish = ros::WallTime::now() + ros::WallDuration(0.2);
       }
-      if (ros::WallTime::now() > give_up) {
-        ROS_WARN_THROTTLE(5.0, "drv_sim: lockstep consumers silent for %.1f s at t=%.3f; going on without them",
-                          timeout, t.toSec());
-        for (auto& kv : lockstep_stamps_) {
-          kv.second = std::max(kv.second, t);
-          lockstep_heard_.insert(kv.first);
+      const ros::WallTime now = ros::WallTime::now();
+      if (now > give_up) {
+        if (consumers) {
+          bool silent = false;
+          for (auto& kv : lockstep_stamps_) {
+            silent = silent || !lockstep_heard_.count(kv.first) || kv.second < t;
+            kv.second = std::max(kv.second, t);
+            lockstep_heard_.insert(kv.first);
+          }
+          if (silent)
+            ROS_WARN_THROTTLE(5.0, "drv_sim: lockstep consumers silent for %.1f s at t=%.3f; going on without them",
+                              timeout, t.toSec());
         }
         for (auto it = holds_.begin(); it != holds_.end();) {
-          if (it->second.toSec() < t.toSec() + dt_ - 1e-7) {
-            ROS_WARN("drv_sim: lockstep client %s held t=%.3f for %.1f s; it no longer holds the simulation",
+          if (it->second.toSec() < t.toSec() + dt_ - 1e-7 && (now - hold_heard_[it->first]).toSec() > timeout) {
+            ROS_WARN("drv_sim: lockstep client %s held t=%.3f and has said nothing for %.1f s; it no longer holds the simulation",
                      it->first.c_str(), t.toSec(), timeout);
             it = holds_.erase(it);
           } else {
             ++it;
           }
         }
-        return;
+        give_up = now + ros::WallDuration(timeout);
       }
     }
   }
@@ -698,6 +734,8 @@ class DrvSim {
   EncoderReport scan_pose_;
   double scan_start_ = 0.0, wheel_angle_ = 0.0;
   bool emergency_ = false;
+  double setpoint_timeout_ = 0.25, last_setpoint_ = 0.0;
+  bool have_setpoint_ = false, watchdog_stopped_ = false;
   std::ofstream log_;
   ros::Publisher world_pub_, moving_pub_, true_path_pub_, odom_path_pub_;
   nav_msgs::Path true_path_, odom_path_;
@@ -709,6 +747,7 @@ class DrvSim {
   std::map<std::string, ros::Time> lockstep_stamps_;
   std::set<std::string> lockstep_heard_;
   std::map<std::string, ros::Time> holds_;  // lockstep clients: name -> time they allow up to
+  std::map<std::string, ros::WallTime> hold_heard_;  // lockstep clients: name -> when they last spoke
   ros::Subscriber hold_sub_;
   std::vector<ros::Subscriber> lockstep_subs_;
   std::string prefix_;

@@ -4,6 +4,8 @@
 // aura/panic, straight from perception (L961, L2896-2906), takes effect at once and overrides
 // everything until released; each panic's receipt goes out on aura/panic_ack (std_msgs/Header:
 // its seq, stamp and sender) as it comes. A deadman stops a robot whose motor commands cease.
+// A motor command outside the DRV's limits (non-finite, faster than max_speed, a negative turn
+// bound) is refused, counted in drv/status and logged; it never refreshes the deadman.
 #include <aura_msgs/DrvCommand.h>
 #include <aura_msgs/DrvPrimitive.h>
 #include <aura_msgs/DrvSetpoint.h>
@@ -19,7 +21,9 @@
 #include <cmath>
 #include <deque>
 #include <mutex>
+#include <cstdio>
 #include <optional>
+#include <string>
 
 namespace aura {
 namespace drv {
@@ -63,12 +67,39 @@ class VehicleInterface {
 
   void onMotor(const aura_msgs::MotorCommand::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mutex_);
-    last_motor_ = lockstep_ && !m->header.stamp.isZero() ? m->header.stamp : ros::Time::now();
-    deadman_stopped_ = false;
-    have_motor_ = true;
-    motor_ = *m;
-    if (mode_ != Mode::kPrimitive) mode_ = Mode::kMotor;
+    const ros::Time stamp = lockstep_ && !m->header.stamp.isZero() ? m->header.stamp : ros::Time::now();
+    // A refused command still answers its lockstep tick (the motor source has spoken), but it
+    // neither moves the robot nor refreshes the deadman: a source sending only bad commands
+    // is stopped like a silent one.
+    last_answer_ = stamp;
+    have_answer_ = true;
+    const std::string why = refusal(*m);
+    if (!why.empty()) {
+      ++refused_;
+      last_refusal_ = why;
+      ROS_WARN_THROTTLE(2.0, "vehicle_interface: motor command refused (%u so far): %s", refused_, why.c_str());
+    } else {
+      last_motor_ = stamp;
+      deadman_stopped_ = false;
+      motor_ = *m;
+      if (mode_ != Mode::kPrimitive) mode_ = Mode::kMotor;
+    }
     if (lockstep_) tryLockstepStep();
+  }
+
+  // Why a motor command is outside what the DRV takes ('' when it is not).
+  std::string refusal(const aura_msgs::MotorCommand& m) const {
+    char buf[160];
+    const auto& v = m.velocity;
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) || !std::isfinite(m.max_turn_rate))
+      return "velocity and max_turn_rate must be finite numbers";
+    const double speed = std::hypot(v.x, v.y);
+    if (speed > max_speed_ + 1e-9) {
+      std::snprintf(buf, sizeof buf, "speed %.3g m/s is beyond the DRV's %.2f m/s (max_speed)", speed, max_speed_);
+      return buf;
+    }
+    if (m.max_turn_rate < 0) return "max_turn_rate must be >= 0 (0: the vehicle's default)";
+    return "";
   }
 
   void onPanic(const ros::MessageEvent<aura_msgs::Panic const>& ev) {
@@ -152,9 +183,9 @@ class VehicleInterface {
       // the simulation would run ahead of it and its cycles would fall between the ticks.
       const double t = pending_tick_.toSec();
       const double owed = std::floor(t / lockstep_motor_period_ + 1e-6) * lockstep_motor_period_;
-      const bool answering = have_motor_ && last_motor_.toSec() + 1e-6 >= owed - lockstep_motor_period_;
+      const bool answering = have_answer_ && last_answer_.toSec() + 1e-6 >= owed - lockstep_motor_period_;
       if ((mode_ != Mode::kPrimitive && !panic_) || answering)
-        if (!have_motor_ || last_motor_.toSec() + 1e-6 < owed) return;
+        if (!have_answer_ || last_answer_.toSec() + 1e-6 < owed) return;
     }
     tick_pending_ = false;
     control(pending_tick_);
@@ -254,6 +285,8 @@ class VehicleInterface {
     s.steer_moving = std::fabs(w_) > 1e-4;
     s.panic_active = panic_;
     s.deadman_stopped = deadman_stopped_;
+    s.refused_commands = refused_;
+    s.last_refusal = last_refusal_;
     if (current_) s.active_primitive = primitiveName(current_->command.command);
     return s;
   }
@@ -396,7 +429,10 @@ class VehicleInterface {
   double lockstep_panic_delay_ = 0.0;
   std::deque<aura_msgs::Panic::ConstPtr> pending_panics_;
   ros::Time pending_tick_;
-  bool tick_pending_ = false, have_motor_ = false;
+  bool tick_pending_ = false, have_answer_ = false;
+  ros::Time last_answer_;  // the motor source's last answer, refused or not (lockstep)
+  uint32_t refused_ = 0;
+  std::string last_refusal_;
   bool panic_ = false, kill_ = false, deadman_stopped_ = false, have_enc_ = false;
   aura_msgs::MotorCommand motor_;
   ros::Time last_motor_;

@@ -164,6 +164,9 @@ class Navigator {
 
   // Per-meadow traversability under the options (infinite = impassable).
   std::vector<double> traversability(const PlanOptions& options) const;
+  // Why the options name a terrain type the map does not know (a typo would otherwise change
+  // nothing), or empty when every name is one of the map's types.
+  std::string unknownTerrain(const PlanOptions& options) const;
 
   // Units positions and distances are given in inside reasons (the map file's, for people).
   void setReportUnits(double metres_per_unit, const std::string& name) {

@@ -13,7 +13,9 @@
 // It sets traversability overrides (e.g. grass IMPASSABLE after rain, L1066-1070), has the
 // navigator plan and deposit the route, follows the pilot's leg reports (feedback: current leg,
 // distance left), lets the navigator replan when a leg fails (L1028) and reports success, or
-// failure with its reason (L1020), to the commander. A newer goal preempts the running one.
+// failure with its reason (L1020), to the commander. A newer goal preempts the running one. A
+// goal running when the node dies is taken up again by its respawned successor under the same
+// goal id (aura_navigator/goal_memory.h).
 #include <actionlib/client/simple_action_client.h>
 #include <actionlib/server/simple_action_server.h>
 #include <aura_msgs/LegStatus.h>
@@ -28,6 +30,8 @@
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_listener.h>
+
+#include "aura_navigator/goal_memory.h"
 
 #include <atomic>
 #include <cmath>
@@ -60,7 +64,9 @@ class MissionPlanner {
       : nh_(nh),
         tf_listener_(tf_),
         navigate_(nh, "aura/navigate", std::bind(&MissionPlanner::onNavigate, this, std::placeholders::_1), false),
-        move_base_(nh, "move_base", std::bind(&MissionPlanner::onMoveBase, this, std::placeholders::_1), false) {
+        move_base_(nh, "move_base", std::bind(&MissionPlanner::onMoveBase, this, std::placeholders::_1), false),
+        navigate_memory_(nh, pnh, "aura/navigate", "navigate"),
+        move_base_memory_(nh, pnh, "move_base", "move_base") {
     pnh.param("robot_frame", robot_frame_, robot_frame_);
     pnh.param("map_frame", map_frame_, map_frame_);
     pnh.param("search", default_search_, default_search_);
@@ -80,6 +86,9 @@ class MissionPlanner {
     publishParams(default_search_, {}, slide_margin_);
     navigate_.start();
     move_base_.start();
+    // A mission this node was running when it died (respawned by roslaunch) goes on.
+    navigate_memory_.readopt();
+    move_base_memory_.readopt();
   }
 
  private:
@@ -333,6 +342,7 @@ class MissionPlanner {
     r.reason = o.reason;
     r.route = o.route;
     r.replans = o.replans;
+    navigate_memory_.ended(*goal);
     if (o.kind == Outcome::kSucceeded) navigate_.setSucceeded(r, o.reason);
     else if (o.kind == Outcome::kPreempted) navigate_.setPreempted(r, o.reason);
     else {
@@ -352,6 +362,7 @@ class MissionPlanner {
           move_base_.publishFeedback(f);
         });
     move_base_msgs::MoveBaseResult r;
+    move_base_memory_.ended(*goal);
     if (o.kind == Outcome::kSucceeded) move_base_.setSucceeded(r, o.reason);
     else if (o.kind == Outcome::kPreempted) move_base_.setPreempted(r, o.reason);
     else move_base_.setAborted(r, o.reason);
@@ -377,6 +388,8 @@ class MissionPlanner {
   tf2_ros::TransformListener tf_listener_;
   NavigateServer navigate_;
   MoveBaseServer move_base_;
+  aura::nav::GoalMemory<aura_msgs::NavigateActionGoal> navigate_memory_;
+  aura::nav::GoalMemory<move_base_msgs::MoveBaseActionGoal> move_base_memory_;
   std::unique_ptr<actionlib::SimpleActionClient<aura_msgs::NavigateAction>> self_client_;
   ros::Publisher params_pub_;
   ros::Subscriber map_sub_, route_sub_, leg_sub_, status_sub_, simple_sub_;

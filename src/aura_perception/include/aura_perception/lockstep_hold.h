@@ -30,7 +30,14 @@ class LockstepHold {
     ahead_ = ahead;
     pub_ = nh.advertise<std_msgs::Header>("drv_sim/lockstep_hold", 10);
     timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
-      if (connected_()) publish();
+      if (!connected_()) return;
+      {
+        // A node that has taken nothing yet (one respawned mid-run) holds from the instant it
+        // is connected: every input from then on reaches it.
+        std::lock_guard<std::mutex> l(mu_);
+        if (!took_) last_ = std::max(last_, ros::Time::now().toSec());
+      }
+      publish();
     });
   }
 
@@ -39,6 +46,7 @@ class LockstepHold {
     {
       std::lock_guard<std::mutex> l(mu_);
       last_ = std::max(last_, t);
+      took_ = true;
     }
     publish();
   }
@@ -57,6 +65,7 @@ class LockstepHold {
   std::function<bool()> connected_;
   std::string name_;
   double ahead_ = 0.3, last_ = 0.0;
+  bool took_ = false;
   std::mutex mu_;
   ros::Publisher pub_;
   ros::WallTimer timer_;

@@ -200,7 +200,7 @@ class MotorSchemaManager {
   // this node's period) a cycle runs at every multiple of the period in simulated time and
   // always answers, idle or not: the simulator waits for it, so a run is the same however
   // loaded the machine is.
-  // On the wall clock (a robot, the figure) it runs on roscpp's poll thread: see
+  // On the wall clock (a robot) it runs on roscpp's poll thread: see
   // runOnPollThread. On simulated time outside lockstep, on this thread with a ros::Rate.
   void run() {
     if (lockstep_) {
@@ -486,9 +486,23 @@ class MotorSchemaManager {
     percepts_msg_ = m;
   }
 
-  void onReconfigure(const aura_schema_manager::MotorSchemaManagerConfig& c) {
+  void onReconfigure(aura_schema_manager::MotorSchemaManagerConfig& c) {
     // The first call comes from the server's start, with the node's own ~v_unit and ~v_max.
+    // dynamic_reconfigure clamps finite values into the .cfg's ranges, but a NaN passes every
+    // comparison: a value that is not finite keeps the one in force, and the server reports that.
+    using Config = aura_schema_manager::MotorSchemaManagerConfig;
+    static const std::pair<const char*, double Config::*> kFields[] = {
+        {"avoid_gain_scale", &Config::avoid_gain_scale}, {"sphere_scale", &Config::sphere_scale},
+        {"goal_gain_scale", &Config::goal_gain_scale},   {"ahead_gain_scale", &Config::ahead_gain_scale},
+        {"path_gain_scale", &Config::path_gain_scale},   {"noise_gain_scale", &Config::noise_gain_scale},
+        {"follow_gain_scale", &Config::follow_gain_scale}, {"v_unit", &Config::v_unit}, {"v_max", &Config::v_max}};
     std::lock_guard<std::mutex> l(mu_);
+    for (const auto& f : kFields) {
+      if (std::isfinite(c.*f.second)) continue;
+      const double kept = f.second == &Config::v_unit ? v_unit_ : f.second == &Config::v_max ? v_max_ : scale_.*f.second;
+      ROS_WARN("motor_schema_manager: reconfigure refused %s = %f (not finite); it stays %g", f.first, c.*f.second, kept);
+      c.*f.second = kept;
+    }
     scale_ = c;
     v_unit_ = c.v_unit;
     v_max_ = c.v_max;
