@@ -38,6 +38,7 @@
     </node>
     <node pkg="aura_navigator" type="navigator" name="navigator" output="screen" respawn="true">
       <rosparam file="$(find aura_navigator)/config/navigator.yaml" command="load"/>
+      <param name="launch_id" value="$(anon launch)"/>  <!-- a respawn takes up this launch's route, never another's -->
       <param name="search" value="$(arg search)"/>
       <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>
     </node>

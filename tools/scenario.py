@@ -506,8 +506,6 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
         if time.monotonic() > end or not alive():
             raise SystemExit('scenario: no aura/navigate server (see %s/ros.log)' % out)
         time.sleep(0.01)
-    # Every node is up: what listens on the network now is what the system exposes.
-    listening = exposure.listening_sockets(exposure.descendants([p.pid for p in procs] + [os.getpid()]))
     g = NavigateGoal()
     g.target.header.frame_id = 'map'
     g.target.pose.position.x, g.target.pose.position.y = goal
@@ -553,14 +551,21 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
             # it back, so that the run goes on from the same instant in every run.
             node, _ = pending_kills.pop(0)
             at = round((rospy.Time.now() - t0).to_sec(), 2)
+            # Only once the system is at rest at that instant: whatever it was doing for it is
+            # done, in every run, before the node dies.
+            rest = lock.at_rest() if a.free_running is None else False
             k = faults.kill_and_wait_back(master, node)
             k['at_s'] = at
+            k['at_rest'] = rest
             kills.append(k)
             say('%s killed at %.1f s simulated: %s' % (node, at, k.get('not_back') or 'back after %.2f s (wall), pid %d'
                                                        % (k['back_after_wall_s'], k['pid_after'])))
         lock.sleep(0.5)
         sample_beliefs(rospy.Time.now().to_sec() - 1.0)
     sim_time = (rospy.Time.now() - t0).to_sec()
+    # What listens on the network at the mission's end (every node has been up) is what the
+    # system exposes.
+    listening = exposure.listening_sockets(exposure.descendants([p.pid for p in procs] + [os.getpid()]))
     # The truth up to now in (this runner holds the simulation; drv_sim sends it every 0.1 s).
     end = time.monotonic() + 5.0
     while (not truth_t or truth_t[-1] < rospy.Time.now().to_sec() - 0.2) and time.monotonic() < end:

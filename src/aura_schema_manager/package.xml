@@ -11,6 +11,7 @@
   <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>roscpp</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>

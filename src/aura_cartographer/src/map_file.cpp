@@ -721,7 +721,14 @@ MapFile parseMap(const std::string& yaml_text, const std::string& file_name) {
   if (r.ok()) {
     try {
       readMapEntries(root, r, raw);
-      checkMapGeometry(r, raw);
+      std::size_t vertices = raw.m.border.size();
+      for (const auto& o : raw.m.obstacles) vertices += o.polygon.size();
+      for (const auto& g : raw.m.regions) vertices += g.polygon.size();
+      if (vertices > kMaxVertices)
+        r.problemAtLine(-1, "", std::to_string(vertices) + " polygon vertices; maps of more than " +
+                                    std::to_string(kMaxVertices) + " are refused (the meadow builder's time grows faster than the map)");
+      else
+        checkMapGeometry(r, raw);
     } catch (const std::exception& e) {
       // The geometry library refuses some extreme inputs by throwing; that is a refusal too.
       r.problemAtLine(-1, "", std::string("geometry could not be checked: ") + e.what());

@@ -73,6 +73,17 @@ class MapToolTest(unittest.TestCase):
             with self.assertRaises(map_file.MapError):
                 map_file.load(path)
 
+    def test_a_map_of_too_many_vertices_is_refused_before_its_geometry_is_checked(self):
+        # 5,001 boxes in a grid: 20,008 vertices with the border, over the limit of 20,000.
+        boxes = ''.join('  - {name: b%d, polygon: [[%d, %d], [%d, %d], [%d, %d], [%d, %d]], height: 3}\n'
+                        % (i, x, y, x + 4, y, x + 4, y + 4, x, y + 4)
+                        for i, (x, y) in enumerate((18 + 40 * (k % 71), 18 + 40 * (k // 71)) for k in range(5001)))
+        with temp_map('name: crowd\nunits: feet\nborder: [[0, 0], [2840, 0], [2840, 2840], [0, 2840]]\n'
+                      'terrain: {default: concrete}\nobstacles:\n' + boxes) as path:
+            rc, out = self.validate_says(path)
+            self.assertEqual(rc, 1, out)
+            self.assertIn('20008 polygon vertices; maps of more than 20000 are refused', out)
+
     def test_a_map_with_no_room_for_the_robot_is_refused_as_the_cartographer_would(self):
         # A 2 x 2 ft room: valid geometry, but a 3 ft robot fits nowhere in it.
         with temp_map('name: closet\nunits: feet\nborder: [[0, 0], [2, 0], [2, 2], [0, 2]]\n'

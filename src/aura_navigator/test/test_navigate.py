@@ -209,6 +209,8 @@ class NavigateTest(unittest.TestCase):
         self.pilot.hold = False
 
     def test_7_mission_survives_a_navigator_restart(self):
+        # Respawned, the navigator takes up the route in force again (the same route, latched
+        # anew under the same id): the pilot goes on with it and the mission ends as it would have.
         self.pilot.hold = True
         n0 = len(self.pilot.routes)
         self.nav.send_goal(NavigateGoal(place='ee_door'))
@@ -216,23 +218,23 @@ class NavigateTest(unittest.TestCase):
         while len(self.pilot.routes) == n0 and rospy.Time.now() < deadline:
             rospy.sleep(0.05)
         self.assertGreater(len(self.pilot.routes), n0, 'no route')
-        first = self.pilot.routes[-1]
+        first, n1 = self.pilot.routes[-1], len(self.pilot.routes)
         rosnode.kill_nodes(['navigator'])  # roslaunch respawns it
         deadline = rospy.Time.now() + rospy.Duration(60)
-        while not (self.pilot.routes[-1].id > first.id and self.pilot.routes[-1].legs) and rospy.Time.now() < deadline:
+        while len(self.pilot.routes) == n1 and rospy.Time.now() < deadline:
             rospy.sleep(0.1)
+        self.assertGreater(len(self.pilot.routes), n1, 'the respawned navigator latched no route (mission state %d)'
+                           % self.nav.get_state())
         second = self.pilot.routes[-1]
-        if second.id <= first.id:
-            res = self.nav.get_result()
-            self.fail('no new route after the navigator restarted (mission state %d: %s)'
-                      % (self.nav.get_state(), res.reason if res else 'no result'))
+        self.assertEqual(second.id, first.id)
+        self.assertEqual(second.legs, first.legs)
+        self.assertEqual(self.nav.get_state(), actionlib.GoalStatus.ACTIVE, 'the mission goes on')
         self.pilot.hold = False
         threading.Thread(target=self.pilot.drive, args=(second,), daemon=True).start()
         self.assertTrue(self.nav.wait_for_result(rospy.Duration(60)))
         res = self.nav.get_result()
         self.assertEqual(self.nav.get_state(), actionlib.GoalStatus.SUCCEEDED, res.reason)
-        self.assertGreaterEqual(res.replans, 1)
-
+        self.assertEqual(res.replans, 0, 'nothing was planned again')
 
 if __name__ == '__main__':
     rostest.rosrun('aura_navigator', 'navigate', NavigateTest)

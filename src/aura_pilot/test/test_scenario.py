@@ -155,9 +155,10 @@ class Scenario(unittest.TestCase):
     def test_by_default_nothing_listens_beyond_loopback(self):
         # ROS 1 has no authentication: with neither ROS_IP nor ROS_HOSTNAME set, the master,
         # rosout and every node listen on loopback alone (the sockets of the run's processes,
-        # from /proc, once every node is up).
+        # from /proc, at the mission's end: 30 s into the lawn crossing, every node is up).
         env = {k: v for k, v in os.environ.items() if k not in ('ROS_IP', 'ROS_HOSTNAME')}
-        rc, r, out = run(MOAT, '--impassable', 'grass', env=env)
+        rc, r, out = run(MOAT, '--timeout', '30', env=env)
+        self.assertIn('timeout', r['reason'])
         listening = r['listening']
         commands = {s['command'] for s in listening}
         for node in ('rosmaster', 'drv_sim', 'vehicle_interface', 'cartographer', 'navigator', 'mission_planner',
@@ -266,6 +267,7 @@ class Scenario(unittest.TestCase):
         for k in done:
             self.assertNotIn('not_back', k, '%s did not come back: %s (%s)' % (k['node'], k.get('not_back'), out))
             self.assertNotEqual(k['pid_before'], k['pid_after'])
+            self.assertTrue(k['at_rest'], 'the system was not at rest when %s was killed (%s)' % (k['node'], out))
         self.assertEqual(r['collisions'], 0, out)
         self.assertEqual(rc, 0, '%s (%s)' % (r['reason'], out))
         self.assertLess(r['final_error_m'], 0.5)
@@ -275,11 +277,14 @@ class Scenario(unittest.TestCase):
         r, out = self.killed(self.KILLS)
         self.assertEqual(r.get('pilot_killed_at_s'), 125.0)
 
-    def test_a_mission_with_a_crash_repeats_exactly(self):
-        # The kill comes at an instant of simulated time and the simulation waits for the node to
-        # be back, so a crash costs the same in every run: the same true pose at the same instant.
-        r1, out1 = self.killed(['pilot@125'])
-        r2, out2 = self.killed(['pilot@125'])
+    def test_a_mission_with_crashes_repeats_exactly(self):
+        # The kills come at instants of simulated time, once the system is at rest, and the
+        # simulation waits for each node to be back; a respawned schema manager starts on the
+        # pilot's latched command, the navigator on its kept route: the crashes cost the same in
+        # every run.
+        kills = ('vehicle_interface@25', 'motor_schema_manager@50', 'navigator@150', 'cartographer@200')
+        r1, out1 = self.killed(kills)
+        r2, out2 = self.killed(kills)
         for k in ('success', 'sim_time_s', 'path_length_m', 'fingerprint'):
             self.assertEqual(r1[k], r2[k], '%s: %s then %s (see %s, %s)' % (k, r1[k], r2[k], out1, out2))
 

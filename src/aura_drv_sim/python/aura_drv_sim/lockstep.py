@@ -35,6 +35,8 @@ class LockstepClient:
             time.sleep(0.01)
         self._lock = threading.Lock()
         self._until = None
+        self._waiting = None
+        rospy.Subscriber('drv_sim/lockstep_waiting', Header, self._on_waiting, tcp_nodelay=True)
         self.hold(rospy.Time.now())
         threading.Thread(target=self._repeat, daemon=True).start()
 
@@ -52,6 +54,21 @@ class LockstepClient:
                     self.pub.publish(Header(stamp=self._until, frame_id=self.name))
                 except rospy.ROSException:  # the node is shutting down: its topics are closed
                     return
+
+    def _on_waiting(self, h):
+        self._waiting = h
+
+    def at_rest(self, timeout=10.0):
+        """Wait (wall time, up to `timeout`) until drv_sim says every consumer has answered for
+        the instant it stands at and this client's hold alone keeps it there: nothing of that
+        instant is still on its way. True when it did."""
+        end = time.monotonic() + timeout
+        while not rospy.is_shutdown() and time.monotonic() < end:
+            w = self._waiting
+            if w is not None and w.stamp == rospy.Time.now() and w.frame_id.split() == [self.name]:
+                return True
+            time.sleep(0.001)
+        return False
 
     def sleep(self, seconds):
         """Allow `seconds` of simulated time and wait for them to pass."""

@@ -150,6 +150,15 @@ class DrvSim {
         t = std::ceil((t + ping - 1e-6) / dt_ - 1e-9) * dt_;  // the first physics step at or after it
       }
       pnh.setParam("first_scan_out", t);
+      // A ring takes the same time every time (each bank its longest ping, on the physics
+      // step): a consumer started mid-run knows from this when each scan goes out.
+      double ring = 0.0;
+      for (const auto& bank : banks_) {
+        double ping = 0.0;
+        for (size_t idx : bank.second) ping = std::max(ping, sensors_[idx].plugin->pingDuration());
+        ring = std::ceil((ring + ping - 1e-6) / dt_ - 1e-9) * dt_;
+      }
+      pnh.setParam("scan_period", ring);
     }
     ROS_INFO("drv_sim: %s, %zu sensor plugins in %zu banks, physics step %.4f s, real-time factor %s",
              world_path.c_str(), sensors_.size(), banks_.size(), dt_, rtf_ == 0 ? "max" : std::to_string(rtf_).c_str());
@@ -179,7 +188,13 @@ class DrvSim {
           t, 10, boost::bind(&DrvSim::onLockstep, this, t, boost::placeholders::_1), ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     }
     // Scripts and checkers join the lockstep by publishing holds (aura_drv_sim.lockstep).
-    if (lockstep_) hold_sub_ = nh.subscribe("drv_sim/lockstep_hold", 100, &DrvSim::onHold, this, ros::TransportHints().tcpNoDelay());
+    if (lockstep_) {
+      hold_sub_ = nh.subscribe("drv_sim/lockstep_hold", 100, &DrvSim::onHold, this, ros::TransportHints().tcpNoDelay());
+      // When every consumer has answered for t and only holds keep the simulation at t: stamp t,
+      // frame_id the clients holding it (space-separated). A client that sees itself alone there
+      // knows the system is at rest at t (the scenario runner kills a node only then).
+      waiting_pub_ = nh.advertise<std_msgs::Header>("drv_sim/lockstep_waiting", 10);
+    }
     // Clients named here hold the simulation at t = 0 until they speak (a rostest checker that
     // starts after the simulator would otherwise find it already far along): comma-separated.
     std::string clients;
@@ -443,6 +458,20 @@ class DrvSim {
     watchdog_stopped_ = true;
   }
 
+  // Every consumer has answered for t; `holds_` alone keep the simulation there.
+  void reportWaiting(const ros::Time& t) {
+    std::string who;
+    for (const auto& kv : holds_)
+      if (kv.second.toSec() < t.toSec() + dt_ - 1e-7) who += (who.empty() ? "" : " ") + kv.first;
+    if (t == waiting_at_ && who == waiting_for_) return;
+    waiting_at_ = t;
+    waiting_for_ = who;
+    std_msgs::Header h;
+    h.stamp = t;
+    h.frame_id = who;
+    waiting_pub_.publish(h);
+  }
+
   // A lockstep client allows less than the next physics step.
   bool held(double t) const {
     for (const auto& kv : holds_)
@@ -468,6 +497,7 @@ class DrvSim {
       bool all = true;
       if (consumers)
         for (const auto& kv : lockstep_stamps_) all = all && lockstep_heard_.count(kv.first) && kv.second >= t;
+      if (all && held(t.toSec())) reportWaiting(t);
       all = all && !held(t.toSec());
       if (all) return;
       // The first state may have gone out before the consumers subscribed: repeat it. Later,
@@ -749,6 +779,9 @@ class DrvSim {
   std::map<std::string, ros::Time> holds_;  // lockstep clients: name -> time they allow up to
   std::map<std::string, ros::WallTime> hold_heard_;  // lockstep clients: name -> when they last spoke
   ros::Subscriber hold_sub_;
+  ros::Publisher waiting_pub_;
+  ros::Time waiting_at_;
+  std::string waiting_for_;
   std::vector<ros::Subscriber> lockstep_subs_;
   std::string prefix_;
   ros::Publisher clock_pub_, truth_pub_, collision_pub_, odom_pub_, enc_pub_, scan_pub_, joint_pub_;

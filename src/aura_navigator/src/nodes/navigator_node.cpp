@@ -7,10 +7,13 @@
 //              aura/navigator_status aura_msgs/NavigatorStatus (to the mission planner: F5)
 //   services   aura/plan_path    aura_msgs/PlanPath
 //              aura/clear_route  std_srvs/Trigger (withdraws the current route)
-// When the pilot reports a failed leg the navigator replans on its own, from the robot's pose
-// (tf map -> ~robot_frame) with the obstacles that blocked the leg added ("Upon pilot failure,
-// the navigator may initiate replanning without reinvoking the mission planner", L1028; L2043).
+// Respawned, it takes up the mission in force (its route latched again under the same id,
+// param_memory.h). When the pilot reports a failed leg the navigator replans on its own, from
+// the robot's pose (tf map -> ~robot_frame) with the obstacles that blocked the leg added ("Upon
+// pilot failure, the navigator may initiate replanning without reinvoking the mission planner",
+// L1028; L2043).
 #include "aura_navigator/navigator.h"
+#include "aura_navigator/param_memory.h"
 #include <aura_cartographer/meadow_map_msg.h>
 
 #include "aura_cartographer/markers.h"
@@ -72,7 +75,11 @@ class NavigatorNode {
     // Route ids keep increasing across restarts of this node (100 per second of wall time since
     // 2023), so that a pilot never takes a new route for an old one.
     next_route_id_ = static_cast<uint32_t>(std::max(1.0, (ros::WallTime::now().toSec() - 1.7e9) * 100.0));
-    publishStatus(aura_msgs::NavigatorStatus::IDLE, "waiting for a mission");
+    std::lock_guard<std::mutex> lock(mu_);
+    if (resumeMission())
+      publishStatus(aura_msgs::NavigatorStatus::ROUTE_DEPOSITED, "route taken up again after a restart");
+    else
+      publishStatus(aura_msgs::NavigatorStatus::IDLE, "waiting for a mission");
   }
 
  private:
@@ -146,20 +153,11 @@ class NavigatorNode {
       res.reason = "no meadow map yet (is the cartographer running?)";
       return true;
     }
-    nav::PlanOptions o = defaults_;
-    if (!req.search.empty()) {
-      const auto s = nav::parseSearch(req.search);
-      if (!s) {
-        res.status = aura_msgs::PlanPath::Response::INVALID_MAP;
-        res.reason = "search '" + req.search + "' is neither a1 nor a3";
-        return true;
-      }
-      o.search = *s;
+    nav::PlanOptions o;
+    if (!optionsFor(req, &o, &res.reason)) {
+      res.status = aura_msgs::PlanPath::Response::INVALID_MAP;
+      return true;
     }
-    if (req.no_improve) o.improve = false;
-    if (req.funnel) o.funnel = true;
-    if (req.safety_margin > 0) o.slide_margin = req.safety_margin;
-    for (const auto& t : req.impassable_terrain) o.impassable_terrain.insert(t);
     std::string why;
     Vec2 start, goal;
     if (!toMap(req.start.header.frame_id, req.start.header.stamp, {req.start.pose.position.x, req.start.pose.position.y}, &start, &why)) {
@@ -172,10 +170,16 @@ class NavigatorNode {
       res.reason = why;
       return true;
     }
+    aura_msgs::PlanPath::Request kept = req;  // the mission's request, its blockers in the map frame
+    kept.blocking_obstacles.clear();
     for (const auto& b : req.blocking_obstacles) {
       Vec2 c;
-      if (toMap(b.header.frame_id, b.header.stamp, {b.position.x, b.position.y}, &c, &why)) o.blockers.push_back({c, b.radius});
-      else ROS_WARN("navigator: dropped a blocking obstacle: %s", why.c_str());
+      if (toMap(b.header.frame_id, b.header.stamp, {b.position.x, b.position.y}, &c, &why)) {
+        o.blockers.push_back({c, b.radius});
+        kept.blocking_obstacles.push_back(inMap(b, c));
+      } else {
+        ROS_WARN("navigator: dropped a blocking obstacle: %s", why.c_str());
+      }
     }
     const nav::PathResult r = nav_->plan(start, goal, o);
     res.status = statusCode(r.status);
@@ -194,6 +198,7 @@ class NavigatorNode {
       mission_.active = true;
       mission_.goal = goal;
       mission_.options = o;
+      mission_.request = kept;
       ++next_route_id_;
       deposit(res.route, res.path, r);
       publishStatus(aura_msgs::NavigatorStatus::ROUTE_DEPOSITED, "");
@@ -210,9 +215,17 @@ class NavigatorNode {
         mission_.active = false;
         publishStatus(aura_msgs::NavigatorStatus::COMPLETE, "the last leg is complete");
       }
+      keepMission();
       return;
     }
     if (msg->status != aura_msgs::LegStatus::FAILED) return;
+    if (!nav_) {  // taken up again after a restart, before the cartographer's map came
+      mission_.active = false;
+      publishStatus(aura_msgs::NavigatorStatus::FAILED, "leg " + std::to_string(msg->leg_index) + " failed (" + msg->reason +
+                                                            ") and there is no meadow map yet to replan on");
+      keepMission();
+      return;
+    }
     // Global replanning in light of the newly discovered blockage (L2043).
     ++mission_.replans;
     if (mission_.replans > static_cast<uint32_t>(max_replans_)) {
@@ -220,13 +233,16 @@ class NavigatorNode {
       std::ostringstream os;
       os << "gave up after " << max_replans_ << " global replans; last failure: " << msg->reason;
       publishStatus(aura_msgs::NavigatorStatus::FAILED, os.str());
+      keepMission();
       return;
     }
     for (const auto& b : msg->blocking_obstacles) {
       Vec2 c;
       std::string why;
-      if (toMap(b.header.frame_id, b.header.stamp, {b.position.x, b.position.y}, &c, &why))
+      if (toMap(b.header.frame_id, b.header.stamp, {b.position.x, b.position.y}, &c, &why)) {
         mission_.options.blockers.push_back({c, b.radius});
+        mission_.request.blocking_obstacles.push_back(inMap(b, c));
+      }
     }
     Vec2 start;
     if (!robotPosition(&start, msg->header.stamp)) {
@@ -249,6 +265,7 @@ class NavigatorNode {
       mission_.active = false;
       publishStatus(aura_msgs::NavigatorStatus::FAILED, "no new route after the failure of leg " +
                                                             std::to_string(msg->leg_index) + " (" + msg->reason + "): " + r.reason);
+      keepMission();
       return;
     }
     const auto route = routeMsg(r, mission_.options, next_route_id_++);
@@ -260,6 +277,7 @@ class NavigatorNode {
 
   bool onClear(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mu_);
+    memory_.forget("mission");
     aura_msgs::Route empty;
     empty.header.frame_id = frame_;
     empty.header.stamp = ros::Time::now();
@@ -346,6 +364,7 @@ class NavigatorNode {
 
   void deposit(const aura_msgs::Route& route, const nav_msgs::Path& path, const nav::PathResult& r) {
     mission_.route = route;
+    keepMission();
     route_pub_.publish(route);
     path_pub_.publish(path);
     // Markers: the raw A* path (thin grey), the legs (blue; orange across a transition zone),
@@ -390,6 +409,65 @@ class NavigatorNode {
     marker_pub_.publish(ma);
   }
 
+  // The options of a planning request over the node's defaults; false (and why) if refused.
+  bool optionsFor(const aura_msgs::PlanPath::Request& req, nav::PlanOptions* o, std::string* why) const {
+    *o = defaults_;
+    if (!req.search.empty()) {
+      const auto s = nav::parseSearch(req.search);
+      if (!s) {
+        *why = "search '" + req.search + "' is neither a1 nor a3";
+        return false;
+      }
+      o->search = *s;
+    }
+    if (req.no_improve) o->improve = false;
+    if (req.funnel) o->funnel = true;
+    if (req.safety_margin > 0) o->slide_margin = req.safety_margin;
+    for (const auto& t : req.impassable_terrain) o->impassable_terrain.insert(t);
+    return true;
+  }
+
+  aura_msgs::PerceivedObstacle inMap(aura_msgs::PerceivedObstacle b, const Vec2& c) const {
+    b.header.frame_id = frame_;
+    b.position.x = c.x();
+    b.position.y = c.y();
+    return b;
+  }
+
+  // The mission as far as it has gone (its request, route, goal and counts), for a successor
+  // respawned in this launch (param_memory.h): a live mission is taken up again, route and all.
+  void keepMission() {
+    if (!mission_.active) {
+      memory_.forget("mission");
+      return;
+    }
+    memory_.keep("mission", mission_.request, {{"goal_x", mission_.goal.x()}, {"goal_y", mission_.goal.y()},
+                                               {"replans", mission_.replans}, {"legs_completed", mission_.legs_completed}});
+    memory_.keep("mission_route", mission_.route);
+  }
+
+  // At start: the mission a predecessor was on, its route latched again under the same id (the
+  // pilot goes on with it as it was). Returns whether there was one.
+  bool resumeMission() {
+    std::vector<std::pair<std::string, double>> n = {{"goal_x", 0}, {"goal_y", 0}, {"replans", 0}, {"legs_completed", 0}};
+    const auto req = memory_.kept<aura_msgs::PlanPath::Request>("mission", &n);
+    const auto route = memory_.kept<aura_msgs::Route>("mission_route");
+    std::string why;
+    if (!req || !route || !optionsFor(*req, &mission_.options, &why)) return false;
+    for (const auto& b : req->blocking_obstacles) mission_.options.blockers.push_back({Vec2(b.position.x, b.position.y), b.radius});
+    mission_.active = true;
+    mission_.request = *req;
+    mission_.route = *route;
+    mission_.goal = Vec2(n[0].second, n[1].second);
+    mission_.replans = static_cast<uint32_t>(n[2].second);
+    mission_.legs_completed = static_cast<uint32_t>(n[3].second);
+    next_route_id_ = std::max(next_route_id_, route->id + 1);
+    route_pub_.publish(*route);
+    ROS_WARN("navigator: taking up route %u again (%u legs done, %u replans), which was in force when this node stopped",
+             route->id, mission_.legs_completed, mission_.replans);
+    return true;
+  }
+
   void publishStatus(uint8_t state, const std::string& reason) {
     aura_msgs::NavigatorStatus s;
     s.header.stamp = ros::Time::now();
@@ -406,6 +484,7 @@ class NavigatorNode {
     bool active = false;
     Vec2 goal{0, 0};
     nav::PlanOptions options;
+    aura_msgs::PlanPath::Request request;  // what options come from; its blockers in the map frame
     aura_msgs::Route route;
     uint32_t replans = 0;
     uint32_t legs_completed = 0;
@@ -428,6 +507,7 @@ class NavigatorNode {
   nav::PlanOptions defaults_;
   Mission mission_;
   uint32_t next_route_id_ = 1;
+  nav::ParamMemory memory_{ros::NodeHandle("~")};
 };
 
 }  // namespace

@@ -49,6 +49,7 @@
 #include <ros/callback_queue_interface.h>
 #include <ros/poll_manager.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Header.h>
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
@@ -191,6 +192,9 @@ class MotorSchemaManager {
     cmd_sub_ = nh.subscribe("aura/schema_command", 20, &MotorSchemaManager::onCommand, this, hints);
     scan_sub_ = nh.subscribe("sonar/scan", 5, &MotorSchemaManager::onScan, this, hints);
     percept_sub_ = nh.subscribe("aura/perceived_obstacles", 5, &MotorSchemaManager::onPercepts, this, hints);
+    // The first simulated instant this node hears: 0 when it is there from the run's start, later
+    // when it was respawned mid-run (ros::Time::now() is 0 until then either way).
+    if (lockstep_) clock_sub_ = nh.subscribe("/clock", 1, &MotorSchemaManager::onClock, this, hints);
     reconfigure_.setCallback([this](aura_schema_manager::MotorSchemaManagerConfig& c, uint32_t) { onReconfigure(c); });
     stall_ = StallMonitor(stall_speed_ / std::max(v_unit_, 1e-9), std::max(1, static_cast<int>(std::lround(stall_time_ * rate_))));
   }
@@ -231,6 +235,16 @@ class MotorSchemaManager {
             stand = ros::WallTime::now() + ros::WallDuration(0.2);
           }
           ros::WallDuration(0.001).sleep();
+          continue;
+        }
+        if (!started_) {
+          // Which /clock made the time non-zero comes on this node's own subscription too.
+          if (first_clock_ < 0) {
+            ros::WallDuration(0.0002).sleep();
+            continue;
+          }
+          started_ = true;
+          if (first_clock_ > 0) startMidRun(now, period, &next);
           continue;
         }
         // 1 us of slack: the simulator's clock is a sum of 2 ms steps and drifts below the
@@ -351,10 +365,12 @@ class MotorSchemaManager {
         std::lock_guard<std::mutex> l(mu_);
         ask = wait_scan_ && !scan_ && first_scan_out_ < 0;
       }
-      double first = -1.0;
+      double first = -1.0, ring = 0.0;
       if (ask && ros::NodeHandle().getParam("drv_sim/first_scan_out", first)) {
+        ros::NodeHandle().getParam("drv_sim/scan_period", ring);
         std::lock_guard<std::mutex> l(mu_);
         first_scan_out_ = first;
+        ring_period_ = ring;
       }
     }
     auto poseIn = [&] { return !wait_pose_ || tf_.canTransform(map_frame_, robot_frame_, t); };
@@ -362,7 +378,13 @@ class MotorSchemaManager {
       std::lock_guard<std::mutex> l(mu_);
       if (wait_scan_ && !scan_) {
         // None yet: the first is owed at drv_sim's ~first_scan_out (unknown: not waited for).
-        return first_scan_out_ < 0 || first_scan_out_ >= t.toSec() - 1e-3;
+        if (first_scan_out_ < 0 || first_scan_out_ >= t.toSec() - 1e-3) return true;
+        // Started mid-run (respawned): a scan that went out before this node listened is not
+        // owed; the rings go out every ~scan_period after the first.
+        if (started_at_ <= 0 || ring_period_ <= 0) return false;
+        const double last_out =
+            first_scan_out_ + std::floor((t.toSec() - 1e-3 - first_scan_out_) / ring_period_ + 1e-9) * ring_period_;
+        return last_out <= started_at_ + 1e-3;
       }
       return !wait_scan_ || !scan_ || scan_period_ <= 0 ||
              scan_->header.stamp.toSec() + scan_period_ + scan_delay_ >= t.toSec() - 1e-3;  // float32 fields: 1 ms of slack
@@ -395,6 +417,27 @@ class MotorSchemaManager {
       }
       ros::WallDuration(0.0001).sleep();
     }
+  }
+
+  // The first cycle of a run this node joins at `now` > 0 (it was respawned): its first cycle
+  // at the next multiple of the period (the one at `now`, if owed, was its predecessor's), with
+  // the pilot's latched command in (at most ~lockstep_input_timeout x 10 of wall time for it).
+  void startMidRun(double now, double period, double* next) {
+    started_at_ = now;
+    *next = (std::floor(now / period + 1e-6) + 1.0) * period;
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(10 * input_timeout_);
+    while (ros::ok() && ros::WallTime::now() < until) {
+      queue_->callAll();
+      std::lock_guard<std::mutex> l(mu_);
+      if (cmd_sub_.getNumPublishers() > 0 && (!pending_cmds_.empty() || !sis_.empty())) break;
+      ros::WallDuration(0.001).sleep();
+    }
+    ROS_INFO("motor_schema_manager: joined the run at t=%.3f s; first cycle at %.3f s, %s", now, *next,
+             pending_cmds_.empty() ? "no schema command yet" : "the pilot's latched command in");
+  }
+
+  void onClock(const rosgraph_msgs::Clock::ConstPtr& c) {
+    if (first_clock_ < 0) first_clock_ = c->clock.toSec();
   }
 
   void applyCommand(const aura_msgs::SchemaCommand::ConstPtr& c) {
@@ -936,6 +979,11 @@ class MotorSchemaManager {
   double input_timeout_ = 0.5;  // s (wall) a lockstep cycle waits for its pose and tracks
   bool wait_pose_ = true, wait_scan_ = true, wait_percepts_ = true;
   double first_scan_out_ = -1.0;  // s: when drv_sim's first scan goes out (-1: not known)
+  double ring_period_ = 0.0;      // s: drv_sim's ~scan_period (0: not known)
+  bool started_ = false;          // lockstep: the first cycle's instant is settled
+  double first_clock_ = -1.0;     // s: the first /clock heard (-1: none yet)
+  ros::Subscriber clock_sub_;
+  double started_at_ = 0.0;       // s: simulated time this node joined a run mid-way (0: at its start)
   double scan_period_ = 0, scan_delay_ = 0;  // s: onScan
   dynamic_reconfigure::Server<aura_schema_manager::MotorSchemaManagerConfig> reconfigure_;
   aura_schema_manager::MotorSchemaManagerConfig scale_ = aura_schema_manager::MotorSchemaManagerConfig::__getDefault__();
