@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS aura_msgs aura_cartographer roscpp std_msgs nav_msgs geometry_msgs
+find_package(catkin REQUIRED COMPONENTS aura_msgs aura_cartographer roscpp rosgraph_msgs std_msgs nav_msgs geometry_msgs
   sensor_msgs visualization_msgs tf2 tf2_ros cv_bridge image_transport)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -16,7 +16,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES aura_panic aura_sonar aura_vision aura_uncertainty
-  CATKIN_DEPENDS aura_msgs aura_cartographer roscpp nav_msgs geometry_msgs sensor_msgs visualization_msgs tf2_ros
+  CATKIN_DEPENDS aura_msgs aura_cartographer roscpp rosgraph_msgs nav_msgs geometry_msgs sensor_msgs visualization_msgs tf2_ros
     cv_bridge image_transport
 )
 

@@ -10,6 +10,7 @@
   <depend>aura_msgs</depend>
   <depend>rospy</depend>
   <depend>std_msgs</depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>

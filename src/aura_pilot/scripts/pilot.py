@@ -45,6 +45,7 @@ from aura_msgs.msg import (FindLandmark, FindLandmarks, LegStatus, MeadowMap, Mi
                            SpatialUncertaintyMap)
 from aura_msgs.srv import PlanPath, PlanPathRequest
 from geometry_msgs.msg import Point
+from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 from visualization_msgs.msg import Marker, MarkerArray
 
@@ -153,6 +154,11 @@ class Pilot:
         self.last_status_stamp = self.last_stm_stamp = None  # lockstep: the newest stamps that came
         self.wait_for = {'pose': True, 'status': True, 'stm': True}
         self.pose_at = None         # lockstep: the instant pose() looks the robot up at
+        # Lockstep: the first simulated instant this node heard (0 from a run's start; later when
+        # it was respawned mid-run, and nothing stamped before it ever reaches it).
+        self.joined = None
+        if self.lockstep:
+            self.clock_sub = rospy.Subscriber('/clock', Clock, self.on_clock, queue_size=1)
         self.awaiting = None        # lockstep: (route id, time) of a failed leg's wait for a new route
         self.nav_state = None
         if self.lockstep:
@@ -345,6 +351,10 @@ class Pilot:
                     pass
             return None
 
+    def on_clock(self, m):
+        if self.joined is None:
+            self.joined = m.clock.to_sec()
+
     def run_lockstep(self):
         """The lockstep loop (instead of rospy.spin and the 0.5 s timer): see the module's docstring."""
         end = time.monotonic() + 120.0
@@ -364,6 +374,13 @@ class Pilot:
             clock.sleep(max(1e-6, (math.floor(t * 10.0 + 1e-6) + 1.0) / 10.0 - t))
             now = rospy.Time.now()
             t = now.to_sec()
+            end = time.monotonic() + 5.0
+            while self.joined is None and time.monotonic() < end and not rospy.is_shutdown():
+                time.sleep(0.001)  # the /clock that moved the time comes on this node's subscription too
+            # Respawned (a node there from the run's start hears the clock within its first
+            # second): what this step would decide on went out before this node listened.
+            if self.joined and self.joined > 1.0 and t - max(self.seen_lag, self.stm_lag) < self.joined - 1e-6:
+                continue
             # The pose of the step before (tf's odometry comes every 0.1 s), on the 0.1 s grid.
             self.pose_at = rospy.Time(max(0.0, round((t - self.seen_lag) * 10.0) / 10.0))
             self.await_inputs(t)

@@ -273,18 +273,15 @@ class Scenario(unittest.TestCase):
         self.assertLess(r['final_error_m'], 0.5)
         return r, out
 
-    def test_every_node_killed_mid_mission_comes_back_and_the_mission_goes_on(self):
-        r, out = self.killed(self.KILLS)
-        self.assertEqual(r.get('pilot_killed_at_s'), 125.0)
-
-    def test_a_mission_with_crashes_repeats_exactly(self):
+    def test_every_node_killed_mid_mission_comes_back_and_the_run_repeats(self):
+        r1, out1 = self.killed(self.KILLS)
+        self.assertEqual(r1.get('pilot_killed_at_s'), 125.0)
         # The kills come at instants of simulated time, once the system is at rest, and the
-        # simulation waits for each node to be back; a respawned schema manager starts on the
-        # pilot's latched command, the navigator on its kept route: the crashes cost the same in
-        # every run.
-        kills = ('vehicle_interface@25', 'motor_schema_manager@50', 'navigator@150', 'cartographer@200')
-        r1, out1 = self.killed(kills)
-        r2, out2 = self.killed(kills)
+        # simulation waits for each node to be back; a respawned node takes up what it held
+        # (the schema manager the pilot's latched command, the navigator its kept route, the
+        # mission planner its goal and the navigator's route) and waits for nothing stamped
+        # before it came back: the crashes cost the same in every run.
+        r2, out2 = self.killed(self.KILLS)
         for k in ('success', 'sim_time_s', 'path_length_m', 'fingerprint'):
             self.assertEqual(r1[k], r2[k], '%s: %s then %s (see %s, %s)' % (k, r1[k], r2[k], out1, out2))
 

@@ -39,7 +39,19 @@ class GoalMemory {
     if (!g) return false;
     ROS_WARN("%s: taking up goal %s again, which ran when this node stopped", ros::this_node::getName().c_str(),
              g->goal_id.id.c_str());
+    {
+      std::lock_guard<std::mutex> l(mu_);
+      readopted_ = serializedBytes(g->goal);
+    }
     pub_.publish(*g);  // the server's goal subscription is in this node: it has it at once
+    return true;
+  }
+
+  // Whether `goal` is the one readopt() took up (true once): its mission was under way.
+  bool readopted(const Goal& goal) {
+    std::lock_guard<std::mutex> l(mu_);
+    if (readopted_.empty() || readopted_ != serializedBytes(goal)) return false;
+    readopted_.clear();
     return true;
   }
 
@@ -64,7 +76,7 @@ class GoalMemory {
   ros::Publisher pub_;
   ros::Subscriber sub_;
   std::mutex mu_;
-  std::vector<char> kept_goal_;
+  std::vector<char> kept_goal_, readopted_;
 };
 
 }  // namespace nav

@@ -166,8 +166,10 @@ class MissionPlanner {
   }
 
   // --- one mission ------------------------------------------------------------------------------
+  // A goal taken up again after a restart (`resume`) goes on with the route the navigator still
+  // holds for it, if it holds one; otherwise, and for a new goal, the mission is planned.
   Outcome run(const aura_msgs::NavigateGoal& g, const std::function<bool()>& preempted,
-              const std::function<void(const Progress&)>& feedback) {
+              const std::function<void(const Progress&)>& feedback, bool resume) {
     const uint64_t generation = ++generation_;
     Outcome out;
     geometry_msgs::PoseStamped target = g.target;
@@ -225,22 +227,28 @@ class MissionPlanner {
       std::lock_guard<std::mutex> l(mu_);
       seq_before = nav_status_seq_;
     }
-    if (!callPlan(&srv)) {
-      out.reason = "the call to aura/plan_path failed (navigator died?)";
-      return out;
+    uint32_t first_route = 0;
+    if (resume && !g.plan_only && routeInForce(&out.route, &seq_before)) {
+      first_route = out.route.id;
+      ROS_INFO("mission_planner: going on with route %u, which the navigator still holds", first_route);
+    } else {
+      if (!callPlan(&srv)) {
+        out.reason = "the call to aura/plan_path failed (navigator died?)";
+        return out;
+      }
+      out.route = srv.response.route;
+      if (srv.response.status != aura_msgs::PlanPath::Response::OK) {
+        out.reason = srv.response.reason;
+        return out;
+      }
+      if (g.plan_only) {
+        out.kind = Outcome::kSucceeded;
+        out.reason = "planned (not driven): " + std::to_string(out.route.legs.size()) + " legs";
+        return out;
+      }
+      first_route = srv.response.route.id;
+      ROS_INFO("mission_planner: route %u deposited, %zu legs, %.1f m", first_route, out.route.legs.size(), out.route.length);
     }
-    out.route = srv.response.route;
-    if (srv.response.status != aura_msgs::PlanPath::Response::OK) {
-      out.reason = srv.response.reason;
-      return out;
-    }
-    if (g.plan_only) {
-      out.kind = Outcome::kSucceeded;
-      out.reason = "planned (not driven): " + std::to_string(out.route.legs.size()) + " legs";
-      return out;
-    }
-    uint32_t first_route = srv.response.route.id;
-    ROS_INFO("mission_planner: route %u deposited, %zu legs, %.1f m", first_route, out.route.legs.size(), out.route.length);
     ros::WallRate rate(20.0);
     while (ros::ok()) {
       // A navigator that restarted (it announces itself IDLE) has lost the route: have it plan
@@ -326,7 +334,29 @@ class MissionPlanner {
     return out;
   }
 
+  // The navigator's mission in force (its latched status and route, waited for up to
+  // ~service_timeout of wall time): the route, and the status count it was read at.
+  bool routeInForce(aura_msgs::Route* route, uint64_t* seq) {
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(service_timeout_);
+    while (ros::ok() && ros::WallTime::now() < until) {
+      {
+        std::lock_guard<std::mutex> l(mu_);
+        const auto st = nav_status_.state;
+        const bool active = st == aura_msgs::NavigatorStatus::ROUTE_DEPOSITED || st == aura_msgs::NavigatorStatus::REPLANNED;
+        if (nav_status_seq_ > 0 && route_.id != 0) {
+          if (!active || route_.id != nav_status_.route_id || route_.legs.empty()) return false;
+          *route = route_;
+          *seq = nav_status_seq_;
+          return true;
+        }
+      }
+      ros::WallDuration(0.01).sleep();
+    }
+    return false;
+  }
+
   void onNavigate(const aura_msgs::NavigateGoalConstPtr& goal) {
+    const bool resume = navigate_memory_.readopted(*goal);
     const Outcome o = run(
         *goal, [this] { return navigate_.isPreemptRequested(); },
         [this](const Progress& p) {
@@ -336,7 +366,8 @@ class MissionPlanner {
           f.distance_left = p.distance_left;
           f.state = p.state;
           navigate_.publishFeedback(f);
-        });
+        },
+        resume);
     aura_msgs::NavigateResult r;
     r.success = o.kind == Outcome::kSucceeded;
     r.reason = o.reason;
@@ -354,13 +385,15 @@ class MissionPlanner {
   void onMoveBase(const move_base_msgs::MoveBaseGoalConstPtr& goal) {
     aura_msgs::NavigateGoal g;
     g.target = goal->target_pose;
+    const bool resume = move_base_memory_.readopted(*goal);
     const Outcome o = run(
         g, [this] { return move_base_.isPreemptRequested(); },
         [this](const Progress& p) {
           move_base_msgs::MoveBaseFeedback f;
           f.base_position = p.pose;
           move_base_.publishFeedback(f);
-        });
+        },
+        resume);
     move_base_msgs::MoveBaseResult r;
     move_base_memory_.ended(*goal);
     if (o.kind == Outcome::kSucceeded) move_base_.setSucceeded(r, o.reason);

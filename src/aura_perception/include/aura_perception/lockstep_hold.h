@@ -5,6 +5,7 @@
 #pragma once
 
 #include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Header.h>
 
 #include <algorithm>
@@ -29,6 +30,7 @@ class LockstepHold {
     name_ = name;
     ahead_ = ahead;
     pub_ = nh.advertise<std_msgs::Header>("drv_sim/lockstep_hold", 10);
+    clock_sub_ = nh.subscribe("/clock", 1, &LockstepHold::onClock, this);
     timer_ = nh.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
       if (!connected_()) return;
       {
@@ -40,6 +42,16 @@ class LockstepHold {
       publish();
     });
   }
+
+  // When this node joined a run mid-way (respawned): the first simulated instant it heard; the
+  // simulation stands while it comes back, so nothing stamped after it goes out before it
+  // listens, and nothing stamped before reaches it. 0 for a node there from the run's start
+  // (the run's nodes are all up, in lockstep, before its first second) or before any /clock.
+  double joinedAt() const {
+    std::lock_guard<std::mutex> l(mu_);
+    return joined_ > kMidRun ? joined_ : 0.0;
+  }
+  static constexpr double kMidRun = 1.0;  // s
 
   // The input stamped `t` (s) has been taken in: the simulation may run to t + ahead.
   void taken(double t) {
@@ -62,12 +74,19 @@ class LockstepHold {
     pub_.publish(h);
   }
 
+  void onClock(const rosgraph_msgs::Clock::ConstPtr& c) {
+    std::lock_guard<std::mutex> l(mu_);
+    if (joined_ < 0) joined_ = c->clock.toSec();
+  }
+
   std::function<bool()> connected_;
   std::string name_;
   double ahead_ = 0.3, last_ = 0.0;
   bool took_ = false;
-  std::mutex mu_;
+  double joined_ = -1.0;
+  mutable std::mutex mu_;
   ros::Publisher pub_;
+  ros::Subscriber clock_sub_;
   ros::WallTimer timer_;
 };
 

@@ -145,6 +145,9 @@ class PanicMonitor {
     double out = msg->header.stamp.toSec();
     for (float o : msg->time_offsets) out = std::max(out, msg->header.stamp.toSec() + o);
     const double before = out - 0.1 + 1e-6;
+    // Respawned at `joined`: what was stamped before then never reaches this node.
+    const double joined = hold_.joinedAt();
+    if (joined > 0 && before < joined) return;
     auto in = [&] {
       return !ros::ok() || ((!wait_odom_ || odom_last_ > before) && (!wait_motor_ || motor_last_ < -1e9 || motor_last_ > before));
     };

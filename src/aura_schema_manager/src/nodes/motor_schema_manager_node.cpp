@@ -243,8 +243,10 @@ class MotorSchemaManager {
             ros::WallDuration(0.0002).sleep();
             continue;
           }
+          // Past the first cycle's instant it joined mid-run: from a run's start the vehicle
+          // interface waits for this node's first cycle, so the clock cannot be later than that.
           started_ = true;
-          if (first_clock_ > 0) startMidRun(now, period, &next);
+          if (first_clock_ > period + 1e-6) startMidRun(now, period, &next);
           continue;
         }
         // 1 us of slack: the simulator's clock is a sum of 2 ms steps and drifts below the
