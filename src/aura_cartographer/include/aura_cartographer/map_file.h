@@ -163,9 +163,9 @@ class MapError : public std::runtime_error {
 // size, so a bound on the bytes is a bound on the loader's time and memory (docs/meadow_map.md).
 constexpr std::size_t kMaxFileBytes = 10u * 1000u * 1000u;
 // The most polygon vertices a map may hold (border, obstacles and terrain regions together).
-// The meadow builder's time grows faster than the square of the obstacles: 16,000 vertices took
-// 157 s to validate, 4,000 under a second (bench/loader_limits.py). Checked once the YAML is
-// read, before any geometry.
+// The meadow builder's time grows faster than the square of the obstacles: 4,000 vertices took
+// under a second to validate, 16,000 about 8 s, 32,000 over two minutes (bench/loader_limits.py).
+// Checked once the YAML is read, before any geometry.
 constexpr std::size_t kMaxVertices = 20000u;
 
 // The text of a map or world file. Throws MapError when the path is not a regular file (a
