@@ -4,7 +4,7 @@
      landmark finder and the uncertainty manager (Ch. VII). -->
 <launch>
   <!-- ROS 1 has no authentication: unless ROS_IP or ROS_HOSTNAME names an interface, every node
-       listens on loopback only (README, "Network"). -->
+       listens on loopback only (docs/robustness.md). -->
   <env name="ROS_IP" value="127.0.0.1" if="$(eval optenv('ROS_IP', '') == '' and optenv('ROS_HOSTNAME', '') == '')"/>
   <arg name="map" default="$(dirname)/../maps/umass_grc_outdoor.yaml"/>
   <!-- optional, with a simulated world: the cartographer serves its own map when map is empty,

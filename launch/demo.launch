@@ -7,7 +7,7 @@
        roslaunch launch/demo.launch record:=/tmp/run.bag  also records the run with rosbag -->
 <launch>
   <!-- ROS 1 has no authentication: unless ROS_IP or ROS_HOSTNAME names an interface, every node
-       listens on loopback only (README, "Network"). -->
+       listens on loopback only (docs/robustness.md). -->
   <env name="ROS_IP" value="127.0.0.1" if="$(eval optenv('ROS_IP', '') == '' and optenv('ROS_HOSTNAME', '') == '')"/>
   <arg name="world" default="$(find aura_drv_sim)/worlds/grc_mission.yaml"/>
   <!-- The map the robot knows: empty, the world's own `map:`; a map the world is not built on is

@@ -2,7 +2,7 @@
      interface, and robot_state_publisher for rviz (interfaces.md section 4). -->
 <launch>
   <!-- ROS 1 has no authentication: unless ROS_IP or ROS_HOSTNAME names an interface, every node
-       listens on loopback only (README, "Network"). -->
+       listens on loopback only (docs/robustness.md). -->
   <env name="ROS_IP" value="127.0.0.1" if="$(eval optenv('ROS_IP', '') == '' and optenv('ROS_HOSTNAME', '') == '')"/>
   <arg name="world" default="$(find aura_drv_sim)/worlds/grc_mission.yaml"/>
   <arg name="real_time_factor" default="1"/>   <!-- 0 = as fast as possible -->
