@@ -1,5 +1,7 @@
 #include "aura_perception/pose_filter.h"
 
+#include "aura_cartographer/map_file.h"
+
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -11,7 +13,7 @@ namespace uncertainty {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kFoot = 0.3048;
+constexpr double kFoot = ltm::kMetresPerFoot;
 constexpr double kDeg = kPi / 180.0;
 
 double wrap(double a) { return std::remainder(a, 2.0 * kPi); }

@@ -1,5 +1,6 @@
 #include "aura_perception/spatial_uncertainty_map.h"
 
+#include "aura_cartographer/map_file.h"
 #include "aura_cartographer/terrain.h"
 #include "aura_perception/convex_polygon.h"
 
@@ -17,7 +18,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
-constexpr double kFoot = 0.3048;       // m
+constexpr double kFoot = ltm::kMetresPerFoot;  // m
 constexpr double kDegree = kPi / 180.0;  // rad
 constexpr double kContainTolerance = 1e-9;  // m, rad
 

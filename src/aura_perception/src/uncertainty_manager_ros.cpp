@@ -2,6 +2,7 @@
 
 #include "aura_perception/convex_polygon.h"
 
+#include <aura_cartographer/map_file.h>
 #include <aura_cartographer/meadow_map_msg.h>
 #include <aura_cartographer/terrain.h>
 #include <aura_msgs/SpatialUncertaintyMap.h>
@@ -20,7 +21,7 @@ namespace uncertainty {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kFoot = 0.3048;
+constexpr double kFoot = ltm::kMetresPerFoot;
 constexpr double kDeg = kPi / 180.0;
 // Odometry kept for frames applied after later ticks (a few vision latencies).
 constexpr double kHistorySeconds = 10.0;
@@ -46,20 +47,6 @@ geometry_msgs::Point point(const Vec2& v, double z = 0.0) {
   return p;
 }
 
-// Element-wise worst of two terrains' statistics (digest ch3 G11).
-ltm::TerrainErrorStats worst(const ltm::TerrainErrorStats& a, const ltm::TerrainErrorStats& b) {
-  ltm::TerrainErrorStats w = a;
-  w.mean_translational_error = std::max(a.mean_translational_error, b.mean_translational_error);
-  w.mean_inertial_error = std::max(a.mean_inertial_error, b.mean_inertial_error);
-  w.translational_stddev = std::max(a.translational_stddev, b.translational_stddev);
-  w.mean_drift = std::max(a.mean_drift, b.mean_drift);
-  w.drift_stddev = std::max(a.drift_stddev, b.drift_stddev);
-  w.mean_rotational_error = std::max(a.mean_rotational_error, b.mean_rotational_error);
-  w.rotational_stddev = std::max(a.rotational_stddev, b.rotational_stddev);
-  w.skitter = std::max(a.skitter, b.skitter);
-  w.skitter_stddev = std::max(a.skitter_stddev, b.skitter_stddev);
-  return w;
-}
 
 }  // namespace
 
@@ -223,7 +210,7 @@ void UncertaintyManager::grow(const OdomPose& prev, const OdomPose& now) {
   const PoseRegion& r = sum_->region();
   ltm::TerrainErrorStats s = statsAt(r.center);
   std::string terrain = map_ ? map_->terrainAt(r.center) : "";
-  for (const Vec2& v : r.polygon) s = worst(s, statsAt(v));
+  for (const Vec2& v : r.polygon) s = worstTerrain(s, statsAt(v));
   // A new move: from rest, or onto new terrain (Table 3's errors belong to a move, L3110).
   if (run && (!moving_ || terrain != terrain_)) filter_.newMove(statsAt(r.center));
   moving_ = run;

@@ -8,15 +8,15 @@ a lamppost the world moved from its mapped place and a camera covered for a minu
 robot must refuse and ride out. The hallway runs twice, the second time under load, to the same
 true pose."""
 import csv
-import json
 import os
 import subprocess
-import tempfile
+import sys
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, '..', '..', '..'))
-RUNNER = os.path.join(ROOT, 'tools', 'scenario.py')
+sys.path.insert(0, HERE)
+from scenario_run import run_scenario  # noqa: E402
 WORLDS = os.path.join(ROOT, 'src', 'aura_drv_sim', 'worlds')
 HALL = os.path.join(WORLDS, 'lgrc_hallway.yaml')
 TABLE6 = os.path.join(WORLDS, 'table6.yaml')
@@ -26,14 +26,7 @@ FIELDS = ('localization_error_m', 'heading_error_deg', 'sum_containment', 'sum_a
 
 
 def run(world, *args):
-    out = tempfile.mkdtemp(prefix='aura_localization_')
-    p = subprocess.run(['/usr/bin/python3', RUNNER, world, '--out', out, '--quiet'] + list(args),
-                       capture_output=True, text=True, timeout=2400)
-    path = os.path.join(out, 'result.json')
-    if not os.path.exists(path):
-        raise AssertionError('no result.json (exit %d)\n%s\n%s' % (p.returncode, p.stdout, p.stderr))
-    with open(path) as f:
-        return p.returncode, json.load(f), out
+    return run_scenario(world, args, prefix='aura_localization_')
 
 
 class Localization(unittest.TestCase):

@@ -23,6 +23,8 @@ SIDEWALK = os.path.join(HERE, 'data', 'w_blocked_sidewalk.yaml')
 GRC = os.path.join(ROOT, 'src', 'aura_drv_sim', 'worlds', 'grc_mission.yaml')
 sys.path.insert(0, os.path.join(ROOT, 'tools'))
 import random_field  # noqa: E402
+sys.path.insert(0, HERE)
+from scenario_run import run_scenario  # noqa: E402
 FIELDS = ('success', 'reason', 'sim_time_s', 'wall_time_s', 'path_length_m', 'collisions', 'min_clearance_m', 'replans',
           'legs_completed', 'final_error_m')
 
@@ -105,16 +107,9 @@ def windows_hold_the_landmarks(bag, world):
 def run(world, *args, env=None):
     """The runner on `world`. Missions here test the pilot and the reactive layer: they run on the
     true pose (--localization ground_truth) unless they say otherwise."""
-    out = tempfile.mkdtemp(prefix='aura_scenario_')
     if '--localization' not in args:
         args = ('--localization', 'ground_truth') + tuple(args)
-    p = subprocess.run(['/usr/bin/python3', RUNNER, world, '--out', out, '--quiet'] + list(args),
-                       capture_output=True, text=True, timeout=1800, env=env)
-    path = os.path.join(out, 'result.json')
-    if not os.path.exists(path):
-        raise AssertionError('no result.json (exit %d)\n%s\n%s' % (p.returncode, p.stdout, p.stderr))
-    with open(path) as f:
-        return p.returncode, json.load(f), out
+    return run_scenario(world, args, env=env, timeout=1800)
 
 
 class RunnerInput(unittest.TestCase):

@@ -9,6 +9,7 @@
 // After the change the map is validated and its meadow map rebuilt; only if both succeed is it
 // written (to MAP, or --out FILE), in metres. Otherwise nothing is written and the reason is
 // given: an edit never leaves a broken map behind. Exit 0 on success, 1 refused, 2 usage.
+#include "aura_cartographer/command_line.h"
 #include "aura_cartographer/map_file.h"
 #include "aura_cartographer/meadow_builder.h"
 #include "aura_cartographer/meadow_check.h"
@@ -38,17 +39,7 @@ int usage(const std::string& why) {
   return 2;
 }
 
-double number(const std::string& s, const std::string& what) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument(what + " must be a finite number, not '" + s + "'");
-  return v;
-}
+double number(const std::string& s, const std::string& what) { return ltm::commandLineNumber(s, what); }
 
 template <class T>
 T* find(std::vector<T>& items, const std::string& name, const std::string& kind) {

@@ -6,6 +6,7 @@
 // roll rad, REP 103), DIR/lines.json ([[u1, v1, u2, v2, strength], ...], pixels, origin top left)
 // and DIR/edges.json (the scene's true visible edges, for the line finder's benchmarks).
 // X and Y are in the world file's units, the yaw in degrees.
+#include <aura_cartographer/command_line.h>
 #include "aura_drv_sim/monochrome_camera.h"
 #include "aura_drv_sim/robot_model.h"
 #include "aura_drv_sim/scene_renderer.h"
@@ -33,17 +34,7 @@ int usage(const std::string& why) {
   return 2;
 }
 
-double number(const std::string& s, const std::string& what) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument(what + " must be a number, not '" + s + "'");
-  return v;
-}
+double number(const std::string& s, const std::string& what) { return ltm::commandLineNumber(s, what); }
 
 }  // namespace
 
