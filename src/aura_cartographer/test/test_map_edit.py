@@ -83,7 +83,8 @@ class MapEditTest(unittest.TestCase):
             (['move-obstacle', 'nobody', '1', '1'], "no obstacle named 'nobody'"),
             (['add-obstacle', 'thin', '3', '1,1', '2,2'], 'needs 5 arguments'),
             (['add-obstacle', 'thin', '3', '1,1', '2,2', '3,3'], 'invalid'),
-            (['add-place', 'p', 'x', '3'], 'finite number'),
+            (['add-place', 'p', 'x', '3'], "x must be a number, not 'x'"),
+            (['add-place', 'p', 'nan', '3'], "x must be a finite number, not 'nan'"),
             (['frobnicate'], 'unknown command'),
         ]
         for args, why in cases:

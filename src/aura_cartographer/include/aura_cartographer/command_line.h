@@ -17,8 +17,8 @@ inline double commandLineNumber(const std::string& s, const std::string& what) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != s.size() || !std::isfinite(v))
-    throw std::invalid_argument(what + " must be a finite number, not '" + s + "'");
+  if (used != s.size()) throw std::invalid_argument(what + " must be a number, not '" + s + "'");
+  if (!std::isfinite(v)) throw std::invalid_argument(what + " must be a finite number, not '" + s + "'");
   return v;
 }
 
