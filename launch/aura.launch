@@ -70,6 +70,7 @@
     <group if="$(eval arg('localization') == 'aura')">
       <node pkg="aura_perception" type="uncertainty_manager" name="uncertainty_manager" output="screen" respawn="true">
         <rosparam file="$(find aura_perception)/config/uncertainty_manager.yaml" command="load"/>
+        <param name="launch_id" value="$(anon launch)"/>  <!-- a respawn takes up this launch's map and pose, never another's -->
         <param name="map_frame" value="map"/>
         <param name="odom_frame" value="$(arg tf_prefix)odom"/>
         <param name="robot_frame" value="$(arg tf_prefix)base_footprint"/>

@@ -12,6 +12,7 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_rules.py)
+  catkin_add_nosetests(test/test_look_around.py)
   # The whole system through tools/scenario.py (its own ROS master per mission, lockstep).
   catkin_add_nosetests(test/test_scenario.py)
   # Localization (Ch. VII) in whole missions, beside the other scenarios.

@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(AURA_WARNINGS -Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS aura_msgs dynamic_reconfigure roscpp rosgraph_msgs tf2 tf2_msgs tf2_ros visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS aura_cartographer aura_msgs dynamic_reconfigure roscpp rosgraph_msgs tf2 tf2_msgs tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
@@ -17,7 +17,7 @@ generate_dynamic_reconfigure_options(cfg/MotorSchemaManager.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES aura_schemas
-  CATKIN_DEPENDS aura_msgs dynamic_reconfigure roscpp tf2 tf2_msgs tf2_ros visualization_msgs
+  CATKIN_DEPENDS aura_cartographer aura_msgs dynamic_reconfigure roscpp tf2 tf2_msgs tf2_ros visualization_msgs
 )
 
 # ROS-free core: the motor schemas' field equations and move-robot's combination rules.

@@ -7,6 +7,7 @@
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>aura_cartographer</depend>
   <depend>aura_msgs</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>

@@ -806,6 +806,80 @@ void applyLandmarkOffsets(WorldFile& w, int line, Reader& r) {
   }
 }
 
+// sensor_faults (map_file.h: SensorFault); `scale` converts the file's units to metres.
+void parseSensorFaults(const YAML::Node& sf, double scale, Reader& r, WorldFile* w) {
+  if (!sf.IsSequence()) {
+    r.problem(sf, "sensor_faults", "must be a list of {sonar: I | bank: B | camera: NAME, fault: ..., from, to}");
+    return;
+  }
+  for (size_t i = 0; i < sf.size(); ++i) {
+    const YAML::Node f = sf[i];
+    const std::string e = "sensor_faults[" + std::to_string(i) + "]";
+    if (!r.mapping(f, e, {"fault"}, {"sonar", "bank", "camera", "range", "from", "to"})) continue;
+    const int targets = (f["sonar"] ? 1 : 0) + (f["bank"] ? 1 : 0) + (f["camera"] ? 1 : 0);
+    if (targets != 1) {
+      r.problem(f, e, "names exactly one of sonar, bank and camera");
+      continue;
+    }
+    SensorFault x;
+    x.entry = e;
+    const auto fault = r.text(f["fault"], e + ".fault");
+    if (!fault) continue;
+    bool ok = true;
+    auto index = [&](const char* key) {
+      const auto v = r.nonNegative(f[key], e + "." + key);
+      if (v && *v != std::floor(*v)) r.problem(f[key], e + "." + key, "must be a whole number");
+      if (!v || *v != std::floor(*v) || *v > 1000) ok = false; else x.index = static_cast<int>(*v);
+    };
+    if (f["sonar"]) {
+      index("sonar");
+      if (*fault == "stuck") {
+        x.kind = SensorFault::Kind::kSonarStuck;
+        const auto range = f["range"] ? r.positive(f["range"], e + ".range") : std::nullopt;
+        if (!f["range"]) r.problem(f, e, "a stuck sonar needs the range it reads (range)");
+        if (range) x.range = *range * scale; else ok = false;
+      } else if (*fault == "max") {
+        x.kind = SensorFault::Kind::kSonarMax;
+      } else {
+        r.problem(f["fault"], e + ".fault", "a sonar's fault is stuck or max, not '" + *fault + "'");
+        ok = false;
+      }
+    } else if (f["bank"]) {
+      index("bank");
+      x.kind = SensorFault::Kind::kBankDead;
+      if (*fault != "dead") {
+        r.problem(f["fault"], e + ".fault", "a bank's fault is dead, not '" + *fault + "'");
+        ok = false;
+      }
+    } else {
+      const auto cam = r.text(f["camera"], e + ".camera");
+      if (cam) x.camera = *cam; else ok = false;
+      x.kind = SensorFault::Kind::kCameraFrozen;
+      if (*fault != "frozen") {
+        r.problem(f["fault"], e + ".fault", "a camera's fault is frozen, not '" + *fault + "'");
+        ok = false;
+      }
+    }
+    if (f["range"] && x.kind != SensorFault::Kind::kSonarStuck) {
+      r.problem(f["range"], e + ".range", "only a stuck sonar has a range");
+      ok = false;
+    }
+    if (f["from"]) {
+      const auto t = r.nonNegative(f["from"], e + ".from");
+      if (t) x.from = *t; else ok = false;
+    }
+    if (f["to"]) {
+      const auto t = r.nonNegative(f["to"], e + ".to");
+      if (t) x.to = *t; else ok = false;
+    }
+    if (ok && x.to <= x.from) {
+      r.problem(f, e, "to " + fmt(x.to) + " must be later than from " + fmt(x.from));
+      ok = false;
+    }
+    if (ok) w->sensor_faults.push_back(x);
+  }
+}
+
 WorldFile parseWorldUnguarded(const std::string& yaml_text, const std::string& file_name) {
   Reader r(file_name);
   YAML::Node root = parseYaml(yaml_text, r);
@@ -814,7 +888,7 @@ WorldFile parseWorldUnguarded(const std::string& yaml_text, const std::string& f
   if (!r.ok()) throw MapError(file_name, r.problems());
   r.mapping(root, "", {"map", "robot_start"},
             {"name", "units", "goal", "unmodeled_obstacles", "moving_obstacles", "border", "landmark_offsets",
-             "camera_covered"});
+             "camera_covered", "sensor_faults"});
   if (root["border"]) {
     if (auto b = r.text(root["border"], "border")) {
       if (*b == "open")
@@ -1042,6 +1116,8 @@ WorldFile parseWorldUnguarded(const std::string& yaml_text, const std::string& f
       }
     }
   }
+
+  if (const YAML::Node sf = root["sensor_faults"]; sf && !sf.IsNull()) parseSensorFaults(sf, s, r, &w);
 
   if (map_ok) applyLandmarkOffsets(w, offsets_line, r);
 

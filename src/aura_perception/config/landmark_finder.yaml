@@ -21,5 +21,6 @@ magnitude_threshold: 6.375 # FLF gradient threshold, grey levels per px (digest 
 min_region_pixels: 10      # FLF: smaller line-support regions are insignificant (digest A4)
 smooth_sigma: 0.0          # FLF pre-smoothing, px (digest A1)
 lockstep_input_timeout: 2.0  # s (wall) a lockstep frame waits for the map of its instant
+refuse_repeated_frames: true # a frame that repeats the one before bit for bit (a frozen camera) identifies nothing (beyond the text)
 gate_sigmas: 3.0           # a line this many sigmas from the pose filter's prediction is not the landmark (beyond the text)
 max_gate_deg: 6.0          # a post or corner whose bearing the filter predicts no better is not identified (beyond the text)

@@ -11,3 +11,4 @@ sum_margin_ft: 0.25         # added to an identification's distance tolerance wh
 sum_margin_deg: 0.5         # ... and to its angle tolerance: the map's 95-99% (L3084) against the finder's small biases
 suspect_after: 3             # rejections in a row that mark a landmark misidentified (L3337)
 lockstep_input_timeout: 2.0  # s (wall) a lockstep tick waits for a frame's identifications
+memory_period: 1.0           # s (simulated) between copies of the state a respawned manager takes up (0: none; not in the text)

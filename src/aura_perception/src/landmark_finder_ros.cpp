@@ -45,6 +45,7 @@ uncertainty::PoseRegion regionOf(const aura_msgs::SpatialUncertaintyMap& m) {
 void LandmarkFinderConfig::loadRosParam(const ros::NodeHandle& pnh) {
   FinderParams& f = finder;
   pnh.param("window_margin", f.window_margin, f.window_margin);
+  pnh.param("refuse_repeated_frames", refuse_repeated, refuse_repeated);
   pnh.param("lost_margin_scale", f.lost_margin_scale, f.lost_margin_scale);
   pnh.param("pixel_tolerance", f.pixel_tolerance, f.pixel_tolerance);
   pnh.param("ltm_tolerance", f.ltm_tolerance, f.ltm_tolerance);
@@ -103,7 +104,11 @@ LandmarkFinder::LandmarkFinder(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(
     ros::NodeHandle().getParam("drv_sim/camera_period", period);
     std::string name;
     pnh.param<std::string>("lockstep_client", name, "landmark_finder");
-    hold_.start(nh, [this] { return camera_sub_.getNumPublishers() > 0 && sum_sub_.getNumPublishers() > 0 && map_; },
+    hold_.start(nh,
+                [this] {
+                  return camera_sub_.getNumPublishers() > 0 && sum_sub_.getNumPublishers() > 0 && map_ &&
+                         hold_.subscribersConnected();
+                },
                 name, period + 0.1);
   }
 }
@@ -243,6 +248,15 @@ void LandmarkFinder::onFrame(const sensor_msgs::ImageConstPtr& image, const sens
   } catch (const cv_bridge::Exception& e) {
     ROS_WARN_THROTTLE(5, "landmark_finder: frame dropped: %s", e.what());
   }
+  bool repeated = false;
+  if (cv) {
+    repeated = cfg_.refuse_repeated && !previous_.empty() && previous_.size() == cv->image.size() && cv::norm(previous_, cv->image, cv::NORM_INF) == 0;
+    previous_ = cv->image.clone();
+    if (repeated && ++frozen_frames_ % 20 == 1)
+      ROS_WARN("landmark_finder: the frame of t=%.2f s repeats the one before bit for bit (a frozen camera?): nothing is "
+               "identified in it, and what was searched for counts as missed (%u such frames so far)",
+               image->header.stamp.toSec(), frozen_frames_);
+  }
   std::vector<Sighting> seen;
   if (sum && map_ && cv && mount(&m) && info->K[0] > 0) {
     Intrinsics k;
@@ -282,6 +296,11 @@ void LandmarkFinder::onFrame(const sensor_msgs::ImageConstPtr& image, const sens
         if (seen[i].found && seen[j].found && shareLine(seen[i], seen[j])) {
           seen[i].identified = seen[j].identified = false;
         }
+    if (repeated)
+      for (Sighting& s : seen) {
+        s.missed = s.missed || s.found;  // what it shows is not what is there now
+        s.identified = s.rejected = false;
+      }
     for (size_t n = 0; n < seen.size(); ++n) {
       const Sighting& s = seen[n];
       const FindLandmarkSI& si = sis_[n];

@@ -14,6 +14,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <string>
+#include <vector>
 
 namespace aura {
 namespace uncertainty {
@@ -73,14 +76,16 @@ void UncertaintyManagerConfig::loadRosParam(const ros::NodeHandle& pnh) {
   pnh.param("odom_frame", odom_frame, odom_frame);
   pnh.param("robot_frame", robot_frame, robot_frame);
   pnh.param("lockstep", lockstep, lockstep);
+  pnh.param("memory_period", memory_period, memory_period);
   if (mode != "filter" && mode != "sum")
     throw std::runtime_error("uncertainty_manager: ~mode is filter or sum, not '" + mode + "'");
-  if (!(k_sigma > 0) || !(initial_uncertainty >= 0) || !(lost_area > 0) || !(vision_latency >= 0))
+  if (!(k_sigma > 0) || !(initial_uncertainty >= 0) || !(lost_area > 0) || !(vision_latency >= 0) ||
+      !(memory_period >= 0))
     throw std::runtime_error("uncertainty_manager: need k_sigma > 0, initial_uncertainty_ft >= 0, lost_area_ft2 > 0, "
-                             "vision_latency >= 0");
+                             "vision_latency >= 0, memory_period >= 0");
 }
 
-UncertaintyManager::UncertaintyManager(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+UncertaintyManager::UncertaintyManager(ros::NodeHandle& nh, ros::NodeHandle& pnh) : memory_(pnh) {
   cfg_.loadRosParam(pnh);
   SumParams sp;
   sp.k_sigma = cfg_.k_sigma;
@@ -101,9 +106,15 @@ UncertaintyManager::UncertaintyManager(ros::NodeHandle& nh, ros::NodeHandle& pnh
   if (cfg_.lockstep) {
     std::string name;
     pnh.param<std::string>("lockstep_client", name, "uncertainty_manager");
-    hold_.start(nh, [this] { return initialized_ && map_ && odom_sub_.getNumPublishers() > 0; }, name, 0.5);
+    hold_.start(nh,
+                [this] {
+                  return initialized_ && map_ && odom_sub_.getNumPublishers() > 0 &&
+                         hold_.subscribersConnected();
+                },
+                name, 0.5);
   }
   double x, y, yaw;
+  if (restore()) return;
   if (pnh.getParam("initial_x", x) && pnh.getParam("initial_y", y) && pnh.getParam("initial_yaw", yaw))
     initialize(x, y, yaw, cfg_.initial_uncertainty, cfg_.initial_heading);
 }
@@ -125,6 +136,8 @@ const ltm::TerrainErrorStats& UncertaintyManager::statsAt(const Vec2& p) const {
 }
 
 void UncertaintyManager::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m) {
+  // The simulator's start pose is latched: a respawned manager gets it again and keeps what it knows.
+  if (m->header.stamp.toSec() < known_since_) return;
   const auto& c = m->pose.covariance;
   // The covariance's 3 sigma, or the configured start uncertainty when it gives none.
   const double sxy = c[0] > 0 ? std::sqrt(std::max(c[0], c[7])) : cfg_.initial_uncertainty / 3.0;
@@ -151,6 +164,7 @@ void UncertaintyManager::initialize(double x, double y, double yaw, double half,
   history_.clear();
   lost_ = false;
   missed_run_ = 0;
+  kept_at_ = -1e9;  // the new start is kept at the next report
 }
 
 void UncertaintyManager::onOdom(const nav_msgs::Odometry::ConstPtr& m) {
@@ -168,6 +182,13 @@ void UncertaintyManager::onOdom(const nav_msgs::Odometry::ConstPtr& m) {
   now.ryaw = now.yaw = yawOf(m->pose.pose.orientation);
   now.v = m->twist.twist.linear.x;
   now.w = m->twist.twist.angular.z;
+  if (resumed_ && now.t > last_.t) {
+    // The frames stamped before this report went out while no manager listened: none is owed.
+    if (cfg_.camera_period > 0)
+      frames_done_until_ =
+          std::max(frames_done_until_, cfg_.camera_period * (std::ceil(now.t / cfg_.camera_period - 1e-6) - 1.0));
+    resumed_ = false;
+  }
   if (have_odom_ && now.t > last_.t) now = dequantize(last_, now);
   if (have_odom_ && now.t <= last_.t) {
     // The simulator repeats its first state while its consumers start: answer it again.
@@ -452,6 +473,7 @@ void UncertaintyManager::publish(const OdomPose& now) {
   for (const auto& kv : rejected_run_)
     if (kv.second >= cfg_.suspect_after) m.suspect_landmarks.push_back(kv.first);
   sum_pub_.publish(m);
+  keep(now, r);
   // The drawing at 2 Hz (simulated).
   if (last_markers_ < 0 || now.t >= last_markers_ + 0.5 - 1e-6) {
     publishMarkers(stamp, r, bx, by, byaw);
@@ -507,6 +529,98 @@ void UncertaintyManager::publishMarkers(const ros::Time& stamp, const PoseRegion
   arrow.color.a = 1.0f;
   a.markers.push_back(arrow);
   marker_pub_.publish(a);
+}
+
+// The state a respawned manager needs, under ~state: the map (flushed: the piece under way is
+// in it) in a SpatialUncertaintyMap message with its own centre and wedge, and beside it the
+// filter's state and covariance, the last encoder report and the counters. A landmark's run of
+// rejections is kept as its name repeated (up to suspect_after times).
+namespace {
+const char* const kReportFields[] = {"t", "x", "y", "yaw", "rx", "ry", "ryaw", "v", "w"};
+}  // namespace
+
+void UncertaintyManager::keep(const OdomPose& now, const PoseRegion& r) {
+  if (cfg_.memory_period <= 0 || now.t < kept_at_ + cfg_.memory_period - 1e-6) return;
+  kept_at_ = now.t;
+  aura_msgs::SpatialUncertaintyMap m;
+  m.header.stamp = ros::Time(now.t);
+  m.header.frame_id = cfg_.map_frame;
+  for (const Vec2& v : r.polygon) m.polygon.push_back(point(v));
+  m.center = point(r.center);
+  m.heading = r.heading;
+  m.cw_limit = r.cw;
+  m.ccw_limit = r.ccw;
+  m.k_sigma = cfg_.k_sigma;
+  m.terrain = terrain_;
+  m.lost = lost_;
+  m.fixes = fixes_;
+  m.rejections = rejections_;
+  m.lost_events = lost_events_;
+  for (const auto& kv : rejected_run_)
+    for (int i = 0; i < std::min(kv.second, cfg_.suspect_after); ++i) m.suspect_landmarks.push_back(kv.first);
+  const double report[] = {now.t, now.x, now.y, now.yaw, now.rx, now.ry, now.ryaw, now.v, now.w};
+  std::vector<std::pair<std::string, double>> extra;
+  for (int i = 0; i < 9; ++i) extra.emplace_back(kReportFields[i], report[i]);
+  for (int i = 0; i < 5; ++i) {
+    extra.emplace_back("mean" + std::to_string(i), filter_.mean()(i));
+    for (int j = 0; j < 5; ++j) extra.emplace_back("cov" + std::to_string(5 * i + j), filter_.covariance()(i, j));
+  }
+  extra.emplace_back("missed_run", missed_run_);
+  extra.emplace_back("moving", moving_ ? 1.0 : 0.0);
+  extra.emplace_back("frames_done_until", frames_done_until_);
+  memory_.keep("state", m, extra);
+}
+
+bool UncertaintyManager::restore() {
+  std::vector<std::pair<std::string, double>> extra;
+  for (const char* f : kReportFields) extra.emplace_back(f, NAN);
+  for (int i = 0; i < 5; ++i) {
+    extra.emplace_back("mean" + std::to_string(i), NAN);
+    for (int j = 0; j < 5; ++j) extra.emplace_back("cov" + std::to_string(5 * i + j), NAN);
+  }
+  for (const char* f : {"missed_run", "moving", "frames_done_until"}) extra.emplace_back(f, NAN);
+  const auto m = memory_.kept<aura_msgs::SpatialUncertaintyMap>("state", &extra);
+  if (!m) return false;
+  std::map<std::string, double> v(extra.begin(), extra.end());
+  for (const auto& kv : v)
+    if (!std::isfinite(kv.second) || m->polygon.empty()) {
+      ROS_WARN("uncertainty_manager: the kept state lacks '%s'; starting afresh", kv.first.c_str());
+      memory_.forget("state");
+      return false;
+    }
+  PoseRegion r;
+  for (const auto& p : m->polygon) r.polygon.emplace_back(p.x, p.y);
+  r.center = Vec2(m->center.x, m->center.y);
+  r.heading = m->heading;
+  r.cw = m->cw_limit;
+  r.ccw = m->ccw_limit;
+  sum_->reset(r);
+  PoseFilter::State x;
+  PoseFilter::Cov P;
+  for (int i = 0; i < 5; ++i) {
+    x(i) = v["mean" + std::to_string(i)];
+    for (int j = 0; j < 5; ++j) P(i, j) = v["cov" + std::to_string(5 * i + j)];
+  }
+  filter_.restore(x, P);
+  last_ = OdomPose{v["t"], v["x"], v["y"], v["yaw"], v["rx"], v["ry"], v["ryaw"], v["v"], v["w"]};
+  history_.assign(1, last_);
+  have_odom_ = initialized_ = resumed_ = true;
+  moving_ = v["moving"] > 0.5;
+  terrain_ = m->terrain;
+  lost_ = m->lost;
+  fixes_ = m->fixes;
+  rejections_ = m->rejections;
+  lost_events_ = m->lost_events;
+  missed_run_ = static_cast<int>(v["missed_run"]);
+  frames_done_until_ = v["frames_done_until"];
+  for (const auto& name : m->suspect_landmarks) ++rejected_run_[name];
+  // The map's odometry goes on from the kept report.
+  sum_->advance(last_.x, last_.y, last_.yaw, moving_, default_stats_);
+  known_since_ = kept_at_ = last_.t;
+  ROS_WARN("uncertainty_manager: respawned; taking up the state kept at t=%.1f s: map of %.2f m^2, pose (%.2f, %.2f) "
+           "m, %.1f deg%s", last_.t, sum_->area(), filter_.x(), filter_.y(), filter_.heading() / kDeg,
+           lost_ ? ", lost" : "");
+  return true;
 }
 
 }  // namespace uncertainty

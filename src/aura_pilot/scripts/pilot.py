@@ -50,6 +50,7 @@ from std_msgs.msg import String
 from visualization_msgs.msg import Marker, MarkerArray
 
 from aura_pilot import rules
+from aura_pilot.look_around import LookAround
 
 try:
     from aura_drv_sim.lockstep import AckedPublisher, LockstepClient
@@ -128,11 +129,16 @@ class Pilot:
         self.route_wait = rospy.get_param('~route_wait', 30.0)  # s (wall) a failed leg holds the simulation for the new route
         # Lost (L3257, digest ch3 G12): the uncertainty manager says the robot no longer knows
         # where it is; the leg stops and the robot turns on the spot in look_turn steps, look_step
-        # s each, so that the camera sweeps the scene for landmarks, until it is found again.
-        self.look_turn = math.radians(rospy.get_param('~look_turn_deg', 30.0))
-        self.look_step = rospy.get_param('~look_step', 4.0)
+        # s each, so that the camera sweeps the scene for landmarks, until it is found again or has
+        # turned look_turns full turns in vain (look_around.py).
+        try:
+            self.looking = LookAround(math.radians(rospy.get_param('~look_turn_deg', 30.0)),
+                                      rospy.get_param('~look_step', 4.0), rospy.get_param('~look_turns', 1.0))
+        except (ValueError, TypeError) as e:
+            rospy.logfatal('pilot: ~look_turn_deg, ~look_step, ~look_turns: %s', e)
+            raise SystemExit(1)
         self.look_gain = rospy.get_param('~look_gain', 0.05)  # move-ahead's gain: it turns the robot, hardly moves it
-        self.looking, self.sum_lost, self.sum_in, self.last_sum_stamp = None, False, [], None
+        self.sum_lost, self.sum_in, self.last_sum_stamp = False, [], None
         self.map_frame = rospy.get_param('~map_frame', 'map')
         self.robot_frame = rospy.get_param('~robot_frame', 'base_footprint')
         self.velocity = 0.12192  # m/s until the blackboard says otherwise (L3589)
@@ -614,7 +620,7 @@ class Pilot:
 
     def on_status(self, s):
         with self.lock:
-            if self.cur < 0 or self.leg_start is None or s.header.stamp <= self.leg_start or self.looking is not None:
+            if self.cur < 0 or self.leg_start is None or s.header.stamp <= self.leg_start or self.looking.since() is not None:
                 return
             if s.status == SchemaStatus.RUNNING:
                 self.running_seen = True
@@ -663,28 +669,32 @@ class Pilot:
 
     def look_around(self, now):
         """Lost: the leg waits while the robot turns on the spot, a step at a time (L3257); found
-        again, the leg starts afresh (its rules, deadline and monitors)."""
-        if self.looking is None:
-            if not self.sum_lost:
-                return False
-            yaw = self.yaw()
-            self.looking = {'since': now, 'step': 0, 'yaw': 0.0 if yaw is None else yaw, 'next': now}
-            self.say('lost on leg %d (the uncertainty manager): the leg waits, the robot turns on the spot to look for '
-                     'landmarks (L3257)' % self.items[self.cur].route_leg)
-        if not self.sum_lost:
-            self.say('found again after %.0f s of looking: leg %d starts afresh' % (
-                (now - self.looking['since']).to_sec(), self.items[self.cur].route_leg))
-            self.looking = None
+        again, or given up after its full turns, the leg starts afresh (its rules, deadline and
+        monitors). True while the leg waits."""
+        since = self.looking.since()
+        starting = self.sum_lost and since is None and not self.looking.blind
+        what, heading = self.looking.update(now.to_sec(), self.sum_lost, self.yaw() if starting else None)
+        leg = self.items[self.cur].route_leg
+        if what == LookAround.NOTHING:
+            return False
+        if what == LookAround.SEEING:
+            self.say('found again on leg %d: no longer on dead reckoning alone' % leg)
+            return False
+        if what in (LookAround.FOUND, LookAround.GIVE_UP):
+            self.say('found again after %.0f s of looking: leg %d starts afresh' % (now.to_sec() - since, leg)
+                     if what == LookAround.FOUND else
+                     'no landmark found in %g full turn(s) (%.0f s of looking): leg %d goes on by dead reckoning, '
+                     'still lost' % (self.looking.turns, now.to_sec() - since, leg))
             self.start_item(self.cur)
             return True
-        if now >= self.looking['next']:
-            k = self.looking['step'] = self.looking['step'] + 1
-            heading = self.looking['yaw'] + k * self.look_turn
+        if since is None:
+            self.say('lost on leg %d (the uncertainty manager): the leg waits, the robot turns on the spot to look for '
+                     'landmarks (L3257)' % leg)
+        if what == LookAround.TURN:
             keep = [to_si(t, self.items[self.cur].leg) for t in self.leg_sis if t['schema'] == 'avoid_static_obstacle']
             look = SchemaInstantiation(id='look', schema='move_ahead', heading=heading)
             look.parameters.append(SchemaParameter(name='gain', value=self.look_gain))
             self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL, instantiations=keep + [look]))
-            self.looking['next'] = now + rospy.Duration(self.look_step)
         return True
 
     def on_timer(self, _):

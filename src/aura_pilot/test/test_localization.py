@@ -2,11 +2,11 @@
 """The robot finds where it is (Ch. VII) through the scenario runner: with --localization aura
 (the default) the landmark finder and the uncertainty manager place it from its camera,
 encoders and map, and the missions of the shipped worlds arrive (the GRC demo is in
-test_scenario.py). The indoor hallway into room 205; the Table 6 hall corner to corner, a long
-route on which the encoders alone end metres off;
-a lamppost the world moved from its mapped place and a camera covered for a minute, which the
-robot must refuse and ride out. The hallway runs twice, the second time under load, to the same
-true pose."""
+test_scenario.py). The indoor hallway into room 205, with the uncertainty manager and the
+landmark finder killed on the way; the Table 6 hall corner to corner, a long route on which the
+encoders alone end metres off; a lamppost the world moved from its mapped place and a camera
+covered for a minute, which the robot must refuse and ride out. The hallway runs twice, the
+second time under load, to the same true pose."""
 import csv
 import os
 import subprocess
@@ -46,17 +46,28 @@ class Localization(unittest.TestCase):
         held = [int(row['held']) for row in rows if row['held']]
         self.assertAlmostEqual(sum(held) / len(held), r['sum_containment'], places=3)
 
+    # Killed (SIGKILL) mid-mission: the uncertainty manager takes up the map and pose it kept,
+    # not the start pose latched on initialpose; the landmark finder, the pilot's latched SIs.
+    HALL_KILLS = ('--kill', 'uncertainty_manager@100', '--kill', 'landmark_finder@150')
+
     def test_the_hallway_into_room_205_and_again_under_load_to_the_same_pose(self):
-        # Lockstep end to end with the landmark finder and the uncertainty manager in it: the
-        # mission twice, the second time with both cores kept busy, to the same true pose.
-        rc1, r1, out1 = run(HALL, '--timeout', '2000')
+        # Lockstep end to end with the landmark finder and the uncertainty manager in it, each
+        # killed once: the mission twice, the second time with both cores kept busy, to the same
+        # true pose.
+        rc1, r1, out1 = run(HALL, '--timeout', '2000', *self.HALL_KILLS)
         self.assertEqual(rc1, 0, '%s; see %s' % (r1['reason'], out1))
         self.assertEqual(r1['collisions'], 0)
         self.assertLess(r1['final_error_m'], 0.5)
         self.assertLocalized(r1, out1)
+        self.assertEqual([(k['node'], k['at_s']) for k in r1['kills']],
+                         [('/uncertainty_manager', 100.0), ('/landmark_finder', 150.0)], out1)
+        for k in r1['kills']:
+            self.assertNotIn('not_back', k, out1)
+            self.assertNotEqual(k['pid_before'], k['pid_after'])
+        self.assertEqual(r1['lost_events'], 0, 'a respawned manager is not lost (%s)' % out1)
         hogs = [subprocess.Popen(['/usr/bin/python3', '-c', 'while True: pass']) for _ in range(2)]
         try:
-            rc2, r2, out2 = run(HALL, '--timeout', '2000')
+            rc2, r2, out2 = run(HALL, '--timeout', '2000', *self.HALL_KILLS)
         finally:
             for h in hogs:
                 h.kill()
@@ -80,6 +91,14 @@ class Localization(unittest.TestCase):
         self.assertEqual(rc, 0, '%s; see %s' % (r['reason'], out))
         self.assertEqual(r['collisions'], 0)
         self.assertLess(r['final_error_m'], 1.0)
+        # The camera frozen from 180 s to 220 s: its stale frames, bit for bit the same, are refused
+        # by the landmark finder. Taken, their lines pull the heading toward where the robot was
+        # (a heading error p95 of 2.5 degrees and some 170 contradictions where refused: 0.7 and 4).
+        with open(os.path.join(out, 'ros.log')) as f:
+            refused = [float(line.split('the frame of t=')[1].split(' s')[0]) for line in f if 'repeats the one before' in line]
+        self.assertTrue(any(180.0 <= t < 220.0 for t in refused), 'frozen frames refused (%s)' % out)
+        self.assertLess(r['heading_error_deg']['p95'], 1.5, out)
+        self.assertLess(r['landmark_rejections'], 50, out)
         # Taken for where the map has it, the lamppost the sidewalk passes a few feet from pulls the
         # pose a metre aside and out of the map; refused, the pose holds.
         self.assertLocalized(r, out)

@@ -20,6 +20,7 @@ MOAT = os.path.join(HERE, 'data', 'w_grass_moat.yaml')
 YARD = os.path.join(HERE, 'data', 'w_pilot_yard.yaml')
 HALL = os.path.join(HERE, 'data', 'w_blocked_hall.yaml')
 SIDEWALK = os.path.join(HERE, 'data', 'w_blocked_sidewalk.yaml')
+SONAR_FAULTS = os.path.join(HERE, 'data', 'w_sidewalk_sonar_faults.yaml')
 GRC = os.path.join(ROOT, 'src', 'aura_drv_sim', 'worlds', 'grc_mission.yaml')
 sys.path.insert(0, os.path.join(ROOT, 'tools'))
 import random_field  # noqa: E402
@@ -267,6 +268,23 @@ class Scenario(unittest.TestCase):
         self.assertEqual(rc, 0, '%s (%s)' % (r['reason'], out))
         self.assertLess(r['final_error_m'], 0.5)
         return r, out
+
+    def test_a_failing_sonar_ring_is_ridden_out(self):
+        # The front transducer stuck at 0.9 ft from 20 s, the 90 degree one never hearing an
+        # echo, bank 2 dead from 120 s: every consumer of the ring finds the stuck one once the
+        # robot has turned under it and takes its readings for no echo (else the panic stop
+        # holds the robot for good), and the crate is passed with what is left of the ring.
+        rc, r, out = run(SONAR_FAULTS, '--timeout', '1500', '--localization', 'ground_truth')
+        self.assertEqual(rc, 0, '%s (%s)' % (r['reason'], out))
+        self.assertEqual(r['collisions'], 0, out)
+        self.assertLess(r['final_error_m'], 0.5)
+        with open(os.path.join(out, 'ros.log')) as f:
+            stuck = [line for line in f if 'a stuck transducer' in line]
+        for node in ('panic_monitor', 'motor_schema_manager', 'sonar_processor', 'cartographer'):
+            found = [line for line in stuck if node + ':' in line]
+            self.assertEqual(len(found), 1, '%s: %s (%s)' % (node, found, out))
+            self.assertIn('sonar 0 reads 0.274 m', found[0])
+            self.assertGreater(float(found[0].split(', ')[1].split(']')[0]), 20.0, 'not before the fault')
 
     def test_every_node_killed_mid_mission_comes_back_and_the_run_repeats(self):
         r1, out1 = self.killed(self.KILLS)

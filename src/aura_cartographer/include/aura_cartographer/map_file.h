@@ -9,6 +9,7 @@
 
 #include "aura_cartographer/geometry.h"
 
+#include <limits>
 #include <map>
 #include <ostream>
 #include <stdexcept>
@@ -124,6 +125,22 @@ struct MovingObstacle {
   double yield_distance = 0.0;
 };
 
+// `sensor_faults: [...]`: sensors that fail during the run, for tests of what the robot does with
+// bad data. One of `sonar: I` (the ring's I-th transducer, 0-based), `bank: B` or `camera: NAME`,
+// with `fault:` stuck (a sonar that reads `range` whatever is there), max (a sonar that never
+// hears an echo), dead (a bank none of whose transducers hears one) or frozen (a camera that sends
+// its last frame again and again); `from`/`to` in simulated seconds (default: the whole run).
+struct SensorFault {
+  enum class Kind { kSonarStuck, kSonarMax, kBankDead, kCameraFrozen };
+  Kind kind = Kind::kSonarStuck;
+  int index = 0;         // the sonar's or the bank's
+  std::string camera;    // kCameraFrozen
+  double range = 0.0;    // m, kSonarStuck
+  double from = 0.0, to = std::numeric_limits<double>::infinity();  // s
+  std::string entry;     // "sensor_faults[i]", for the simulator's refusal of a sensor the robot lacks
+  bool activeAt(double t) const { return t >= from && t < to; }
+};
+
 struct WorldFile {
   std::string source_file;
   std::string map_path;  // resolved path of the map file
@@ -146,6 +163,7 @@ struct WorldFile {
   // `camera_covered: [[t0, t1], ...]`: simulated seconds during which the camera sees nothing
   // (a lens covered), for tests of what the robot does without vision.
   std::vector<std::pair<double, double>> camera_covered;
+  std::vector<SensorFault> sensor_faults;
 };
 
 class MapError : public std::runtime_error {

@@ -26,6 +26,7 @@
 #include <aura_msgs/LegStatus.h>
 #include <aura_msgs/PerceivedObstacles.h>
 #include <aura_msgs/Route.h>
+#include <aura_cartographer/sonar_health.h>
 #include <aura_msgs/SonarScan.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
@@ -98,6 +99,7 @@ class StmManager {
   void setKnown(std::function<bool(const Eigen::Vector2d&, double)> known) { known_ = std::move(known); }
 
  private:
+  aura::SonarHealth health_;  // stuck transducers silenced (sonar_health.h)
   void onRoute(const aura_msgs::Route::ConstPtr& r) {
     route_ = r;
     // The pilot's STARTED for this route's leg may have come first (it comes from the pilot, the
@@ -165,7 +167,10 @@ class StmManager {
     ROS_INFO("cartographer: STM grid re-anchored to leg %u of route %u", s.leg_index, s.route_id);
   }
 
-  void onScan(const aura_msgs::SonarScan::ConstPtr& s) {
+  void onScan(const aura_msgs::SonarScan::ConstPtr& raw) {
+    std::vector<int> stuck;
+    const aura_msgs::SonarScan::ConstPtr s = health_.check(raw, &stuck);
+    for (int i : stuck) ROS_WARN("cartographer: STM: %s", SonarHealth::describe(*raw, i).c_str());
     // The robot's pose at the scan, in the map frame (the scan carries it in odom).
     double x = s->pose.pose.position.x, y = s->pose.pose.position.y;
     tf2::Quaternion q(s->pose.pose.orientation.x, s->pose.pose.orientation.y, s->pose.pose.orientation.z, s->pose.pose.orientation.w);

@@ -138,6 +138,7 @@ class DrvSim {
       sensors_.push_back(std::move(s));
     }
     loadCameras(pnh, static_cast<uint32_t>(seed));
+    checkSensorFaults(world_path);
     // When the first scan goes out (its last bank fires; the ring starts at t = 0), for lockstep
     // consumers that must know whether a scan is owed before any has come: ~first_scan_out.
     if (!banks_.empty()) {
@@ -325,6 +326,7 @@ class DrvSim {
     image_transport::Publisher depth_pub;
     double period = 0.5, next = 0.0;  // frames at index * period, from the first period on
     uint64_t index = 1;
+    CameraFrame held;  // a frozen camera's frame, sent again and again
   };
 
   // The <aura_camera>s of the URDF; ~camera false leaves them out, ~camera_rate (Hz, > 0)
@@ -356,6 +358,51 @@ class DrvSim {
     pnh.setParam("camera_period", period);
   }
 
+  // The world's sensor_faults must name sensors this robot has.
+  void checkSensorFaults(const std::string& world_path) const {
+    using K = ltm::SensorFault::Kind;
+    for (const ltm::SensorFault& f : world_file_.sensor_faults) {
+      std::string why;
+      if ((f.kind == K::kSonarStuck || f.kind == K::kSonarMax) && f.index >= static_cast<int>(sensors_.size()))
+        why = "sonar " + std::to_string(f.index) + ": the robot has sonars 0 to " + std::to_string(sensors_.size() - 1);
+      if (f.kind == K::kBankDead && !banks_.count(f.index)) {
+        why = "bank " + std::to_string(f.index) + ": the robot's banks are";
+        for (const auto& b : banks_) why += " " + std::to_string(b.first);
+      }
+      if (f.kind == K::kCameraFrozen &&
+          std::none_of(cameras_.begin(), cameras_.end(), [&](const Camera& c) { return c.mount.name == f.camera; }))
+        why = "camera '" + f.camera + "': " + (cameras_.empty() ? "the robot has no camera (or ~camera is false)"
+                                                                 : "the robot's camera is '" + cameras_.front().mount.name + "'");
+      if (!why.empty()) throw std::runtime_error("drv_sim: " + world_path + ": " + f.entry + ": " + why);
+    }
+  }
+
+  // A sonar reading as the world's sensor_faults make it at t.
+  void applySonarFaults(size_t idx, int bank, double t, SonarReading* r) const {
+    using K = ltm::SensorFault::Kind;
+    for (const ltm::SensorFault& f : world_file_.sensor_faults) {
+      if (!f.activeAt(t)) continue;
+      const bool mine = ((f.kind == K::kSonarStuck || f.kind == K::kSonarMax) && f.index == static_cast<int>(idx)) ||
+                        (f.kind == K::kBankDead && f.index == bank);
+      if (!mine) continue;
+      if (f.kind == K::kSonarStuck) {
+        r->range = f.range;
+        r->echo = true;
+        r->object = "fault";
+      } else {
+        r->range = sensors_[idx].plugin->maxRange();
+        r->echo = false;
+        r->object.clear();
+      }
+    }
+  }
+
+  bool frozen(const Camera& c, double t) const {
+    for (const ltm::SensorFault& f : world_file_.sensor_faults)
+      if (f.kind == ltm::SensorFault::Kind::kCameraFrozen && f.camera == c.mount.name && f.activeAt(t)) return true;
+    return false;
+  }
+
   bool covered(double t) const {
     for (const auto& iv : world_file_.camera_covered)
       if (t >= iv.first && t < iv.second) return true;
@@ -368,8 +415,16 @@ class DrvSim {
     if (c.pub.getNumSubscribers() == 0 && c.depth_pub.getNumSubscribers() == 0 && !log_.is_open()) return;
     const Pose2D p = world_->robotPose();
     const vision::CameraMount mount = drv::cameraMount(c.mount);
-    CameraFrame f = c.plugin->capture(vision::CameraPose::fromRobot(p.x, p.y, p.yaw, mount),
-                                      world_->movingObstaclePositions(), c.index);
+    CameraFrame f;
+    if (frozen(c, t) && !c.held.image.empty()) {
+      f.image = c.held.image.clone();  // the frozen camera's frame again, under a new stamp
+      f.depth = c.held.depth.clone();
+    } else {
+      f = c.plugin->capture(vision::CameraPose::fromRobot(p.x, p.y, p.yaw, mount), world_->movingObstaclePositions(),
+                            c.index);
+      c.held = CameraFrame();
+      if (frozen(c, t)) c.held = CameraFrame{f.image.clone(), f.depth.clone()};
+    }
     if (covered(t)) {
       f.image.setTo(0);  // the lens covered: nothing but black
       f.depth.setTo(0);
@@ -580,6 +635,7 @@ class DrvSim {
       const Eigen::Vector3d origin(p.x + c * s.mount.position.x() - sn * s.mount.position.y(),
                                    p.y + sn * s.mount.position.x() + c * s.mount.position.y(), s.mount.position.z());
       s.last = s.plugin->measure(*world_, origin, p.yaw + s.mount.yaw);
+      applySonarFaults(idx, it->first, t, &s.last);
       period = std::max(period, s.plugin->pingDuration());
       sensor_msgs::Range r;
       r.header.stamp = ros::Time(t);

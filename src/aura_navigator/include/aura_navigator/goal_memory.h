@@ -9,7 +9,7 @@
 // the goal topic, as the client once sent it; only by the same launch (param_memory.h).
 #pragma once
 
-#include "aura_navigator/param_memory.h"
+#include <aura_cartographer/param_memory.h>
 
 #include <ros/ros.h>
 

@@ -13,7 +13,7 @@
 // pilot failure, the navigator may initiate replanning without reinvoking the mission planner",
 // L1028; L2043).
 #include "aura_navigator/navigator.h"
-#include "aura_navigator/param_memory.h"
+#include <aura_cartographer/param_memory.h>
 #include <aura_cartographer/meadow_map_msg.h>
 
 #include "aura_cartographer/markers.h"
@@ -507,7 +507,7 @@ class NavigatorNode {
   nav::PlanOptions defaults_;
   Mission mission_;
   uint32_t next_route_id_ = 1;
-  nav::ParamMemory memory_{ros::NodeHandle("~")};
+  ParamMemory memory_{ros::NodeHandle("~")};
 };
 
 }  // namespace

@@ -43,6 +43,7 @@ struct LandmarkFinderConfig {
   FinderParams finder;
   double default_threshold = 0.7;  // certainty an identification needs when the SI gives none (Fig. 51's 70%)
   bool seek_all = false;           // without the pilot's SIs, look for every recognizable landmark of LTM
+  bool refuse_repeated = true;     // a frame that repeats the one before bit for bit identifies nothing (beyond the text)
   bool lockstep = false;
   double input_timeout = 2.0;      // s (wall) a lockstep frame waits for the map of its instant
   std::string robot_frame = "base_footprint", camera_link = "camera_link";
@@ -88,6 +89,11 @@ class LandmarkFinder {
   std::optional<CameraMount> mount_;
   FastLineFinder flf_;
   bool wait_sum_ = true;
+  // The frame before, to refuse a frame that repeats it bit for bit: a camera that no longer
+  // refreshes (its pixel noise alone makes every real frame differ), whose stale lines would
+  // pull the pose back to where the robot was.
+  cv::Mat previous_;
+  unsigned frozen_frames_ = 0;
   perception::LockstepHold hold_;  // the simulation waits for each frame to be processed
 };
 

@@ -4,12 +4,15 @@
 // out again every half second of wall time (one sent before drv_sim connected is lost).
 #pragma once
 
+#include <ros/master.h>
 #include <ros/ros.h>
+#include <ros/topic_manager.h>
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/Header.h>
 
 #include <algorithm>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <string>
 
@@ -27,6 +30,7 @@ class LockstepHold {
   // released past t = 0 never lets through an input this node would miss.
   void start(ros::NodeHandle& nh, std::function<bool()> connected, const std::string& name, double ahead) {
     connected_ = std::move(connected);
+    started_ = ros::WallTime::now();
     name_ = name;
     ahead_ = ahead;
     pub_ = nh.advertise<std_msgs::Header>("drv_sim/lockstep_hold", 10);
@@ -52,6 +56,30 @@ class LockstepHold {
     return joined_ > kMidRun ? joined_ : 0.0;
   }
   static constexpr double kMidRun = 1.0;  // s
+
+  // Whether every subscriber the master lists for each topic this node publishes (tf and
+  // rosout too) is connected to it. A node that comes back mid-run holds the simulation until
+  // they are: what it publishes before its subscribers have connected again is lost, and they
+  // would wait for it in vain. After kSubscriberWait of wall time it goes on regardless.
+  bool subscribersConnected() {
+    if (ros::WallTime::now() - started_ > ros::WallDuration(kSubscriberWait)) return true;
+    XmlRpc::XmlRpcValue req, res, payload;
+    req[0] = ros::this_node::getName();
+    if (!ros::master::execute("getSystemState", req, res, payload, false) || payload.size() < 2) return false;
+    std::map<std::string, size_t> registered;
+    for (int i = 0; i < payload[1].size(); ++i)
+      registered[static_cast<std::string&>(payload[1][i][0])] = static_cast<size_t>(payload[1][i][1].size());
+    for (int i = 0; i < payload[0].size(); ++i) {
+      XmlRpc::XmlRpcValue& nodes = payload[0][i][1];
+      const std::string topic = static_cast<std::string&>(payload[0][i][0]);
+      for (int k = 0; k < nodes.size(); ++k)
+        if (static_cast<std::string&>(nodes[k]) == ros::this_node::getName() &&
+            ros::TopicManager::instance()->getNumSubscribers(topic) < registered[topic])
+          return false;
+    }
+    return true;
+  }
+  static constexpr double kSubscriberWait = 10.0;  // s (wall)
 
   // The input stamped `t` (s) has been taken in: the simulation may run to t + ahead.
   void taken(double t) {
@@ -80,6 +108,7 @@ class LockstepHold {
   }
 
   std::function<bool()> connected_;
+  ros::WallTime started_;
   std::string name_;
   double ahead_ = 0.3, last_ = 0.0;
   bool took_ = false;

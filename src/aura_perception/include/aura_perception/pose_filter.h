@@ -56,6 +56,11 @@ class PoseFilter {
                   double distance, double dist_tol, double angle, double angle_tol);
   // Moves the estimate to (x, y, heading) without changing its covariance (a clamp into the map).
   void setMean(double x, double y, double heading);
+  // The whole state as mean() and covariance() gave it (a respawned node taking up where it was).
+  void restore(const State& x, const Cov& P) {
+    x_ = x;
+    P_ = P;
+  }
 
   const State& mean() const { return x_; }
   const Cov& covariance() const { return P_; }

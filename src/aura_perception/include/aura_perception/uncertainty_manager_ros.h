@@ -12,6 +12,9 @@
 //              tf map -> odom
 // With ~lockstep, the tick at t waits for the identifications of every camera frame up to
 // t - ~vision_latency, so a run repeats exactly however loaded the machine is.
+// Respawned in the same launch (~launch_id), it takes up the state it kept on the parameter
+// server every ~memory_period (the map, the filter, the last encoder report, the counters) and
+// ignores a start pose older than that state; the identifications of the frames since are lost.
 #pragma once
 
 #include "aura_perception/lockstep_hold.h"
@@ -19,6 +22,7 @@
 #include "aura_perception/spatial_uncertainty_map.h"
 
 #include <aura_cartographer/map_file.h>
+#include <aura_cartographer/param_memory.h>
 #include <aura_msgs/LandmarkIdentifications.h>
 #include <aura_msgs/MeadowMap.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
@@ -49,6 +53,7 @@ struct UncertaintyManagerConfig {
   int suspect_after = 3;                // rejections in a row that make a landmark suspect (misidentified, L3337)
   double sum_margin = 0.0762;           // m (0.25 ft) added to a distance's tolerance when the map is sliced
   double sum_angle_margin = 0.00873;    // rad (0.5 deg) added to an angle's
+  double memory_period = 1.0;           // s (simulated) between copies of the state kept for a respawn; 0: none
   std::string map_frame = "map", odom_frame = "odom", robot_frame = "base_footprint";
   bool lockstep = false;
 
@@ -88,6 +93,9 @@ class UncertaintyManager {
              double turned, double* surprise = nullptr) const;
   void updateLost(const aura_msgs::LandmarkIdentifications& frame, int accepted);
   void publish(const OdomPose& now);
+  // The respawn memory: keep() the state now and then, restore() it in a respawned node.
+  void keep(const OdomPose& now, const PoseRegion& flushed);
+  bool restore();
   void publishMarkers(const ros::Time& stamp, const PoseRegion& r, double bx, double by, double byaw);
   const ltm::TerrainErrorStats& statsAt(const Vec2& p) const;
   PoseRegion current() const;
@@ -119,6 +127,10 @@ class UncertaintyManager {
   bool lost_ = false;
   std::map<std::string, int> rejected_run_;
   double last_markers_ = -1.0;
+  ParamMemory memory_;
+  double kept_at_ = -1e9;      // when the state was last kept
+  double known_since_ = -1.0;  // the instant of the state taken up: an older start pose is not taken
+  bool resumed_ = false;       // taken up; the first encoder report since not yet in
 };
 
 }  // namespace uncertainty

@@ -25,6 +25,7 @@
 #include <aura_msgs/Blockage.h>
 #include <aura_msgs/MotorCommand.h>
 #include <aura_msgs/Panic.h>
+#include <aura_cartographer/sonar_health.h>
 #include <aura_msgs/SonarScan.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -88,6 +89,7 @@ class PanicMonitor {
   };
 
  private:
+  aura::SonarHealth health_;  // stuck transducers silenced (sonar_health.h)
   void onOdom(const nav_msgs::Odometry::ConstPtr& o) {
     std::lock_guard<std::mutex> l(mu_);
     if (lockstep_) {
@@ -169,8 +171,11 @@ class PanicMonitor {
     panic_out_ = true;
   }
 
-  void onScan(const aura_msgs::SonarScan::ConstPtr& msg) {
+  void onScan(const aura_msgs::SonarScan::ConstPtr& raw) {
     std::unique_lock<std::mutex> l(mu_);
+    std::vector<int> stuck;
+    const aura_msgs::SonarScan::ConstPtr msg = health_.check(raw, &stuck);
+    for (int i : stuck) ROS_WARN("panic_monitor: %s", aura::SonarHealth::describe(*raw, i).c_str());
     panic_out_ = false;
     if (lockstep_) awaitMotion(msg, l);
     Scan s;

@@ -11,6 +11,7 @@
 
 #include <aura_msgs/Doors.h>
 #include <aura_msgs/PerceivedObstacles.h>
+#include <aura_cartographer/sonar_health.h>
 #include <aura_msgs/SonarScan.h>
 #include <ros/ros.h>
 #include <tf2/LinearMath/Matrix3x3.h>
@@ -63,7 +64,11 @@ class SonarProcessor {
   }
 
  private:
-  void onScan(const aura_msgs::SonarScan::ConstPtr& m) {
+  aura::SonarHealth health_;  // stuck transducers silenced (sonar_health.h)
+  void onScan(const aura_msgs::SonarScan::ConstPtr& raw) {
+    std::vector<int> stuck;
+    const aura_msgs::SonarScan::ConstPtr m = health_.check(raw, &stuck);
+    for (int i : stuck) ROS_WARN("sonar_processor: %s", aura::SonarHealth::describe(*raw, i).c_str());
     RingScan s;
     s.stamp = m->header.stamp.toSec();
     s.ranges.assign(m->ranges.begin(), m->ranges.end());

@@ -42,6 +42,7 @@
 #include <aura_msgs/SchemaCommand.h>
 #include <aura_msgs/SchemaStatus.h>
 #include <aura_msgs/SchemaVectors.h>
+#include <aura_cartographer/sonar_health.h>
 #include <aura_msgs/SonarScan.h>
 #include <aura_schema_manager/MotorSchemaManagerConfig.h>
 #include <dynamic_reconfigure/server.h>
@@ -277,6 +278,7 @@ class MotorSchemaManager {
   }
 
  private:
+  aura::SonarHealth health_;  // stuck transducers silenced (sonar_health.h)
   // The wall-clock loop on roscpp's poll thread, woken by a periodic timerfd (absolute deadlines:
   // a late cycle does not push the next back) that sits in the poll thread's own poll set. That
   // thread is the one that reads every subscription's socket and writes every publication's, so
@@ -514,8 +516,11 @@ class MotorSchemaManager {
     stall_.reset();
   }
 
-  void onScan(const aura_msgs::SonarScan::ConstPtr& s) {
+  void onScan(const aura_msgs::SonarScan::ConstPtr& raw) {
     std::lock_guard<std::mutex> l(mu_);
+    std::vector<int> stuck;
+    const aura_msgs::SonarScan::ConstPtr s = health_.check(raw, &stuck);
+    for (int i : stuck) ROS_WARN("motor_schema_manager: %s", aura::SonarHealth::describe(*raw, i).c_str());
     // The ring's period and when in it the scan goes out (its last bank's firing, the largest
     // offset): awaitInputs knows from them when the next scan is owed.
     if (s->scan_period > 0)

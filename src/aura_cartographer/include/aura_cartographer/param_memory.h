@@ -12,7 +12,6 @@
 #include <vector>
 
 namespace aura {
-namespace nav {
 
 template <class M>
 std::vector<char> serializedBytes(const M& m) {
@@ -75,5 +74,4 @@ class ParamMemory {
   std::string launch_;
 };
 
-}  // namespace nav
 }  // namespace aura
