@@ -62,6 +62,19 @@ def dump_world(world):
     return w
 
 
+def fatal_in(log):
+    """The last FATAL line of a run's ros.log (why a node refused to start), or ''."""
+    try:
+        with open(log, errors='replace') as f:
+            lines = [l for l in f if '[FATAL]' in l]
+    except OSError:
+        return ''
+    if not lines:
+        return ''
+    text = lines[-1].split(']: ', 1)[-1]
+    return ': ' + text.replace('\x1b[0m', '').strip()
+
+
 def finite(text):
     """An argparse type: a float that is a number (not nan, not inf)."""
     try:
@@ -490,7 +503,8 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
             break
         except RuntimeError:
             if time.monotonic() > end or not alive():
-                raise SystemExit('scenario: the simulator did not come up (see %s/ros.log)' % out)
+                raise SystemExit('scenario: the simulator did not come up%s (see %s/ros.log)' % (
+                    fatal_in(os.path.join(out, 'ros.log')), out))
     if a.free_running is not None:
         lock = FreeRunning()
     client = actionlib.SimpleActionClient('aura/navigate', NavigateAction)

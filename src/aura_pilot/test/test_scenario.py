@@ -21,6 +21,7 @@ YARD = os.path.join(HERE, 'data', 'w_pilot_yard.yaml')
 HALL = os.path.join(HERE, 'data', 'w_blocked_hall.yaml')
 SIDEWALK = os.path.join(HERE, 'data', 'w_blocked_sidewalk.yaml')
 SONAR_FAULTS = os.path.join(HERE, 'data', 'w_sidewalk_sonar_faults.yaml')
+PEDESTRIAN = os.path.join(HERE, 'data', 'w_pedestrian_head_on.yaml')
 GRC = os.path.join(ROOT, 'src', 'aura_drv_sim', 'worlds', 'grc_mission.yaml')
 sys.path.insert(0, os.path.join(ROOT, 'tools'))
 import random_field  # noqa: E402
@@ -124,6 +125,15 @@ class RunnerInput(unittest.TestCase):
         self.assertNotIn('Traceback', p.stderr)
         self.assertFalse(os.path.exists(os.path.join(out, 'result.json')))
         return p.stderr
+
+    def test_a_sensor_fault_on_a_sensor_the_robot_lacks_is_refused(self):
+        with open(SONAR_FAULTS) as f:
+            text = f.read().replace('map: sidewalk_lawn.yaml', 'map: ' + os.path.join(HERE, 'data', 'sidewalk_lawn.yaml'))
+        bad = os.path.join(tempfile.mkdtemp(prefix='aura_scenario_'), 'w.yaml')
+        with open(bad, 'w') as f:
+            f.write(text.replace('{sonar: 6, fault: max}', '{sonar: 30, fault: max}'))
+        err = self.refused(bad, '--localization', 'ground_truth')
+        self.assertIn('sensor_faults[1]: sonar 30: the robot has sonars 0 to 23', err)
 
     def test_a_map_file_is_not_a_world(self):
         err = self.refused(os.path.join(ROOT, 'maps', 'umass_grc_outdoor.yaml'))
@@ -285,6 +295,17 @@ class Scenario(unittest.TestCase):
             self.assertEqual(len(found), 1, '%s: %s (%s)' % (node, found, out))
             self.assertIn('sonar 0 reads 0.274 m', found[0])
             self.assertGreater(float(found[0].split(', ')[1].split(']')[0]), 20.0, 'not before the fault')
+
+    def test_a_pedestrian_walking_straight_at_the_robot_is_fled(self):
+        # Panic-avoid (flight, L2906) on the raw ring: the approach is followed along one direction
+        # of the world while the robot weaves, through the echoes the Polaroid drops, and the
+        # flight's 90 degree turn settles in time for its run.
+        rc, r, out = run(PEDESTRIAN, '--timeout', '1000', '--localization', 'ground_truth')
+        self.assertEqual(r['collisions'], 0, 'the pedestrian touched the robot (%s)' % out)
+        self.assertEqual(rc, 0, '%s (%s)' % (r['reason'], out))
+        with open(os.path.join(out, 'ros.log')) as f:
+            flights = [line for line in f if 'head-on approach' in line and 'flight' in line]
+        self.assertGreaterEqual(len(flights), 1, 'the flight reflex acted (%s)' % out)
 
     def test_every_node_killed_mid_mission_comes_back_and_the_run_repeats(self):
         r1, out1 = self.killed(self.KILLS)

@@ -306,8 +306,11 @@ class VehicleInterface {
   // The rate toward a target `left` away: the speed limit, the braking curve, and never more
   // than what covers `left` in one control period (at a coarse rate the braking curve alone
   // steps past the target and hunts round it for ever, so a primitive never ends).
+  // The rate toward a target `left` away: the trapezoid's, and near the end half the gap per
+  // period. The encoders report the motion one period late, so closing the whole gap each period
+  // overshoots and rings (a 90 degree flight turn took 3 s to settle); half is critically damped.
   double profile(double left, double vmax, double a) const {
-    const double v = std::min({std::fabs(vmax), std::sqrt(2.0 * a * std::fabs(left)), std::fabs(left) / period_});
+    const double v = std::min({std::fabs(vmax), std::sqrt(2.0 * a * std::fabs(left)), std::fabs(left) / (2.0 * period_)});
     return left >= 0 ? v : -v;
   }
 
