@@ -13,7 +13,6 @@ double wrap(double a) {
   return a;
 }
 bool valid(double r) { return std::isfinite(r) && r >= 0; }
-bool echo(const Scan& s, double r) { return valid(r) && r < s.max_range - 1e-6; }
 }  // namespace
 
 std::vector<int> leadingSonars(const Scan& s, double direction, double sector) {
@@ -73,23 +72,6 @@ std::optional<Blockage> blockage(const Scan& s, double heading, const PanicParam
   return b;
 }
 
-// The transducer of `h` whose beam pointed nearest to the world direction `world` (rad, odom),
-// if within half the spacing of the ring's beams; -1 otherwise.
-int PanicAvoid::facing(const Scan& h, double world) {
-  const size_t n = h.angles.size();
-  const double half = n > 1 ? M_PI / static_cast<double>(n) + 1e-9 : M_PI;
-  int best = -1;
-  double off = half;
-  for (size_t j = 0; j < n; ++j) {
-    const double d = std::fabs(wrap(h.heading + h.angles[j] - world));
-    if (d <= off) {
-      off = d;
-      best = static_cast<int>(j);
-    }
-  }
-  return best;
-}
-
 PanicAvoid::Decision PanicAvoid::update(const Scan& s, double speed, double motion_direction, double turn_rate) {
   Decision d;
   const size_t n = s.ranges.size();
@@ -110,14 +92,9 @@ PanicAvoid::Decision PanicAvoid::update(const Scan& s, double speed, double moti
       // The range rate: a least-squares slope over the window.
       double st = 0, sr = 0, stt = 0, str = 0, jump = 0, last_t = 0, last_r = -1;
       int k = 0;
-      // Along the direction of the world transducer i faces now: in each scan of the window,
-      // the reading of the transducer that faced it then (within half a spacing).
-      const double world = s.heading + s.angles[i];
       for (const Scan& h : history_) {
-        const int j = facing(h, world);
-        if (j < 0) continue;
-        const double r = h.ranges[static_cast<size_t>(j)];
-        if (!echo(h, r)) continue;  // no echo (the Polaroid drops some): no sample
+        const double r = h.ranges[i];
+        if (!valid(r)) continue;
         const double t = h.stamp - s.stamp;
         // The fastest change between two scans of the window: a jump spoils the whole fit.
         if (last_r >= 0 && t - last_t > 1e-9) jump = std::max(jump, std::fabs(r - last_r) / (t - last_t));
@@ -131,14 +108,10 @@ PanicAvoid::Decision PanicAvoid::update(const Scan& s, double speed, double moti
       }
       const double den = k * stt - st * st;
       const bool watched = !moving || std::fabs(wrap(s.angles[i] - motion_direction)) <= p_.sector + 1e-9;
-      // A few samples of the window may be missing (dropped echoes); a dropout now leaves the
-      // count of confirming scans as it stands.
-      const int need = std::max(3, static_cast<int>(history_.size()) - 3);
-      if (!watched || k < need || den <= 1e-12) {
+      if (!watched || k < static_cast<int>(history_.size()) || den <= 1e-12 || !valid(s.ranges[i])) {
         confirmations_[i] = 0;
         continue;
       }
-      if (!echo(s, s.ranges[i])) continue;
       const double rate = (k * str - st * sr) / den;  // m/s, negative when closing
       // Closing speed of the object itself: the range rate less the robot's own approach.
       const double own = speed * std::cos(wrap(s.angles[i] - motion_direction));

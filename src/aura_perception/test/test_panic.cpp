@@ -103,45 +103,14 @@ TEST(Panic, AvoidOnAConfirmedHeadOnApproach) {
   }
   EXPECT_GE(fired, 10) << "not before a full rate window (8 scans), time to contact under 5 s, 3 confirming scans";
   EXPECT_LE(fired, 19) << "it comes at 0.5 m/s from 3 m";
-  // The Polaroid drops an echo now and then (a reading at the maximum): the samples missing
-  // from the window do not spoil it.
-  PanicAvoid drops;
-  fired = -1;
-  for (int k = 0; k < 25 && fired < 0; ++k) {
-    Scan w = ring(7.0);
-    w.max_range = 7.7724;
-    w.stamp = 0.14 * k;
-    w.ranges[0] = k % 4 == 3 ? 7.7724 : std::round((3.5 - 0.5 * w.stamp) / 0.03048) * 0.03048;
-    if (drops.update(w, 0.0, 0.0).avoid) fired = k;
-  }
-  EXPECT_GE(fired, 10);
-  EXPECT_LE(fired, 20) << "echoes dropped one scan in four";
-  // Spinning fast: range rates mean nothing, no flight.
+  // Turning: range rates mean nothing, no flight.
   PanicAvoid t;
   Scan r = ring(3.0);
   for (int k = 0; k < 20; ++k) {
     r.stamp = 0.14 * k;
     r.ranges[0] = 3.0 - 0.5 * r.stamp;
-    EXPECT_FALSE(t.update(r, 0.0, 0.0, 2.0).avoid);
+    EXPECT_FALSE(t.update(r, 0.0, 0.0, 0.5).avoid);
   }
-  // Turning (0.2 rad/s, the weave of a robot on its way) while something comes at it
-  // from a fixed direction of the world: the range rate is followed from transducer to
-  // transducer as the ring turns under it, and the robot flees.
-  PanicAvoid slow;
-  fired = -1;
-  for (int k = 0; k < 30 && fired < 0; ++k) {
-    Scan w = ring(7.0);
-    w.stamp = 0.14 * k;
-    w.heading = 0.2 * w.stamp;
-    // The object due east of the robot (world direction 0), in the 30 degree cone of every
-    // transducer whose axis is within 15 degrees of it.
-    for (size_t j = 0; j < 24; ++j)
-      if (std::fabs(std::remainder(w.heading + w.angles[j], 2 * M_PI)) < M_PI / 12)
-        w.ranges[j] = std::round((3.5 - 0.5 * w.stamp) / 0.03048) * 0.03048;
-    if (slow.update(w, 0.0, 0.0, 0.2).avoid) fired = k;
-  }
-  EXPECT_GE(fired, 10);
-  EXPECT_LE(fired, 24) << "followed across the transducers the turn brought round";
   // The robot's own approach to a standing wall is no threat for flight (panic-stop handles
   // it), whatever the 0.1 ft quantization does to the readings.
   for (double v : {0.12, 0.3}) {

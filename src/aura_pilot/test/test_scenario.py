@@ -21,7 +21,6 @@ YARD = os.path.join(HERE, 'data', 'w_pilot_yard.yaml')
 HALL = os.path.join(HERE, 'data', 'w_blocked_hall.yaml')
 SIDEWALK = os.path.join(HERE, 'data', 'w_blocked_sidewalk.yaml')
 SONAR_FAULTS = os.path.join(HERE, 'data', 'w_sidewalk_sonar_faults.yaml')
-PEDESTRIAN = os.path.join(HERE, 'data', 'w_pedestrian_head_on.yaml')
 GRC = os.path.join(ROOT, 'src', 'aura_drv_sim', 'worlds', 'grc_mission.yaml')
 sys.path.insert(0, os.path.join(ROOT, 'tools'))
 import random_field  # noqa: E402
@@ -295,17 +294,6 @@ class Scenario(unittest.TestCase):
             self.assertEqual(len(found), 1, '%s: %s (%s)' % (node, found, out))
             self.assertIn('sonar 0 reads 0.274 m', found[0])
             self.assertGreater(float(found[0].split(', ')[1].split(']')[0]), 20.0, 'not before the fault')
-
-    def test_a_pedestrian_walking_straight_at_the_robot_is_fled(self):
-        # Panic-avoid (flight, L2906) on the raw ring: the approach is followed along one direction
-        # of the world while the robot weaves, through the echoes the Polaroid drops, and the
-        # flight's 90 degree turn settles in time for its run.
-        rc, r, out = run(PEDESTRIAN, '--timeout', '1000', '--localization', 'ground_truth')
-        self.assertEqual(r['collisions'], 0, 'the pedestrian touched the robot (%s)' % out)
-        self.assertEqual(rc, 0, '%s (%s)' % (r['reason'], out))
-        with open(os.path.join(out, 'ros.log')) as f:
-            flights = [line for line in f if 'head-on approach' in line and 'flight' in line]
-        self.assertGreaterEqual(len(flights), 1, 'the flight reflex acted (%s)' % out)
 
     def test_every_node_killed_mid_mission_comes_back_and_the_run_repeats(self):
         r1, out1 = self.killed(self.KILLS)

@@ -10,7 +10,6 @@
 // Angles in the robot frame (0 ahead, counter-clockwise), ranges in metres.
 #pragma once
 
-#include <limits>
 #include <optional>
 #include <vector>
 
@@ -28,10 +27,7 @@ struct PanicParams {
   double closing_speed = 0.061;   // m/s: 0.2 ft/s beyond the robot's own (A27)
   double max_closing_speed = 3.0; // m/s: faster is a range jump, not an approach (not in the text: a running person)
   double avoid_distance = 0.9144; // m: how far to run sideways (3 ft; not in the text)
-  double turning_rate = 1.5;      // rad/s: turning faster than this, range rates are not trusted (a
-                                  // slower turn, the weave of a robot dodging at up to ~0.8 rad/s,
-                                  // is followed: each range rate is fitted along one direction of
-                                  // the world, from whichever transducer faced it)
+  double turning_rate = 0.05;     // rad/s: turning faster than this, range rates are not trusted
   int rate_window = 8;            // scans the range rate is fitted over: readings come in 0.1 ft steps,
                                   // so a rate from two scans 0.14 s apart is +-0.2 m/s of noise
 };
@@ -40,8 +36,6 @@ struct Scan {
   double stamp = 0;               // s
   std::vector<double> ranges;     // m; non-finite = dropped
   std::vector<double> angles;     // rad, robot frame
-  double heading = 0;             // rad (odom): the robot's heading at the scan
-  double max_range = std::numeric_limits<double>::infinity();  // m: a reading this long is no echo
 };
 
 // The transducers within the sector round a direction (rad, robot frame).
@@ -86,13 +80,11 @@ class PanicAvoid {
   };
   // The robot's own speed toward each reading is speed * cos(bearing - motion_direction): right
   // for a small object, not for a wall seen obliquely (its range falls as speed / cos), so while
-  // the robot moves only the leading sonars are watched. Ranges are followed along directions of
-  // the world (the scans' headings), so a slow turn keeps the window; a turn faster than
-  // turning_rate starts it again.
+  // the robot moves only the leading sonars are watched; while it turns ranges mean nothing and
+  // the window starts again.
   Decision update(const Scan& s, double speed, double motion_direction, double turn_rate = 0.0);
 
  private:
-  static int facing(const Scan& h, double world);
   PanicParams p_;
   std::vector<Scan> history_;  // the last rate_window scans
   std::vector<int> confirmations_;

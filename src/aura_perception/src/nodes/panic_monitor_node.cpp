@@ -190,9 +190,6 @@ class PanicMonitor {
       s.ranges.push_back(r);
       s.angles.push_back(i < msg->angles.size() ? msg->angles[i] : 0.0);
     }
-    const auto& q = msg->pose.pose.orientation;
-    if (msg->max_range > 0) s.max_range = msg->max_range;
-    s.heading = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
     dropped_ += dropped;
     ros::Time now = ros::Time::now();
     if (lockstep_) {
