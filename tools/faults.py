@@ -72,10 +72,13 @@ def _missing(master, name, pubs, subs):
     return ('not connected: ' + ', '.join(unconnected)) if unconnected else ''
 
 
-def kill_and_wait_back(master, name, timeout=60.0):
+def kill_and_wait_back(master, name, timeout=60.0, rejoined=None):
     """Kill `name` with SIGKILL and wait (wall time, up to `timeout`) until it is back.
-    Returns a dict: node, pid_before, pid_after, back_after_wall_s, and `not_back` with the
-    reason when it did not come back in time."""
+    `rejoined(since)`, for a node in the lockstep: whether it has held the lockstep since the
+    monotonic instant `since`, when its new process was first seen (a node holds it only once
+    its inputs are in). Returns a dict:
+    node, pid_before, pid_after, back_after_wall_s, and `not_back` with the reason when it did
+    not come back in time."""
     pid = pid_of(master, name)
     if pid is None:
         return {'node': name, 'not_back': 'no such node is running'}
@@ -83,10 +86,14 @@ def kill_and_wait_back(master, name, timeout=60.0):
     t0 = time.monotonic()
     os.kill(pid, signal.SIGKILL)
     why = 'no new process'
+    new_seen = None
     while time.monotonic() - t0 < timeout:
         now = pid_of(master, name)
         if now is not None and now != pid:
+            new_seen = new_seen or time.monotonic()  # after it, no hold comes from the old process
             why = _missing(master, name, pubs, subs)
+            if not why and rejoined is not None and not rejoined(new_seen):
+                why = 'not holding the lockstep again'
             if not why:
                 return {'node': name, 'pid_before': pid, 'pid_after': now,
                         'back_after_wall_s': round(time.monotonic() - t0, 2)}

@@ -386,7 +386,7 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
     import actionlib
     import rospy
     from actionlib_msgs.msg import GoalStatus
-    from aura_drv_sim.lockstep import LockstepClient
+    from aura_drv_sim.lockstep import HoldWatch, LockstepClient
     import tf2_ros
     from aura_msgs.msg import Collision, LegStatus, NavigateAction, NavigateGoal, Route, SpatialUncertaintyMap
     from nav_msgs.msg import Odometry
@@ -565,12 +565,27 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
             # it back, so that the run goes on from the same instant in every run.
             node, _ = pending_kills.pop(0)
             at = round((rospy.Time.now() - t0).to_sec(), 2)
-            # Only once the system is at rest at that instant: whatever it was doing for it is
-            # done, in every run, before the node dies.
-            rest = lock.at_rest() if a.free_running is None else False
-            k = faults.kill_and_wait_back(master, node)
+            # Only once the system is at rest at that instant and every lockstep client has
+            # taken in what had been sent to it: whatever it was doing for it is done, in every
+            # run, before the node dies.
+            watch = HoldWatch() if a.free_running is None else None
+            rest = lock.at_rest() if watch else False
+            settle0 = time.monotonic()
+            late = watch.settled() if watch else []
+            settled_wall = round(time.monotonic() - settle0, 2)
+            # A node in the lockstep is back once its new process holds it again (it does only
+            # with its inputs connected).
+            in_lockstep = watch is not None and node in watch.clients()
+            k = faults.kill_and_wait_back(master, node, rejoined=(lambda since, n=node: watch.heard_since(n, since) > 0)
+                                          if in_lockstep else None)
+            if watch:
+                watch.close()
             k['at_s'] = at
-            k['at_rest'] = rest
+            k['at_rest'] = rest and not late
+            k['settled_after_wall_s'] = settled_wall
+            k['lockstep_clients'] = watch.clients() if watch else []
+            if late:
+                k['not_settled'] = late
             kills.append(k)
             say('%s killed at %.1f s simulated: %s' % (node, at, k.get('not_back') or 'back after %.2f s (wall), pid %d'
                                                        % (k['back_after_wall_s'], k['pid_after'])))

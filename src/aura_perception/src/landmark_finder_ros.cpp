@@ -98,8 +98,10 @@ LandmarkFinder::LandmarkFinder(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(
   camera_sub_ = it_.subscribeCamera("camera/image_raw", 10, &LandmarkFinder::onFrame, this,
                                     image_transport::TransportHints("raw", ros::TransportHints().tcpNoDelay()));
   if (cfg_.lockstep) {
-    // Held from t = 0 until the camera, the map and LTM are connected, then to one frame period
-    // (and a little) past the last frame processed: no frame goes unprocessed.
+    // Held from t = 0 until the camera, the map and LTM are connected, then to the next frame's
+    // instant past the last frame processed: no frame goes unprocessed, and the simulation
+    // standing at a frame's instant waits for it, so that the system at rest at t has taken
+    // every frame up to t (a node killed then has done its part of t in every run).
     double period = 0.5;
     ros::NodeHandle().getParam("drv_sim/camera_period", period);
     std::string name;
@@ -109,7 +111,7 @@ LandmarkFinder::LandmarkFinder(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(
                   return camera_sub_.getNumPublishers() > 0 && sum_sub_.getNumPublishers() > 0 && map_ &&
                          hold_.subscribersConnected();
                 },
-                name, period + 0.1);
+                name, period + perception::LockstepHold::kWithinStep);
   }
 }
 
@@ -119,6 +121,11 @@ void LandmarkFinder::onMap(const aura_msgs::MeadowMap::ConstPtr& m) {
 }
 
 void LandmarkFinder::onSum(const aura_msgs::SpatialUncertaintyMap::ConstPtr& m) {
+  if (!wait_sum_ && m->header.stamp > gave_up_on_) {
+    // The uncertainty manager speaks again (it came back): frames wait for its maps again.
+    ROS_WARN("landmark_finder: spatial uncertainty maps come again (t=%.3f s); frames wait for them", m->header.stamp.toSec());
+    wait_sum_ = true;
+  }
   sums_.push_back(m);
   if (sums_.size() > 64) sums_.erase(sums_.begin());
 }
@@ -190,8 +197,9 @@ aura_msgs::SpatialUncertaintyMap::ConstPtr LandmarkFinder::sumAt(const ros::Time
     if (!cfg_.lockstep || !wait_sum_ || fresh) return best;
     if (ros::WallTime::now() > give_up) {
       ROS_WARN("landmark_finder: no spatial uncertainty map for the frame of %.3f s after %.1f s; frames no longer "
-               "wait for it", t.toSec(), cfg_.input_timeout);
+               "wait for it until one newer comes", t.toSec(), cfg_.input_timeout);
       wait_sum_ = false;
+      gave_up_on_ = t;
       return best;
     }
     sum_queue_.callAvailable(ros::WallDuration(0.0005));  // until the next map comes

@@ -252,8 +252,9 @@ void UncertaintyManager::awaitFrames(double t) {
     if (next > t - cfg_.vision_latency + 1e-6) return;
     if (ros::WallTime::now() > give_up) {
       ROS_WARN("uncertainty_manager: no identifications for the frame of %.3f s at t=%.3f after %.1f s; ticks no "
-               "longer wait for them", next, t, cfg_.input_timeout);
+               "longer wait for them until a later frame's come", next, t, cfg_.input_timeout);
       wait_frames_ = false;
+      gave_up_on_ = next;
       return;
     }
     id_queue_.callAvailable(ros::WallDuration(0.0005));  // until the next identification comes
@@ -264,6 +265,11 @@ void UncertaintyManager::onIdentified(const aura_msgs::LandmarkIdentifications::
   const double t = m->header.stamp.toSec();
   pending_[t] = m;
   frames_done_until_ = std::max(frames_done_until_, t);
+  if (!wait_frames_ && t > gave_up_on_ + 1e-6) {
+    // The landmark finder speaks again (it came back): ticks wait for its frames again.
+    ROS_WARN("uncertainty_manager: identifications come again (the frame of %.3f s); ticks wait for them", t);
+    wait_frames_ = true;
+  }
 }
 
 // Frames whose latency has passed, oldest first.

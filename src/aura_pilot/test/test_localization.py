@@ -46,6 +46,11 @@ class Localization(unittest.TestCase):
         held = [int(row['held']) for row in rows if row['held']]
         self.assertAlmostEqual(sum(held) / len(held), r['sum_containment'], places=3)
 
+    def assertNoWaitGivenUp(self, out):
+        with open(os.path.join(out, 'ros.log')) as f:
+            gave_up = [line.strip() for line in f if 'no longer wait' in line]
+        self.assertEqual(gave_up, [], out)
+
     # Killed (SIGKILL) mid-mission: the uncertainty manager takes up the map and pose it kept,
     # not the start pose latched on initialpose; the landmark finder, the pilot's latched SIs.
     HALL_KILLS = ('--kill', 'uncertainty_manager@100', '--kill', 'landmark_finder@150')
@@ -65,6 +70,9 @@ class Localization(unittest.TestCase):
             self.assertNotIn('not_back', k, out1)
             self.assertNotEqual(k['pid_before'], k['pid_after'])
         self.assertEqual(r1['lost_events'], 0, 'a respawned manager is not lost (%s)' % out1)
+        # Killed at rest, each node had done its part of the instant: nobody waits in vain for
+        # what the dead node owed (a frame the finder had not taken in, a map never sent).
+        self.assertNoWaitGivenUp(out1)
         hogs = [subprocess.Popen(['/usr/bin/python3', '-c', 'while True: pass']) for _ in range(2)]
         try:
             rc2, r2, out2 = run(HALL, '--timeout', '2000', *self.HALL_KILLS)
@@ -72,6 +80,7 @@ class Localization(unittest.TestCase):
             for h in hogs:
                 h.kill()
                 h.wait()
+        self.assertNoWaitGivenUp(out2)
         for k in ('success', 'sim_time_s', 'path_length_m', 'final_error_m', 'fingerprint', 'landmark_fixes',
                   'localization_error_m', 'sum_area_m2'):
             self.assertEqual(r1[k], r2[k], '%s: %s quiet, %s under load (see %s, %s)' % (k, r1[k], r2[k], out1, out2))

@@ -15,6 +15,7 @@ import math
 import threading
 import time
 
+import rosgraph
 import rospy
 from std_msgs.msg import Header
 
@@ -98,6 +99,53 @@ class LockstepClient:
 
     def leave(self):
         self.hold(FOREVER)
+
+
+class HoldWatch:
+    """The lockstep's holds as they are heard, while it is open: who sends them (each node's
+    caller id) and when (wall time). A C++ client repeats its hold from its callback queue, after
+    whatever input had been queued before; so once every client has repeated it twice since an
+    instant the simulation stands at, each has taken in what had been sent to it by then (a
+    client that holds a little ahead of its last input may still have had one to take in when
+    the simulation came to rest)."""
+
+    def __init__(self, topic='drv_sim/lockstep_hold'):
+        self._topic = rospy.resolve_name(topic)
+        self._lock = threading.Lock()
+        self._heard = {}  # caller id -> wall instants of its latest holds
+        self.sub = rospy.Subscriber(topic, Header, self._on_hold, queue_size=1000, tcp_nodelay=True)
+
+    def _on_hold(self, h):
+        now = time.monotonic()
+        with self._lock:
+            self._heard.setdefault(h._connection_header['callerid'], []).append(now)
+            del self._heard[h._connection_header['callerid']][:-4]
+
+    def clients(self):
+        """The nodes that publish holds, by the master, this one left out."""
+        pubs, _, _ = rosgraph.Master(rospy.get_name()).getSystemState()
+        return sorted(n for t, ns in pubs if t == self._topic for n in ns if n != rospy.get_name())
+
+    def heard_since(self, node, since):
+        """How many holds `node` has sent since the monotonic instant `since`."""
+        with self._lock:
+            return sum(1 for t in self._heard.get(node, []) if t > since)
+
+    def settled(self, repeats=2, timeout=10.0):
+        """Wait (wall time, up to `timeout`) until every client has repeated its hold `repeats`
+        times since this call. The clients that did not, by name (empty when all did)."""
+        since = time.monotonic()
+        end = since + timeout
+        clients = self.clients()
+        while not rospy.is_shutdown():
+            late = [n for n in clients if self.heard_since(n, since) < repeats]
+            if not late or time.monotonic() > end:
+                return late
+            time.sleep(0.005)
+        return clients
+
+    def close(self):
+        self.sub.unregister()
 
 
 class AckedPublisher:

@@ -89,6 +89,7 @@ class LandmarkFinder {
   std::optional<CameraMount> mount_;
   FastLineFinder flf_;
   bool wait_sum_ = true;
+  ros::Time gave_up_on_;  // the frame whose map never came; a newer map resumes the waiting
   // The frame before, to refuse a frame that repeats it bit for bit: a camera that no longer
   // refreshes (its pixel noise alone makes every real frame differ), whose stale lines would
   // pull the pose back to where the robot was.

@@ -81,6 +81,10 @@ class LockstepHold {
   }
   static constexpr double kSubscriberWait = 10.0;  // s (wall)
 
+  // An `ahead` of an input's period plus this holds the simulation at the next input's instant
+  // exactly: less than one physics step (drv_sim's ~physics_step, 2 ms) past it.
+  static constexpr double kWithinStep = 0.0005;  // s
+
   // The input stamped `t` (s) has been taken in: the simulation may run to t + ahead.
   void taken(double t) {
     {

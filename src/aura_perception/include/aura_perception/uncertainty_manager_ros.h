@@ -121,6 +121,7 @@ class UncertaintyManager {
   std::map<double, aura_msgs::LandmarkIdentifications::ConstPtr> pending_;
   double frames_done_until_ = -1.0;  // every frame up to here has been taken in
   bool wait_frames_ = true;
+  double gave_up_on_ = -1.0;  // the frame whose identifications never came; a later one resumes the waiting
   // Counters and lost state (L3257).
   unsigned fixes_ = 0, rejections_ = 0, lost_events_ = 0;
   int missed_run_ = 0;
