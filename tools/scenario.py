@@ -9,6 +9,7 @@ and exits 0 only on success.
   tools/scenario.py WORLD [--goal X Y] [--timeout S] [--out DIR] [--rviz] [--seed N]
                     [--impassable TYPE ...] [--search a1|a3] [--record BAG] [--quiet]
                     [--localization aura|odometry|ground_truth] [--kill NODE@S ...]
+                    [--laps N] [--memory-trace]
 
 Localization: the robot's belief of where it is. `aura` (the default) is Ch. VII: the robot's
 camera, encoders and map, through the landmark finder and the uncertainty manager. `odometry` is
@@ -232,8 +233,14 @@ def main():
     ap.add_argument('--kill', action='append', default=[], type=kill_arg, metavar='NODE@S',
                     help='kill NODE (SIGKILL) S simulated seconds after the goal is sent, holding the '
                          'simulation until roslaunch has it back; may be given more than once')
+    ap.add_argument('--laps', type=int, default=1, metavar='N',
+                    help='N missions in a row: to the goal, back to the start, to the goal again, ... (default 1)')
+    ap.add_argument('--memory-trace', action='store_true',
+                    help="write OUT/memory.csv: every node's resident memory each 60 s simulated")
     ap.add_argument('--kill-pilot-at', type=finite, default=None, metavar='S', help='the same as --kill pilot@S')
     a = ap.parse_args()
+    if a.laps < 1:
+        ap.error('--laps must be 1 or more, not %d' % a.laps)
     if a.kill_pilot_at is not None:
         a.kill.append(('/pilot', a.kill_pilot_at))
     a.kill.sort(key=lambda k: k[1])
@@ -382,6 +389,48 @@ class FreeRunning:
         pass
 
 
+class MemoryTrace:
+    """Every node's resident memory (VmRSS) each `period` simulated seconds, as CSV rows of
+    t_s, node, pid, rss_kb: the processes below the runner's (roslaunch's nodes, the master)."""
+
+    def __init__(self, path, procs, period=60.0):
+        self.f = open(path, 'w')
+        self.f.write('t_s,node,pid,rss_kb\n')
+        self.procs, self.period, self.next = procs, period, 0.0
+
+    @staticmethod
+    def _name(pid):
+        try:
+            with open('/proc/%d/cmdline' % pid, 'rb') as f:
+                args = f.read().decode(errors='replace').split('\0')
+        except OSError:
+            return None
+        for x in args:
+            if x.startswith('__name:='):
+                return x[len('__name:='):]
+        # roscore, roslaunch and rosmaster are Python scripts: named by the script.
+        args = [x for x in args if x]
+        if len(args) > 1 and os.path.basename(args[0]).startswith('python'):
+            return os.path.basename(args[1])
+        return os.path.basename(args[0]) if args else None
+
+    def sample(self, t):
+        if t + 1e-6 < self.next:
+            return
+        while self.next <= t + 1e-6:
+            self.next += self.period
+        for pid in exposure.descendants([p.pid for p in self.procs]):
+            try:
+                with open('/proc/%d/status' % pid) as f:
+                    rss = next((int(line.split()[1]) for line in f if line.startswith('VmRSS:')), None)
+            except OSError:
+                continue
+            name = self._name(pid)
+            if rss is not None and name:
+                self.f.write('%.1f,%s,%d,%d\n' % (t, name, pid, rss))
+        self.f.flush()
+
+
 def run(a, w, goal, map_path, out, say, wall0, procs):
     import actionlib
     import rospy
@@ -520,33 +569,53 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
         if time.monotonic() > end or not alive():
             raise SystemExit('scenario: no aura/navigate server (see %s/ros.log)' % out)
         time.sleep(0.01)
-    g = NavigateGoal()
-    g.target.header.frame_id = 'map'
-    g.target.pose.position.x, g.target.pose.position.y = goal
-    g.target.pose.orientation.w = 1.0
-    g.impassable_terrain = list(a.impassable)
-    g.search = a.search
-    say('goal (%.2f, %.2f) m sent%s' % (goal[0], goal[1], ', impassable: ' + ' '.join(a.impassable) if a.impassable else ''))
-    client.send_goal(g)
+    def send(target):
+        g = NavigateGoal()
+        g.target.header.frame_id = 'map'
+        g.target.pose.position.x, g.target.pose.position.y = target
+        g.target.pose.orientation.w = 1.0
+        g.impassable_terrain = list(a.impassable)
+        g.search = a.search
+        say('goal (%.2f, %.2f) m sent%s' % (target[0], target[1], ', impassable: ' + ' '.join(a.impassable) if a.impassable else ''))
+        client.send_goal(g)
+
+    # Laps: to the goal, back to the start, and so on; each sent at the runner's step after the
+    # one before was reached, at the same simulated instant in every run.
+    targets = [goal if i % 2 == 0 else (w['robot_start']['x'], w['robot_start']['y']) for i in range(a.laps)]
+    def await_start(seen):
+        """The simulation stays where it is until the pilot has taken the new route up (a leg
+        started after the first `seen` leg events): the mission then starts at the same
+        simulated instant in every run."""
+        end = time.monotonic() + 120
+        while (not any(m.status == LegStatus.STARTED for m in legs[seen:]) and
+               client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE) and time.monotonic() < end and alive()):
+            time.sleep(0.002)
+        # ... and STM has it (the pilot waits for STM's receipt; so does this runner, which holds
+        # the simulation too): STM re-anchors its grid before the first scan after the start.
+        started = [m for m in legs[seen:] if m.status == LegStatus.STARTED][:1]
+        end = time.monotonic() + 10
+        while started and a.free_running is None and not any(h.stamp == started[0].header.stamp for h in stm_acks) and time.monotonic() < end and alive():
+            time.sleep(0.002)
+
+    laps_done, lap_ends = 0, []
+    send(targets[0])
     t0 = rospy.Time.now()
-    # The simulation stays at t0 until the pilot has taken the route up (its first leg started):
-    # the mission then starts at the same simulated instant in every run.
-    end = time.monotonic() + 120
-    while (not any(m.status == LegStatus.STARTED for m in legs) and client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE)
-           and time.monotonic() < end and alive()):
-        time.sleep(0.002)
-    # ... and STM has it (the pilot waits for STM's receipt; so does this runner, which holds
-    # the simulation too): STM re-anchors its grid before the first scan after the start.
-    started = [m for m in legs if m.status == LegStatus.STARTED][:1]
-    end = time.monotonic() + 10
-    while started and a.free_running is None and not any(h.stamp == started[0].header.stamp for h in stm_acks) and time.monotonic() < end and alive():
-        time.sleep(0.002)
+    memory = MemoryTrace(os.path.join(out, 'memory.csv'), procs) if a.memory_trace else None
+    await_start(0)
     shapes = static_shapes(w)
     radius = w['map']['robot']['radius']
     reason = None
     kills, pending_kills = [], list(a.kill)
     while True:
         state = client.get_state()
+        if state == GoalStatus.SUCCEEDED and laps_done + 1 < len(targets) and client.get_result() is not None:
+            laps_done += 1
+            lap_ends.append(round((rospy.Time.now() - t0).to_sec(), 2))
+            say('lap %d of %d done at %.1f s simulated' % (laps_done, len(targets), lap_ends[-1]))
+            seen = len(legs)
+            send(targets[laps_done])
+            await_start(seen)
+            continue
         if state not in (GoalStatus.PENDING, GoalStatus.ACTIVE):
             break
         if (rospy.Time.now() - t0).to_sec() > a.timeout:
@@ -591,7 +660,10 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
                                                        % (k['back_after_wall_s'], k['pid_after'])))
         lock.sleep(0.5)
         sample_beliefs(rospy.Time.now().to_sec() - 1.0)
+        if memory:
+            memory.sample((rospy.Time.now() - t0).to_sec())
     sim_time = (rospy.Time.now() - t0).to_sec()
+    goal = targets[laps_done]  # the last lap's, which the result is about
     # What listens on the network at the mission's end (every node has been up) is what the
     # system exposes.
     listening = exposure.listening_sockets(exposure.descendants([p.pid for p in procs] + [os.getpid()]))
@@ -648,6 +720,10 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
               'seed': a.seed, 'localization': a.localization, 'lockstep': a.free_running is None, 'leg_failures': [why for _, why in failures],
               'local_reorientations': sum(1 for s in legs if s.status == LegStatus.REPLANNING_LOCALLY),
               'listening': listening}
+    if a.laps > 1:
+        result['laps'] = a.laps
+        result['laps_completed'] = laps_done + (1 if success else 0)
+        result['lap_ends_s'] = lap_ends  # when the runner saw each lap but the last done
     # The counters as of the mission's end: the simulation may run on a little while this is
     # written, by how much depends on the machine.
     last = next((c[1:] for c in reversed(sum_counters) if c[0] <= t_end), None)

@@ -88,7 +88,7 @@ install(FILES sonar_plugins.xml camera_plugins.xml DESTINATION ${CATKIN_PACKAGE_
 install(DIRECTORY worlds urdf config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(t sonar_model drive_model robot_model drv_world scene_renderer)
+  foreach(t sonar_model drive_model robot_model drv_world scene_renderer command_link)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} aura_drv_core gtest_main)
     target_compile_definitions(test_${t} PRIVATE AURA_DRV_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/drv.urdf")

@@ -809,16 +809,16 @@ void applyLandmarkOffsets(WorldFile& w, int line, Reader& r) {
 // sensor_faults (map_file.h: SensorFault); `scale` converts the file's units to metres.
 void parseSensorFaults(const YAML::Node& sf, double scale, Reader& r, WorldFile* w) {
   if (!sf.IsSequence()) {
-    r.problem(sf, "sensor_faults", "must be a list of {sonar: I | bank: B | camera: NAME, fault: ..., from, to}");
+    r.problem(sf, "sensor_faults", "must be a list of {sonar: I | bank: B | camera: NAME | link: commands, fault: ..., from, to}");
     return;
   }
   for (size_t i = 0; i < sf.size(); ++i) {
     const YAML::Node f = sf[i];
     const std::string e = "sensor_faults[" + std::to_string(i) + "]";
-    if (!r.mapping(f, e, {"fault"}, {"sonar", "bank", "camera", "range", "from", "to"})) continue;
-    const int targets = (f["sonar"] ? 1 : 0) + (f["bank"] ? 1 : 0) + (f["camera"] ? 1 : 0);
+    if (!r.mapping(f, e, {"fault"}, {"sonar", "bank", "camera", "link", "range", "drop", "delay", "from", "to"})) continue;
+    const int targets = (f["sonar"] ? 1 : 0) + (f["bank"] ? 1 : 0) + (f["camera"] ? 1 : 0) + (f["link"] ? 1 : 0);
     if (targets != 1) {
-      r.problem(f, e, "names exactly one of sonar, bank and camera");
+      r.problem(f, e, "names exactly one of sonar, bank, camera and link");
       continue;
     }
     SensorFault x;
@@ -851,6 +851,31 @@ void parseSensorFaults(const YAML::Node& sf, double scale, Reader& r, WorldFile*
         r.problem(f["fault"], e + ".fault", "a bank's fault is dead, not '" + *fault + "'");
         ok = false;
       }
+    } else if (f["link"]) {
+      const auto link = r.text(f["link"], e + ".link");
+      x.kind = SensorFault::Kind::kLinkLossy;
+      if (link && *link != "commands") {
+        r.problem(f["link"], e + ".link", "the drive's one link is commands (the host's setpoints), not '" + *link + "'");
+        ok = false;
+      }
+      if (*fault != "lossy") {
+        r.problem(f["fault"], e + ".fault", "a link's fault is lossy, not '" + *fault + "'");
+        ok = false;
+      }
+      if (!f["drop"] && !f["delay"]) {
+        r.problem(f, e, "a lossy link drops a fraction of the setpoints (drop) or delays them (delay, s), or both");
+        ok = false;
+      }
+      if (f["drop"]) {
+        const auto d = r.nonNegative(f["drop"], e + ".drop");
+        if (d && *d >= 1.0) r.problem(f["drop"], e + ".drop", "is the fraction of setpoints lost, below 1, not " + fmt(*d));
+        if (d && *d < 1.0) x.drop = *d; else ok = false;
+      }
+      if (f["delay"]) {
+        const auto d = r.nonNegative(f["delay"], e + ".delay");
+        if (d) x.delay = *d; else ok = false;
+      }
+      if (!link) ok = false;
     } else {
       const auto cam = r.text(f["camera"], e + ".camera");
       if (cam) x.camera = *cam; else ok = false;
@@ -864,6 +889,11 @@ void parseSensorFaults(const YAML::Node& sf, double scale, Reader& r, WorldFile*
       r.problem(f["range"], e + ".range", "only a stuck sonar has a range");
       ok = false;
     }
+    for (const char* key : {"drop", "delay"})
+      if (f[key] && x.kind != SensorFault::Kind::kLinkLossy) {
+        r.problem(f[key], e + "." + key, "only a lossy link has a " + std::string(key));
+        ok = false;
+      }
     if (f["from"]) {
       const auto t = r.nonNegative(f["from"], e + ".from");
       if (t) x.from = *t; else ok = false;

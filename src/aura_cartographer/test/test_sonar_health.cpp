@@ -148,12 +148,27 @@ TEST(SensorFaults, AreReadInTheFilesUnits) {
   EXPECT_EQ(w.sensor_faults[3].camera, "camera");
 }
 
+TEST(SensorFaults, ALossyLinkIsReadInSecondsAndAsAFraction) {
+  const auto w = world("  - {link: commands, fault: lossy, drop: 0.2, delay: 0.5, from: 30}\n");
+  ASSERT_EQ(w.sensor_faults.size(), 1u);
+  EXPECT_EQ(w.sensor_faults[0].kind, aura::ltm::SensorFault::Kind::kLinkLossy);
+  EXPECT_DOUBLE_EQ(w.sensor_faults[0].drop, 0.2);
+  EXPECT_DOUBLE_EQ(w.sensor_faults[0].delay, 0.5) << "seconds, whatever the map's units";
+  EXPECT_FALSE(w.sensor_faults[0].activeAt(29.9));
+}
+
 TEST(SensorFaults, BadEntriesAreRefusedWithTheRule) {
   const std::pair<const char*, const char*> cases[] = {
       {"  - {sonar: 3, fault: stuck}\n", "needs the range it reads"},
       {"  - {sonar: 3, fault: broken}\n", "a sonar's fault is stuck or max, not 'broken'"},
       {"  - {sonar: 2.5, fault: max}\n", "must be a whole number"},
-      {"  - {sonar: 1, bank: 1, fault: dead}\n", "names exactly one of sonar, bank and camera"},
+      {"  - {sonar: 1, bank: 1, fault: dead}\n", "names exactly one of sonar, bank, camera and link"},
+      {"  - {link: sonar, fault: lossy, drop: 0.2}\n", "the drive's one link is commands"},
+      {"  - {link: commands, fault: lossy}\n", "drops a fraction of the setpoints (drop) or delays them"},
+      {"  - {link: commands, fault: lossy, drop: 1.0}\n", "below 1"},
+      {"  - {link: commands, fault: lossy, delay: -0.5}\n", "sensor_faults[0].delay"},
+      {"  - {link: commands, fault: dead}\n", "a link's fault is lossy"},
+      {"  - {sonar: 2, fault: max, delay: 0.5}\n", "only a lossy link has a delay"},
       {"  - {bank: 1, fault: stuck}\n", "a bank's fault is dead"},
       {"  - {camera: camera, fault: frozen, from: 50, to: 20}\n", "must be later than from"},
       {"  - {bank: 0, fault: dead, range: 1}\n", "only a stuck sonar has a range"},

@@ -21,6 +21,7 @@ YARD = os.path.join(HERE, 'data', 'w_pilot_yard.yaml')
 HALL = os.path.join(HERE, 'data', 'w_blocked_hall.yaml')
 SIDEWALK = os.path.join(HERE, 'data', 'w_blocked_sidewalk.yaml')
 SONAR_FAULTS = os.path.join(HERE, 'data', 'w_sidewalk_sonar_faults.yaml')
+LOSSY_LINK = os.path.join(HERE, 'data', 'w_sidewalk_lossy_link.yaml')
 GRC = os.path.join(ROOT, 'src', 'aura_drv_sim', 'worlds', 'grc_mission.yaml')
 sys.path.insert(0, os.path.join(ROOT, 'tools'))
 import random_field  # noqa: E402
@@ -294,6 +295,25 @@ class Scenario(unittest.TestCase):
             self.assertEqual(len(found), 1, '%s: %s (%s)' % (node, found, out))
             self.assertIn('sonar 0 reads 0.274 m', found[0])
             self.assertGreater(float(found[0].split(', ')[1].split(']')[0]), 20.0, 'not before the fault')
+
+    def test_a_lossy_command_link_is_ridden_out(self):
+        # From 10 s the host's setpoints reach the drive half a second late, a fifth of them not
+        # at all: the drive's watchdog stops it at every gap longer than its timeout, and the
+        # mission still passes the crate and arrives, nothing touched.
+        rc, r, out = run(LOSSY_LINK, '--timeout', '1500', '--localization', 'ground_truth')
+        self.assertEqual(rc, 0, '%s (%s)' % (r['reason'], out))
+        self.assertEqual(r['collisions'], 0, out)
+        self.assertLess(r['final_error_m'], 0.5)
+        with open(os.path.join(out, 'ros.log')) as f:
+            log = f.read()
+        self.assertIn('from t=10.00 s the command link loses 20% of the setpoints and delivers the rest 0.50 s late', log)
+        lost = [line.split('has lost ')[1].split(' setpoints')[0].split(' of ') for line in log.splitlines()
+                if 'the command link has lost' in line]
+        self.assertTrue(lost, out)
+        n, of = (int(x) for x in lost[-1])
+        self.assertGreater(of, 1000, out)
+        self.assertAlmostEqual(n / of, 0.2, delta=0.03, msg=out)
+        self.assertIn('the drive stops until setpoints come again', log, 'the watchdog took the gaps (%s)' % out)
 
     def test_every_node_killed_mid_mission_comes_back_and_the_run_repeats(self):
         r1, out1 = self.killed(self.KILLS)

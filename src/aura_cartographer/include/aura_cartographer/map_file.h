@@ -131,11 +131,15 @@ struct MovingObstacle {
 // hears an echo), dead (a bank none of whose transducers hears one) or frozen (a camera that sends
 // its last frame again and again); `from`/`to` in simulated seconds (default: the whole run).
 struct SensorFault {
-  enum class Kind { kSonarStuck, kSonarMax, kBankDead, kCameraFrozen };
+  // kLinkLossy: the link that carries the host's setpoints to the drive (`link: commands`) loses
+  // a fraction `drop` of them and delivers the rest `delay` seconds late.
+  enum class Kind { kSonarStuck, kSonarMax, kBankDead, kCameraFrozen, kLinkLossy };
   Kind kind = Kind::kSonarStuck;
   int index = 0;         // the sonar's or the bank's
   std::string camera;    // kCameraFrozen
   double range = 0.0;    // m, kSonarStuck
+  double drop = 0.0;     // kLinkLossy: the fraction of setpoints lost, [0, 1)
+  double delay = 0.0;    // kLinkLossy: s
   double from = 0.0, to = std::numeric_limits<double>::infinity();  // s
   std::string entry;     // "sensor_faults[i]", for the simulator's refusal of a sensor the robot lacks
   bool activeAt(double t) const { return t >= from && t < to; }

@@ -5,6 +5,7 @@
 // plugins render what the camera sees at each frame's instant (camera/image_raw, camera_info and
 // camera/depth), from the true pose, inside the same lockstep.
 #include "aura_drv_sim/camera_plugin.h"
+#include "aura_drv_sim/command_link.h"
 #include "aura_drv_sim/drive_model.h"
 #include "aura_drv_sim/drv_world.h"
 #include "aura_drv_sim/robot_model.h"
@@ -139,6 +140,7 @@ class DrvSim {
     }
     loadCameras(pnh, static_cast<uint32_t>(seed));
     checkSensorFaults(world_path);
+    link_ = std::make_unique<CommandLink<aura_msgs::DrvSetpoint::ConstPtr>>(world_file_.sensor_faults, static_cast<uint32_t>(seed));
     // When the first scan goes out (its last bank fires; the ring starts at t = 0), for lockstep
     // consumers that must know whether a scan is owed before any has come: ~first_scan_out.
     if (!banks_.empty()) {
@@ -282,6 +284,7 @@ class DrvSim {
         bank = (bank + 1) % banks_.size();
       }
 
+      for (const auto& m : link_->due(world_->time())) takeSetpoint(m);
       watchdog(world_->time());
       stepPhysics();
 
@@ -454,10 +457,30 @@ class DrvSim {
       c.depth_pub.publish(cv_bridge::CvImage(h, sensor_msgs::image_encodings::TYPE_32FC1, f.depth).toImageMsg());
   }
 
+  // A setpoint from the host, over the command link (lossy while a world's fault says so).
   void onSetpoint(const aura_msgs::DrvSetpoint::ConstPtr& m) {
+    const double t = world_->time();
+    const ltm::SensorFault* f = link_->active(t);
+    if (f && f != link_fault_)
+      ROS_WARN("drv_sim: %s: from t=%.2f s the command link loses %.0f%% of the setpoints and delivers the rest %.2f s late",
+               f->entry.c_str(), t, 100.0 * f->drop, f->delay);
+    link_fault_ = f;
+    switch (link_->send(t, m)) {
+      case CommandLink<aura_msgs::DrvSetpoint::ConstPtr>::Fate::kNow: takeSetpoint(m); break;
+      case CommandLink<aura_msgs::DrvSetpoint::ConstPtr>::Fate::kLater: break;
+      case CommandLink<aura_msgs::DrvSetpoint::ConstPtr>::Fate::kLost:
+        if (link_->lost() % 100 == 1)
+          ROS_WARN("drv_sim: the command link has lost %u of %u setpoints (t=%.2f s)", link_->lost(), link_->sent(), t);
+        break;
+    }
+  }
+
+  // A setpoint the drive takes: it refreshes the watchdog, and the controllers go for it.
+  void takeSetpoint(const aura_msgs::DrvSetpoint::ConstPtr& m) {
     last_setpoint_ = world_->time();
     have_setpoint_ = true;
-    if (watchdog_stopped_) ROS_INFO("drv_sim: setpoints again at t=%.3f; the drive takes them", last_setpoint_);
+    if (watchdog_stopped_ && watchdog_stops_ % kWatchdogLogEvery == 1)
+      ROS_INFO("drv_sim: setpoints again at t=%.3f; the drive takes them", last_setpoint_);
     watchdog_stopped_ = false;
     if (!std::isfinite(m->drive_velocity) || !std::isfinite(m->steer_rate)) {
       ROS_WARN_THROTTLE(5.0, "drv_sim: a setpoint with a non-finite velocity is refused; the drive stops");
@@ -507,8 +530,10 @@ class DrvSim {
   // The drive stops itself when its host has gone quiet (it decelerates at its limits).
   void watchdog(double t) {
     if (!have_setpoint_ || watchdog_stopped_ || t - last_setpoint_ <= setpoint_timeout_ + 1e-9) return;
-    ROS_WARN("drv_sim: no setpoint on drv/cmd for %.2f s (t=%.3f): the drive stops until setpoints come again",
-             setpoint_timeout_, t);
+    // The first stop is told, then one in kWatchdogLogEvery (a lossy link stops it often).
+    if (++watchdog_stops_ % kWatchdogLogEvery == 1)
+      ROS_WARN("drv_sim: no setpoint on drv/cmd for %.2f s (t=%.3f): the drive stops until setpoints come again "
+               "(%u such stops so far)", setpoint_timeout_, t, watchdog_stops_);
     drive_.command(0.0, 0.0);
     watchdog_stopped_ = true;
   }
@@ -820,8 +845,12 @@ class DrvSim {
   EncoderReport scan_pose_;
   double scan_start_ = 0.0, wheel_angle_ = 0.0;
   bool emergency_ = false;
+  std::unique_ptr<CommandLink<aura_msgs::DrvSetpoint::ConstPtr>> link_;
+  const ltm::SensorFault* link_fault_ = nullptr;  // the link's fault at the last setpoint
   double setpoint_timeout_ = 0.25, last_setpoint_ = 0.0;
   bool have_setpoint_ = false, watchdog_stopped_ = false;
+  unsigned watchdog_stops_ = 0;
+  static constexpr unsigned kWatchdogLogEvery = 20;
   std::ofstream log_;
   ros::Publisher world_pub_, moving_pub_, true_path_pub_, odom_path_pub_;
   nav_msgs::Path true_path_, odom_path_;
