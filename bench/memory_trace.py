@@ -5,7 +5,7 @@ simulated (--memory-trace), and per node: its memory after the first lap, at the
 it held, and its growth over the run after the first lap (a least-squares slope, MB per hour).
 
   bench/memory_trace.py [--world WORLD] [--laps N] [--localization aura|odometry|ground_truth]
-                        [--out DIR]
+                        [--out DIR] [--summarize]
 
 Writes DIR/memory.csv (the samples), DIR/memory_summary.json and the run's own files.
 """
@@ -31,7 +31,7 @@ def slope(points):
     return sum((t - mt) * (y - my) for t, y in points) / var if var > 0 else 0.0
 
 
-def summarize(path, warm_s):
+def summarize(path, warm_s, half_s):
     by_node = collections.defaultdict(list)
     with open(path) as f:
         for row in csv.DictReader(f):
@@ -39,9 +39,13 @@ def summarize(path, warm_s):
     out = {}
     for node, pts in sorted(by_node.items()):
         warm = [p for p in pts if p[0] >= warm_s] or pts
+        late = [p for p in pts if p[0] >= half_s] or pts
+        # Bounded buffers (the simulator's drawn paths: 10,000 poses) fill over the first hour:
+        # the second half of the run says whether anything grows without bound.
         out[node] = {'samples': len(pts), 'after_first_lap_mb': round(warm[0][1], 1), 'end_mb': round(pts[-1][1], 1),
                      'max_mb': round(max(y for _, y in pts), 1),
-                     'growth_mb_per_h': round(slope(warm) * 3600.0, 2)}
+                     'growth_after_first_lap_mb_per_h': round(slope(warm) * 3600.0, 2),
+                     'growth_second_half_mb_per_h': round(slope(late) * 3600.0, 2)}
     return out
 
 
@@ -51,6 +55,7 @@ def main():
     ap.add_argument('--laps', type=int, default=11, help='laps of the mission (11 of the GRC demo: ~2 h simulated)')
     ap.add_argument('--localization', default='aura', choices=['aura', 'odometry', 'ground_truth'])
     ap.add_argument('--out', default='memory_trace_out')
+    ap.add_argument('--summarize', action='store_true', help='only summarize the run already in --out')
     a = ap.parse_args()
     out = os.path.abspath(a.out)
     env = dict(os.environ, PATH='/usr/bin:' + os.environ.get('PATH', ''))
@@ -58,13 +63,13 @@ def main():
            '--localization', a.localization, '--timeout', str(1500 * a.laps), '--wall-limit', str(600 * a.laps),
            '--out', out, '--quiet']
     # In the workspace's environment (devel/setup.bash), wherever this is run from.
-    rc = subprocess.call(['bash', '-c', 'source "$0"/devel/setup.bash && exec "$@"', ROOT] + cmd, env=env)
+    rc = 0 if a.summarize else subprocess.call(['bash', '-c', 'source "$0"/devel/setup.bash && exec "$@"', ROOT] + cmd, env=env)
     with open(os.path.join(out, 'result.json')) as f:
         r = json.load(f)
     # The first lap's end: the nodes have met everything the mission shows them once.
     ends = r.get('lap_ends_s') or []
     warm = ends[0] if ends else 0.1 * r['sim_time_s']
-    nodes = summarize(os.path.join(out, 'memory.csv'), warm)
+    nodes = summarize(os.path.join(out, 'memory.csv'), warm, 0.5 * r['sim_time_s'])
     summary = {'success': r['success'], 'reason': r['reason'], 'sim_time_s': r['sim_time_s'],
                'wall_time_s': r['wall_time_s'], 'laps': r.get('laps'), 'laps_completed': r.get('laps_completed'),
                'collisions': r['collisions'], 'warm_from_s': warm, 'nodes': nodes}
@@ -73,10 +78,10 @@ def main():
     print('%s: %s, %.0f s simulated, %d of %s laps, %d contacts' % (
         'success' if r['success'] else 'FAILURE', r['reason'], r['sim_time_s'], r.get('laps_completed') or 0,
         r.get('laps'), r['collisions']))
-    print('%-24s %8s %8s %8s %12s' % ('node', 'warm MB', 'end MB', 'max MB', 'MB/h after'))
+    print('%-24s %8s %8s %8s %14s %14s' % ('node', 'lap 1 MB', 'end MB', 'max MB', 'MB/h after 1', 'MB/h 2nd half'))
     for node, v in nodes.items():
-        print('%-24s %8.1f %8.1f %8.1f %12.2f' % (node, v['after_first_lap_mb'], v['end_mb'], v['max_mb'],
-                                                  v['growth_mb_per_h']))
+        print('%-24s %8.1f %8.1f %8.1f %14.2f %14.2f' % (node, v['after_first_lap_mb'], v['end_mb'], v['max_mb'],
+                                                         v['growth_after_first_lap_mb_per_h'], v['growth_second_half_mb_per_h']))
     return rc
 
 

@@ -10,7 +10,8 @@ Mission i runs world i mod W of the list below with --seed i (the simulator's no
 encoders' error, the moving obstacles) and, on a random field, field i of tools/random_field.py:
 the shipped worlds (outdoor GRC with grass and gravel, the indoor hallway with a walker, the
 Table 6 building), the pilot's test worlds (a lawn crossing, a yard with an unmapped cone, a
-blocked sidewalk, a blocked hall) and seeded fields of unmodeled cones. Writes DIR/soak.json
+blocked sidewalk, a blocked hall), seeded fields of unmodeled cones and seeded fields of
+unmodeled discs (0.3-0.8 m) standing in groups of three beside the route. Writes DIR/soak.json
 and DIR/<i>/ (each run's result.json, trajectory.png, ros.log).
 """
 import argparse
@@ -36,7 +37,7 @@ WORLDS = [os.path.join(ROOT, p) for p in (
     'src/aura_pilot/test/data/w_pilot_yard.yaml',
     'src/aura_pilot/test/data/w_blocked_sidewalk.yaml',
     'src/aura_pilot/test/data/w_blocked_hall.yaml',
-)] + ['field']
+)] + ['field', 'cluster']
 
 
 def wilson(k, n, z=1.96):
@@ -62,6 +63,8 @@ def one(i, a):
     world = WORLDS[i % len(WORLDS)]
     if world == 'field':
         world, _ = random_field.write(i, os.path.join(a.out, 'fields'))
+    elif world == 'cluster':
+        world, _ = random_field.write(i, os.path.join(a.out, 'clusters'), groups=3)
     cmd = ['/usr/bin/python3', os.path.join(ROOT, 'tools', 'scenario.py'), world, '--out', out, '--quiet',
            '--seed', str(i), '--localization', a.localization, '--timeout', str(a.timeout)]
     p = subprocess.run(cmd, capture_output=True, text=True)

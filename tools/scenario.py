@@ -613,6 +613,11 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
             lap_ends.append(round((rospy.Time.now() - t0).to_sec(), 2))
             say('lap %d of %d done at %.1f s simulated' % (laps_done, len(targets), lap_ends[-1]))
             seen = len(legs)
+            # The lap done is done: its goal's late status updates (the server drops it from its
+            # status list) are nobody's business now.
+            if client.gh is not None:
+                client.gh.comm_state_machine.transition_cb = None
+                client.gh.comm_state_machine.feedback_cb = None
             send(targets[laps_done])
             await_start(seen)
             continue
