@@ -126,10 +126,12 @@ struct MovingObstacle {
 };
 
 // `sensor_faults: [...]`: sensors that fail during the run, for tests of what the robot does with
-// bad data. One of `sonar: I` (the ring's I-th transducer, 0-based), `bank: B` or `camera: NAME`,
-// with `fault:` stuck (a sonar that reads `range` whatever is there), max (a sonar that never
-// hears an echo), dead (a bank none of whose transducers hears one) or frozen (a camera that sends
-// its last frame again and again); `from`/`to` in simulated seconds (default: the whole run).
+// bad data. One of `sonar: I` (the ring's I-th transducer, 0-based), `bank: B`, `camera: NAME` or
+// `link: commands`, with `fault:` stuck (a sonar that reads `range` whatever is there), max (a
+// sonar that never hears an echo), dead (a bank none of whose transducers hears one), frozen (a
+// camera that sends its last frame again and again) or lossy (the link loses a fraction `drop` of
+// the setpoints and delays the rest `delay` s); `from`/`to` in simulated seconds (default: the
+// whole run).
 struct SensorFault {
   // kLinkLossy: the link that carries the host's setpoints to the drive (`link: commands`) loses
   // a fraction `drop` of them and delivers the rest `delay` seconds late.
