@@ -101,6 +101,11 @@ class Pilot:
         # progress_window seconds (beyond the text's cessation of motion, L2043).
         self.progress_distance = rospy.get_param('~progress_distance', 0.3)
         self.progress_window = rospy.get_param('~progress_window', 60.0)
+        # A leg of a route that is the only way to the goal (Route.wait_on_blockage) waits this
+        # long on a blockage before it fails: a temporary blockage is waited out (L3615, Fig. 88).
+        self.blockage_patience = rospy.get_param('~blockage_patience', 60.0)
+        self.block_until = None  # a leg blocked on the only way: when its patience runs out
+        self.block_waiting = False  # ... and whether it is blocked now
         self.local_attempts = rospy.get_param('~local_attempts', 2)  # local reorientations per route leg
         # A local path reorientation heads for the next waypoint instead of this leg's end when
         # that end is the trouble: the robot is held off it within skip_radius, or an obstacle
@@ -494,6 +499,7 @@ class Pilot:
         budget = leg.length / max(1e-3, self.speed_fraction * self.velocity)
         self.deadline = self.leg_start + rospy.Duration(self.deadline_factor * budget + self.deadline_slack)
         self.stalled_since, self.best, self.best_time = None, None, self.leg_start
+        self.block_until, self.block_waiting = None, False
         self.running_seen = False  # a goal-reached from the leg before may still be on its way
         self.cmd_pub.publish(SchemaCommand(action=SchemaCommand.REPLACE_ALL, instantiations=[to_si(t, leg) for t in sis]))
         sought = self.find_landmarks(finders, leg) if finders else []
@@ -633,6 +639,14 @@ class Pilot:
                     return
                 self.item_done()
             elif s.status == SchemaStatus.BLOCKED:
+                if self.route is not None and self.route.wait_on_blockage:
+                    if self.block_until is None:
+                        self.block_until = s.header.stamp + rospy.Duration(self.blockage_patience)
+                        self.say('leg %d: blocked on the only way to the goal: it waits up to %.0f s for the way to '
+                                 'clear (L3615)' % (self.items[self.cur].route_leg, self.blockage_patience))
+                    if s.header.stamp <= self.block_until:
+                        self.block_waiting = True
+                        return
                 self.trouble('blocked: ' + s.reason, local_first=False)
             elif s.status == SchemaStatus.STALLED:
                 self.moving_since = None
@@ -641,6 +655,11 @@ class Pilot:
                     self.on_stall(True)
             elif s.status == SchemaStatus.RUNNING:
                 self.stalled_since = None
+                if self.block_waiting:
+                    # Not blocked now: the leg's monitors start afresh from here (its patience
+                    # does not: blocked again later, it waits only for what is left of it).
+                    self.block_waiting = False
+                    self.best, self.best_time = None, s.header.stamp
                 if self.stall_sis:
                     if self.moving_since is None:
                         self.moving_since = s.header.stamp
@@ -717,6 +736,8 @@ class Pilot:
                         self.say('leg end passed %.1f m off (%s): the next leg' % (d, 'crossed it' if passed else 'no closer for %.0f s' % self.pass_patience))
                         self.item_done()
                         return
+            if self.block_waiting:
+                return  # waiting on a blockage: its patience, not the stall monitors, ends the wait
             if self.stalled_since is not None and (now - self.stalled_since).to_sec() > self.stop_patience:
                 self.trouble('the robot stopped short of the goal for %.0f s (a potential-field minimum)' % self.stop_patience)
             elif (now - self.best_time).to_sec() > self.progress_window:

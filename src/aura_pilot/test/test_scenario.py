@@ -22,6 +22,7 @@ HALL = os.path.join(HERE, 'data', 'w_blocked_hall.yaml')
 SIDEWALK = os.path.join(HERE, 'data', 'w_blocked_sidewalk.yaml')
 SONAR_FAULTS = os.path.join(HERE, 'data', 'w_sidewalk_sonar_faults.yaml')
 LOSSY_LINK = os.path.join(HERE, 'data', 'w_sidewalk_lossy_link.yaml')
+STANDING = os.path.join(HERE, 'data', 'w_hall_person_standing.yaml')
 GRC = os.path.join(ROOT, 'src', 'aura_drv_sim', 'worlds', 'grc_mission.yaml')
 sys.path.insert(0, os.path.join(ROOT, 'tools'))
 import random_field  # noqa: E402
@@ -314,6 +315,21 @@ class Scenario(unittest.TestCase):
         self.assertGreater(of, 1000, out)
         self.assertAlmostEqual(n / of, 0.2, delta=0.03, msg=out)
         self.assertIn('the drive stops until setpoints come again', log, 'the watchdog took the gaps (%s)' % out)
+
+    def test_someone_standing_in_the_only_way_is_waited_for(self):
+        # The hall to room 205 is the only way, and a person stands in it until 240 s: the hall's
+        # stay-on-path does not yield, the leg is blocked, no other way leads to the goal; the
+        # way is tried again and its leg waits on the blockage (L3615) until the person has gone.
+        rc, r, out = run(STANDING, '--timeout', '1500', '--localization', 'ground_truth')
+        self.assertEqual(rc, 0, '%s (%s)' % (r['reason'], out))
+        self.assertEqual(r['collisions'], 0, out)
+        self.assertLess(r['final_error_m'], 0.5)
+        self.assertGreater(r['sim_time_s'], 240.0, 'not before the person left (%s)' % out)
+        with open(os.path.join(out, 'decisions.txt')) as f:
+            decisions = f.read()
+        self.assertIn('blocked on the only way to the goal', decisions, out)
+        with open(os.path.join(out, 'ros.log')) as f:
+            self.assertIn('closes every way to the goal', f.read(), out)
 
     def test_every_node_killed_mid_mission_comes_back_and_the_run_repeats(self):
         r1, out1 = self.killed(self.KILLS)

@@ -31,6 +31,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -236,6 +237,8 @@ class NavigatorNode {
       keepMission();
       return;
     }
+    const size_t blockers_before = mission_.options.blockers.size();
+    const size_t reported_before = mission_.request.blocking_obstacles.size();
     for (const auto& b : msg->blocking_obstacles) {
       Vec2 c;
       std::string why;
@@ -260,6 +263,23 @@ class NavigatorNode {
       r = nav_->plan(start, mission_.goal, o);
       if (r.status == nav::Status::kOk || o.blocker_margin <= 0.0 || blocker_margin_step_ <= 0.0) break;
     }
+    bool only_way = false;
+    if (r.status != nav::Status::kOk && mission_.options.blockers.size() > blockers_before) {
+      // What this leg reported closes every way to the goal. Something standing in the only
+      // way may yet move off (a person, a cart wheeled away): that way is tried again, as it was
+      // before the report, within the mission's replans (beyond the text).
+      nav::PlanOptions before = o;
+      before.blockers.resize(blockers_before);
+      const nav::PathResult again = nav_->plan(start, mission_.goal, before);
+      if (again.status == nav::Status::kOk) {
+        ROS_WARN("navigator: what leg %u reported closes every way to the goal (%s); the way is tried again, its legs "
+                 "waiting on the blockage (replan %u of %d)", msg->leg_index, r.reason.c_str(), mission_.replans, max_replans_);
+        mission_.options.blockers.resize(blockers_before);
+        mission_.request.blocking_obstacles.resize(reported_before);
+        r = again;
+        only_way = true;
+      }
+    }
     if (!r.start_note.empty()) ROS_WARN("navigator: replan: %s", r.start_note.c_str());
     if (r.status != nav::Status::kOk) {
       mission_.active = false;
@@ -268,12 +288,30 @@ class NavigatorNode {
       keepMission();
       return;
     }
-    const auto route = routeMsg(r, mission_.options, next_route_id_++);
+    auto route = routeMsg(r, mission_.options, next_route_id_++);
+    // The new route's legs wait on a blockage when it is the only way, or when it still runs by
+    // what blocked the leg (within kBlockedNear of it): a way squeezed past someone standing there.
+    std::vector<std::pair<Vec2, double>> reported(mission_.options.blockers.begin() + static_cast<long>(std::min(blockers_before, mission_.options.blockers.size())),
+                                                  mission_.options.blockers.end());
+    if (only_way) reported.clear();
+    route.wait_on_blockage = only_way || runsBy(r.waypoints, reported, kBlockedNear);
     deposit(route, pathMsg(r), r);
     ROS_INFO("navigator: replanned (%u) after leg %u failed: %zu legs, %.2f m (reported obstacles %.2f m wider)", mission_.replans, msg->leg_index,
              route.legs.size(), r.length, o.blocker_margin);
     publishStatus(aura_msgs::NavigatorStatus::REPLANNED, "leg " + std::to_string(msg->leg_index) + " failed: " + msg->reason);
   }
+
+  // Whether the polyline `path` passes within `near` (m) of the edge of any of `blockers`.
+  static bool runsBy(const std::vector<Vec2>& path, const std::vector<std::pair<Vec2, double>>& blockers, double near) {
+    for (const auto& [c, radius] : blockers)
+      for (size_t i = 0; i + 1 < path.size(); ++i) {
+        const Vec2 d = path[i + 1] - path[i];
+        const double t = d.squaredNorm() > 0 ? std::clamp((c - path[i]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+        if ((path[i] + t * d - c).norm() < radius + near) return true;
+      }
+    return false;
+  }
+  static constexpr double kBlockedNear = 1.0;  // m: the robot's diameter and a margin
 
   bool onClear(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mu_);
