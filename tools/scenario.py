@@ -644,20 +644,20 @@ def run(a, w, goal, map_path, out, say, wall0, procs):
             # run, before the node dies.
             watch = HoldWatch() if a.free_running is None else None
             rest = lock.at_rest() if watch else False
+            clients = watch.clients() if watch else []
             settle0 = time.monotonic()
-            late = watch.settled() if watch else []
+            late = watch.settled(clients) if watch else []
             settled_wall = round(time.monotonic() - settle0, 2)
             # A node in the lockstep is back once its new process holds it again (it does only
             # with its inputs connected).
-            in_lockstep = watch is not None and node in watch.clients()
             k = faults.kill_and_wait_back(master, node, rejoined=(lambda since, n=node: watch.heard_since(n, since) > 0)
-                                          if in_lockstep else None)
+                                          if node in clients else None)
             if watch:
                 watch.close()
             k['at_s'] = at
             k['at_rest'] = rest and not late
             k['settled_after_wall_s'] = settled_wall
-            k['lockstep_clients'] = watch.clients() if watch else []
+            k['lockstep_clients'] = clients
             if late:
                 k['not_settled'] = late
             kills.append(k)

@@ -131,12 +131,11 @@ class HoldWatch:
         with self._lock:
             return sum(1 for t in self._heard.get(node, []) if t > since)
 
-    def settled(self, repeats=2, timeout=10.0):
-        """Wait (wall time, up to `timeout`) until every client has repeated its hold `repeats`
-        times since this call. The clients that did not, by name (empty when all did)."""
+    def settled(self, clients, repeats=2, timeout=10.0):
+        """Wait (wall time, up to `timeout`) until each of `clients` has repeated its hold
+        `repeats` times since this call. Those that did not, by name (empty when all did)."""
         since = time.monotonic()
         end = since + timeout
-        clients = self.clients()
         while not rospy.is_shutdown():
             late = [n for n in clients if self.heard_since(n, since) < repeats]
             if not late or time.monotonic() > end:

@@ -239,14 +239,16 @@ class NavigatorNode {
     }
     const size_t blockers_before = mission_.options.blockers.size();
     const size_t reported_before = mission_.request.blocking_obstacles.size();
+    std::vector<std::pair<Vec2, double>> reported;  // what this leg reported, in the map frame
     for (const auto& b : msg->blocking_obstacles) {
       Vec2 c;
       std::string why;
       if (toMap(b.header.frame_id, b.header.stamp, {b.position.x, b.position.y}, &c, &why)) {
-        mission_.options.blockers.push_back({c, b.radius});
+        reported.push_back({c, b.radius});
         mission_.request.blocking_obstacles.push_back(inMap(b, c));
       }
     }
+    mission_.options.blockers.insert(mission_.options.blockers.end(), reported.begin(), reported.end());
     Vec2 start;
     if (!robotPosition(&start, msg->header.stamp)) {
       // Without a pose, the failed leg's start (the pilot fell back to it) is the best guess.
@@ -264,7 +266,7 @@ class NavigatorNode {
       if (r.status == nav::Status::kOk || o.blocker_margin <= 0.0 || blocker_margin_step_ <= 0.0) break;
     }
     bool only_way = false;
-    if (r.status != nav::Status::kOk && mission_.options.blockers.size() > blockers_before) {
+    if (r.status != nav::Status::kOk && !reported.empty()) {
       // What this leg reported closes every way to the goal. Something standing in the only
       // way may yet move off (a person, a cart wheeled away): that way is tried again, as it was
       // before the report, within the mission's replans (beyond the text).
@@ -289,11 +291,9 @@ class NavigatorNode {
       return;
     }
     auto route = routeMsg(r, mission_.options, next_route_id_++);
-    // The new route's legs wait on a blockage when it is the only way, or when it still runs by
-    // what blocked the leg (within kBlockedNear of it): a way squeezed past someone standing there.
-    std::vector<std::pair<Vec2, double>> reported(mission_.options.blockers.begin() + static_cast<long>(std::min(blockers_before, mission_.options.blockers.size())),
-                                                  mission_.options.blockers.end());
-    if (only_way) reported.clear();
+    // The new route's legs wait on a blockage when it is the only way, or when it runs within
+    // kBlockedNear of what blocked the leg (a way squeezed past someone standing there; a route
+    // that starts beside the blockage runs by it too).
     route.wait_on_blockage = only_way || runsBy(r.waypoints, reported, kBlockedNear);
     deposit(route, pathMsg(r), r);
     ROS_INFO("navigator: replanned (%u) after leg %u failed: %zu legs, %.2f m (reported obstacles %.2f m wider)", mission_.replans, msg->leg_index,
